@@ -45,6 +45,8 @@ enum Command {
     Budget(commands::budget::Args),
     /// The gimbal encoder readout simulator (report §2.2).
     Encoder(commands::encoder::Args),
+    /// Single-axis gimbal vs two-axis gimbal vs fixed heads on one scenario.
+    Compare(commands::compare::Args),
     /// Render a chart as SVG.
     Chart(commands::chart::Args),
     /// Print a star catalog (shipped or user CSV) as CSV or JSON.
@@ -66,6 +68,7 @@ fn main() -> ExitCode {
         Command::Montecarlo(a) => commands::montecarlo::run(a),
         Command::Budget(a) => commands::budget::run(a),
         Command::Encoder(a) => commands::encoder::run(a),
+        Command::Compare(a) => commands::compare::run(a),
         Command::Chart(a) => commands::chart::run(a),
         Command::Catalog(a) => commands::catalog::run(a),
     };

@@ -420,7 +420,7 @@ pub fn contributions(
             0.0
         },
         orbit_rate_rad_s: w,
-        coupling_sign: options.coupling_sign,
+        coupling_sign: covariance::coupling_sign_for(schedule, &options),
     };
     let mut rms = [[0.0; 3]; 4];
     for (n, src) in [Source::Initial, Source::Tracker, Source::Arw, Source::Rrw]

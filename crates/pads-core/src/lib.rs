@@ -7,7 +7,7 @@
 //! Modules follow the data flow:
 //! [`catalog`] → [`astro`] (time, sun, moon, precession) → [`orbit`] → [`tracker`] →
 //! [`availability`] (sightings, gaps, season sweeps, trades) → [`gyro`] → [`covariance`] →
-//! [`montecarlo`] → [`budget`]; plus the gimbal [`encoder`] model, the [`scenario`] document
+//! [`montecarlo`] → [`budget`] → [`compare`] (single gimbal vs two-axis vs fixed heads); plus the gimbal [`encoder`] model, the [`scenario`] document
 //! (inputs, defaults, validation), the [`report1974`] reproduction tables and [`error`]s.
 //! Conventions and equations: `PADS-SPEC.md` sections cited in each module.
 //!
@@ -19,6 +19,7 @@ pub mod astro;
 pub mod availability;
 pub mod budget;
 pub mod catalog;
+pub mod compare;
 pub mod covariance;
 pub mod encoder;
 pub mod error;

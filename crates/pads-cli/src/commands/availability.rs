@@ -1,8 +1,12 @@
-//! `pads availability`: sightings over one orbit and their gaps.
+//! `pads availability`: sightings over one orbit and their gaps — or, with
+//! `"tracker": {"kind": "fixed_head"}`, each head's availability and outage intervals, and with
+//! `"two_axis"`, the candidate stars at each update time.
 
 use crate::commands::io_args::ScenarioArgs;
 use crate::io::{CliError, catalog_for, print_json, read_resolved, read_user_catalog};
 use pads_core::availability;
+use pads_core::scenario::kinds::TrackerKind;
+use pads_core::tracker::{fixed_head, two_axis};
 
 /// Arguments.
 #[derive(clap::Args, Debug)]
@@ -17,6 +21,25 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let user = read_user_catalog(args.input.catalog_csv.as_deref())?;
     let catalog = catalog_for(scenario.catalog, user.as_ref())?;
     let prepared = catalog.prepare(scenario.epoch.as_ref());
-    let result = availability::compute(&scenario.availability_input(), &prepared);
-    print_json(&result)
+    let k = &scenario.tracker_kinds;
+    match k.kind {
+        TrackerKind::SingleGimbal => print_json(&availability::compute(
+            &scenario.availability_input(),
+            &prepared,
+        )),
+        TrackerKind::FixedHead => print_json(&fixed_head::availability(
+            &scenario.orbit,
+            &k.heads,
+            &scenario.sun_direction(),
+            scenario.epoch.as_ref(),
+            &prepared,
+        )),
+        TrackerKind::TwoAxis => print_json(&two_axis::update_slots(
+            &scenario.orbit,
+            &k.two_axis,
+            &scenario.sun_direction(),
+            scenario.epoch.as_ref(),
+            &prepared,
+        )),
+    }
 }

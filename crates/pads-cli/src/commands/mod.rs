@@ -4,6 +4,7 @@ pub mod availability;
 pub mod budget;
 pub mod catalog;
 pub mod chart;
+pub mod compare;
 pub mod covariance;
 pub mod encoder;
 pub mod io_args;

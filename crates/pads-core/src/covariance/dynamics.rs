@@ -15,8 +15,9 @@
 //! r-frame (y_r = +orbit normal h) the physical roll/yaw coupling has the opposite sign,
 //! κ = −1. For the single-axis gimbal the per-axis σ are invariant under the sign (negating
 //! θ₂, b₂, θ₃, b₃ maps κ → −κ and leaves the measurement rows of spec §5 unchanged up to the
-//! sign of the cross-scan row; tested), so the spec is followed as written. Measurement models
-//! with a general line of sight (two-axis gimbal, fixed head) must revisit this constant.
+//! sign of the cross-scan row; tested), so the spec is followed as written. Schedules with a
+//! general line of sight (two-axis gimbal, tracking passes, fixed heads) are not invariant and
+//! use the physical sign [`PHYSICAL_COUPLING_SIGN`].
 //!
 //! Closed forms, with x = ω₀T, c = cos x, s = sin x, p = s/ω₀, q = (1 − c)/ω₀:
 //!
@@ -33,6 +34,11 @@ use nalgebra::{SMatrix, SVector};
 
 /// Sign κ of the orbit-rate roll/yaw coupling in the error dynamics (see the module doc).
 pub const ROLL_YAW_COUPLING_SIGN: f64 = 1.0;
+
+/// The physical κ with the spec's r-frame (y_r = +orbit normal): −1 (see the module doc). Used
+/// for every schedule whose lines of sight leave the scan plane (two-axis gimbal, tracking
+/// passes, fixed heads), where the per-axis σ depend on the sign.
+pub const PHYSICAL_COUPLING_SIGN: f64 = -1.0;
 
 /// State indices of the attitude errors δθ₁, δθ₂, δθ₃ (report order).
 pub const IDX_THETA: [usize; 3] = [0, 2, 4];

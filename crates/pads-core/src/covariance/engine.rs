@@ -11,7 +11,7 @@
 
 use super::dynamics::{Dynamics, Mat6, ProcessNoise, Transition};
 use super::integrate::{Integrals, NodeCache, integrate, theta_variances};
-use super::measurement::{MeasurementModel, ScalarRow, SightingRows};
+use super::measurement::{MAX_ROWS_PER_SIGHTING, MeasurementModel, ScalarRow, SightingRows};
 use super::schedule::Schedule;
 use super::{DenseHistory, DenseSampler, PerformanceMeasures, UpdateRecord};
 
@@ -117,12 +117,12 @@ pub fn joseph_update(p: &mut Cov, row: &ScalarRow) -> [f64; 6] {
 /// One sighting's update as the Monte-Carlo needs it.
 #[derive(Debug, Clone, PartialEq)]
 pub enum UpdateGains {
-    /// Two scalar updates in order (corrected mode): rows and gains.
+    /// Scalar updates in order (corrected mode): rows and gains.
     Sequential {
         /// The measurements.
         rows: SightingRows,
-        /// Their gains.
-        k: [[f64; 6]; 2],
+        /// Their gains (the first `rows.len()` entries).
+        k: [[f64; 6]; MAX_ROWS_PER_SIGHTING],
     },
     /// One batch update of two measurements (the 1974 program).
     Batch {
@@ -319,8 +319,10 @@ pub fn run_corrected<M: MeasurementModel>(
             }
             let pre = theta_sigmas(&p);
             let p_pre = trace.as_ref().map(|_| to_mat(&p));
-            let k1 = joseph_update(&mut p, &rows[k][0]);
-            let k2 = joseph_update(&mut p, &rows[k][1]);
+            let mut gains = [[0.0; 6]; MAX_ROWS_PER_SIGHTING];
+            for (g, row) in gains.iter_mut().zip(&rows[k]) {
+                *g = joseph_update(&mut p, row);
+            }
             let post = theta_sigmas(&p);
             dense.fold_update(t, &pre, &post);
             records.push(UpdateRecord::new(
@@ -343,7 +345,7 @@ pub fn run_corrected<M: MeasurementModel>(
                     interval,
                     update: UpdateGains::Sequential {
                         rows: rows[k],
-                        k: [k1, k2],
+                        k: gains,
                     },
                     p_pre,
                     p_post: to_mat(&p),

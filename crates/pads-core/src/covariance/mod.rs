@@ -481,6 +481,16 @@ pub fn validate_schedule(schedule: &Schedule) -> Result<(), ValidationErrors> {
         } else {
             previous = s.t_s;
         }
+        if let Some(e) = s.inner_deg {
+            if !(e.is_finite() && e.abs() <= 90.0) {
+                errors.push(ScenarioError::new(
+                    format!("sightings[{i}].inner_deg"),
+                    json_number(e),
+                    "−90 ≤ x ≤ 90 deg",
+                    "invalid inner gimbal angle",
+                ));
+            }
+        }
         if !(s.gimbal_deg.is_finite() && s.gimbal_deg.abs() <= 360.0) {
             errors.push(ScenarioError::new(
                 format!("sightings[{i}].gimbal_deg"),
@@ -539,6 +549,55 @@ fn check_size(
     Ok(updates)
 }
 
+/// The measurement model of `scenario`'s tracker (gimbal angles, and its fixed heads' frames).
+pub fn tracker_model(scenario: &ResolvedScenario) -> measurement::TrackerModel {
+    let t = &scenario.tracker;
+    let extra = scenario.gyro.angle_noise_variance_arcsec2();
+    measurement::TrackerModel {
+        gimbal: measurement::GimbalLos {
+            noise_cross_scan_arcsec: t.noise_cross_scan_arcsec,
+            noise_along_scan_arcsec: t.noise_along_scan_arcsec,
+            extra_variance_arcsec2: extra,
+        },
+        heads: scenario
+            .tracker_kinds
+            .heads
+            .iter()
+            .map(|h| {
+                measurement::HeadFrame::new(&h.boresight(), h.nea_cross_arcsec, h.nea_roll_arcsec)
+            })
+            .collect(),
+    }
+}
+
+/// The error dynamics of `scenario` with roll/yaw coupling sign `coupling_sign`.
+pub fn dynamics_of(scenario: &ResolvedScenario, coupling_sign: f64) -> dynamics::Dynamics {
+    dynamics::Dynamics {
+        sigma_v: scenario.gyro.sigma_v_arcsec_per_sqrt_s,
+        sigma_u: scenario.gyro.sigma_u_arcsec_per_s3_2,
+        orbit_rate_rad_s: scenario.orbit.rate_rad_s(),
+        coupling_sign,
+    }
+}
+
+/// Whether a schedule stays in the scan plane (single gimbal, no passes): then the per-axis σ
+/// do not depend on the coupling sign (see [`dynamics`]).
+pub fn is_scan_plane_schedule(schedule: &Schedule) -> bool {
+    schedule
+        .sightings
+        .iter()
+        .all(|s| s.head.is_none() && s.inner_deg.is_none_or(|e| e == 0.0))
+}
+
+/// The coupling sign a run uses: the options' for a scan-plane schedule, else the physical one.
+pub fn coupling_sign_for(schedule: &Schedule, options: &RunOptions) -> f64 {
+    if is_scan_plane_schedule(schedule) {
+        options.coupling_sign
+    } else {
+        dynamics::PHYSICAL_COUPLING_SIGN
+    }
+}
+
 /// Runs the covariance analysis of `scenario` over `schedule` with default options.
 pub fn run(
     scenario: &ResolvedScenario,
@@ -556,24 +615,39 @@ pub fn run_raw(
 ) -> Result<engine::RawRun, PadsError> {
     validate_schedule(schedule)?;
     check_size(scenario, schedule, options)?;
+    let heads = scenario.tracker_kinds.heads.len();
+    if let Some((i, s)) = schedule
+        .sightings
+        .iter()
+        .enumerate()
+        .find(|(_, s)| s.head.is_some_and(|h| h as usize >= heads))
+    {
+        return Err(ScenarioError::new(
+            format!("sightings[{i}].head"),
+            s.head.unwrap_or(0).to_string(),
+            format!("0 ≤ x < {heads} (tracker.heads)"),
+            "no such head",
+        )
+        .into());
+    }
+    if scenario.fidelity == Fidelity::Seed1974 && !is_scan_plane_schedule(schedule) {
+        return Err(ScenarioError::new(
+            "fidelity",
+            "\"seed1974\"",
+            "\"corrected\" for schedules off the scan plane (two-axis, passes, fixed heads)",
+            "the 1974 program models only single-gimbal sightings in the scan plane",
+        )
+        .into());
+    }
     let f = &scenario.filter;
     let g = &scenario.gyro;
     let t = &scenario.tracker;
     let p0 = initial_covariance(f);
     Ok(match scenario.fidelity {
         Fidelity::Corrected => {
-            let model = measurement::SingleGimbal {
-                noise_cross_scan_arcsec: t.noise_cross_scan_arcsec,
-                noise_along_scan_arcsec: t.noise_along_scan_arcsec,
-                extra_variance_arcsec2: g.angle_noise_variance_arcsec2(),
-            };
+            let model = tracker_model(scenario);
             let inputs = engine::CorrectedInputs {
-                dynamics: dynamics::Dynamics {
-                    sigma_v: g.sigma_v_arcsec_per_sqrt_s,
-                    sigma_u: g.sigma_u_arcsec_per_s3_2,
-                    orbit_rate_rad_s: scenario.orbit.rate_rad_s(),
-                    coupling_sign: options.coupling_sign,
-                },
+                dynamics: dynamics_of(scenario, coupling_sign_for(schedule, options)),
                 model: &model,
                 p0,
                 duration_s: f.duration_s,

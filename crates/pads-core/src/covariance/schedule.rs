@@ -7,10 +7,15 @@
 //! period n is processed at t = n·period + t_k; equal times (double stars) are processed one
 //! after the other with no propagation between them.
 
+use super::engine;
+use super::measurement::MeasurementModel;
 use crate::availability::{AvailabilityResult, Crossing};
-use crate::catalog::Catalog;
+use crate::catalog::{Catalog, PreparedCatalog};
 use crate::error::PadsError;
+use crate::scenario::kinds::{PassConfig, TrackerKind};
 use crate::scenario::{ResolvedScenario, UserSchedule};
+use crate::tracker::fixed_head;
+use crate::tracker::two_axis::{self, SelectionPolicy};
 use serde::{Deserialize, Serialize};
 
 /// One sighting of the period.
@@ -26,6 +31,14 @@ pub struct ScheduledSighting {
     /// The star, for display ("δ Cen (2nd crossing)").
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub star: Option<String>,
+    /// Angle ε of the LOS out of the scan plane toward +x_r, degrees: a two-axis tracker's inner
+    /// gimbal, or a star off-centre in a single gimbal's cross-scan field (absent: 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub inner_deg: Option<f64>,
+    /// The fixed head whose attitude output this is (index into the scenario's heads); the
+    /// gimbal angles are then unused.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub head: Option<u32>,
 }
 
 impl ScheduledSighting {
@@ -36,6 +49,8 @@ impl ScheduledSighting {
             gimbal_deg,
             orbit_angle_deg: None,
             star: None,
+            inner_deg: None,
+            head: None,
         }
     }
 }
@@ -48,6 +63,18 @@ pub enum ScheduleSource {
     Availability,
     /// The scenario's `sightings` list.
     User,
+}
+
+/// (gimbal angle, ε) in degrees of a star that crossed the scan plane at gimbal angle
+/// `crossing_gimbal_deg`, an orbit angle `w0_tau_rad` = ω₀τ later: its LOS in frame r is
+/// (cos γ sin ω₀τ, sin γ, −cos γ cos ω₀τ).
+pub fn pass_angles_deg(crossing_gimbal_deg: f64, w0_tau_rad: f64) -> (f64, f64) {
+    let (sg, cg) = crossing_gimbal_deg.to_radians().sin_cos();
+    let (sw, cw) = w0_tau_rad.sin_cos();
+    (
+        sg.atan2(cg * cw).to_degrees(),
+        (cg * sw).clamp(-1.0, 1.0).asin().to_degrees(),
+    )
 }
 
 /// One period of sightings, repeated.
@@ -81,6 +108,8 @@ impl Schedule {
                             Crossing::Second => "2nd crossing",
                         }
                     )),
+                    inner_deg: None,
+                    head: None,
                 })
                 .collect(),
             source: ScheduleSource::Availability,
@@ -100,16 +129,186 @@ impl Schedule {
         }
     }
 
-    /// The scenario's schedule: its user list, or availability with `catalog`.
+    /// The scenario's schedule: its user list, or the availability of its tracker kind with
+    /// `catalog`.
     pub fn for_scenario(scenario: &ResolvedScenario, catalog: &Catalog) -> Self {
         match &scenario.schedule {
             Some(user) => Self::from_user(user),
-            None => {
-                let prepared = catalog.prepare(scenario.epoch.as_ref());
+            None => Self::for_kind(scenario, scenario.tracker_kinds.kind, catalog),
+        }
+    }
+
+    /// The availability schedule of tracker `kind` on `scenario` (ignoring any user list).
+    pub fn for_kind(scenario: &ResolvedScenario, kind: TrackerKind, catalog: &Catalog) -> Self {
+        let prepared = catalog.prepare(scenario.epoch.as_ref());
+        let kinds = &scenario.tracker_kinds;
+        match kind {
+            TrackerKind::SingleGimbal => {
                 let result =
                     crate::availability::compute(&scenario.availability_input(), &prepared);
-                Self::from_availability(&result)
+                Self::from_availability(&result).with_passes(
+                    &result,
+                    &kinds.passes,
+                    scenario.orbit.rate_rad_s(),
+                )
             }
+            TrackerKind::TwoAxis => {
+                let slots = two_axis::update_slots(
+                    &scenario.orbit,
+                    &kinds.two_axis,
+                    &scenario.sun_direction(),
+                    scenario.epoch.as_ref(),
+                    &prepared,
+                );
+                Self::from_two_axis_slots(scenario, &slots, &prepared)
+            }
+            TrackerKind::FixedHead => {
+                let a = fixed_head::availability(
+                    &scenario.orbit,
+                    &kinds.heads,
+                    &scenario.sun_direction(),
+                    scenario.epoch.as_ref(),
+                    &prepared,
+                );
+                Self::from_fixed_heads(&a)
+            }
+        }
+    }
+
+    /// Expands each sighting of a single gimbal with a cross-scan field into
+    /// `measurements_per_pass` measurements while the star crosses the field.
+    ///
+    /// A star crossing the scan plane at gimbal angle γ has, τ seconds later, the LOS
+    /// a(τ) = (cos γ sin ω₀τ, sin γ, −cos γ cos ω₀τ) in frame r (the frame turns about y_r at
+    /// ω₀; spec §2): ε = asin(cos γ sin ω₀τ) off the scan plane, gimbal angle
+    /// atan2(sin γ, cos γ cos ω₀τ). Measurements are centred on the crossing, `pass_interval_s`
+    /// apart (default: the pass duration / n); those outside the field (|τ| > duration/2) are
+    /// not taken. The pass duration is availability's `pass_duration_s`, at most half a period.
+    pub fn with_passes(
+        mut self,
+        result: &AvailabilityResult,
+        passes: &PassConfig,
+        w0: f64,
+    ) -> Self {
+        let n = passes.measurements_per_pass as usize;
+        if n <= 1 {
+            return self;
+        }
+        let period = self.period_s;
+        let mut out = Vec::with_capacity(self.sightings.len() * n);
+        for (s, a) in self.sightings.iter().zip(&result.sightings) {
+            let Some(d) = a.pass_duration_s else {
+                out.push(s.clone());
+                continue;
+            };
+            let duration = d.min(0.5 * period);
+            let step = passes.pass_interval_s.unwrap_or(duration / n as f64);
+            for j in 0..n {
+                let tau = (j as f64 - 0.5 * (n as f64 - 1.0)) * step;
+                if tau.abs() > 0.5 * duration * (1.0 + 1e-12) {
+                    continue;
+                }
+                let (gimbal_deg, inner_deg) = pass_angles_deg(s.gimbal_deg, w0 * tau);
+                let mut m = s.clone();
+                m.t_s = (s.t_s + tau).rem_euclid(period);
+                m.inner_deg = Some(inner_deg);
+                m.gimbal_deg = gimbal_deg;
+                m.orbit_angle_deg = Some((m.t_s * w0).to_degrees());
+                out.push(m);
+            }
+        }
+        out.sort_by(|a, b| a.t_s.total_cmp(&b.t_s));
+        self.sightings = out;
+        self
+    }
+
+    /// The two-axis tracker's schedule: at each update time with a candidate, the star its
+    /// policy picks. `brightest` takes the first (brightest) candidate; `best_conditioned`
+    /// the one whose update most reduces the attitude covariance trace, chosen greedily by the
+    /// corrected recursion run from P₀ over two periods, the second period's choices forming
+    /// the repeated schedule (so they are made from a near-steady covariance, not from P₀).
+    pub fn from_two_axis_slots(
+        scenario: &ResolvedScenario,
+        slots: &[two_axis::UpdateSlot],
+        catalog: &PreparedCatalog<'_>,
+    ) -> Self {
+        let period_s = scenario.orbit.period_s();
+        let sighting = |slot: &two_axis::UpdateSlot, c: &two_axis::Candidate| ScheduledSighting {
+            t_s: slot.t_s,
+            gimbal_deg: c.outer_deg,
+            orbit_angle_deg: Some((slot.t_s * scenario.orbit.rate_rad_s()).to_degrees()),
+            star: Some(catalog.catalog.display_name(catalog.star(c.entry as usize))),
+            inner_deg: Some(c.inner_deg),
+            head: None,
+        };
+        let sightings = match scenario.tracker_kinds.two_axis.selection {
+            SelectionPolicy::Brightest => slots
+                .iter()
+                .filter_map(|slot| slot.candidates.first().map(|c| sighting(slot, c)))
+                .collect(),
+            SelectionPolicy::BestConditioned => {
+                let model = super::tracker_model(scenario);
+                let d = super::dynamics_of(scenario, super::dynamics::PHYSICAL_COUPLING_SIGN);
+                let mut p = super::initial_covariance(&scenario.filter);
+                let mut t_prev = 0.0;
+                let mut chosen = Vec::new();
+                for pass in 0..2 {
+                    for slot in slots.iter().filter(|s| !s.candidates.is_empty()) {
+                        let t = pass as f64 * period_s + slot.t_s;
+                        engine::propagate(
+                            &mut p,
+                            &d.transition(t - t_prev),
+                            &d.process_noise(t - t_prev),
+                        );
+                        t_prev = t;
+                        let mut best: Option<(f64, engine::Cov, &two_axis::Candidate)> = None;
+                        for c in &slot.candidates {
+                            let mut trial = p;
+                            for row in &model.rows(&sighting(slot, c)) {
+                                engine::joseph_update(&mut trial, row);
+                            }
+                            let trace = trial[0][0] + trial[2][2] + trial[4][4];
+                            if best.as_ref().is_none_or(|b| trace < b.0) {
+                                best = Some((trace, trial, c));
+                            }
+                        }
+                        if let Some((_, trial, c)) = best {
+                            p = trial;
+                            if pass == 1 {
+                                chosen.push(sighting(slot, c));
+                            }
+                        }
+                    }
+                }
+                chosen
+            }
+        };
+        Self {
+            period_s,
+            sightings,
+            source: ScheduleSource::Availability,
+        }
+    }
+
+    /// The fixed heads' schedule: every head's attitude outputs over one orbit, in time order
+    /// (outputs of several heads at one time one after the other, in head order).
+    pub fn from_fixed_heads(a: &fixed_head::FixedHeadAvailability) -> Self {
+        let mut sightings: Vec<ScheduledSighting> = a
+            .heads
+            .iter()
+            .flat_map(|h| {
+                h.update_times_s.iter().map(move |&t| ScheduledSighting {
+                    star: Some(format!("head {}", h.head + 1)),
+                    head: Some(h.head as u32),
+                    ..ScheduledSighting::at(t, 0.0)
+                })
+            })
+            .collect();
+        sightings.sort_by(|x, y| x.t_s.total_cmp(&y.t_s).then(x.head.cmp(&y.head)));
+        Self {
+            period_s: a.orbit_period_s,
+            sightings,
+            source: ScheduleSource::Availability,
         }
     }
 

@@ -10,6 +10,7 @@
 //! With `"fidelity": "seed1974"` the orbit and catalog default to the report's own (`geo1974`,
 //! `seed1974`), so `{"fidelity": "seed1974"}` alone is the printed App. B.2 case 1.
 
+pub mod kinds;
 pub mod rules;
 
 use crate::astro::sun::{
@@ -132,6 +133,21 @@ pub struct TrackerInput {
     /// 1σ along-scan (gimbal angle) noise, arcsec (overrides `noise_arcsec` for that angle).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub noise_along_scan_arcsec: Option<f64>,
+    /// Which tracker the analysis uses (default `single_gimbal`; see [`kinds`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub kind: Option<kinds::TrackerKind>,
+    /// Single gimbal: measurements per star pass through the cross-scan field.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub measurements_per_pass: Option<f64>,
+    /// Single gimbal: time between the measurements of a pass, s.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub pass_interval_s: Option<f64>,
+    /// The two-axis tracker's inner gimbal and policy (outer gimbal: the fields above).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub two_axis: Option<kinds::TwoAxisInput>,
+    /// The fixed heads.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub heads: Option<Vec<kinds::HeadInput>>,
 }
 
 /// One user-supplied sighting (bypasses availability).
@@ -210,8 +226,10 @@ pub struct ResolvedScenario {
     pub obliquity_rad: f64,
     /// The catalog.
     pub catalog: CatalogName,
-    /// The tracker.
+    /// The tracker (single gimbal; the two-axis tracker's outer gimbal).
     pub tracker: TrackerConfig,
+    /// The tracker kind in use and the two-axis and fixed-head trackers.
+    pub tracker_kinds: kinds::TrackerKinds,
     /// The gyros.
     pub gyro: GyroModel,
     /// The covariance run.
@@ -436,6 +454,7 @@ pub mod field_rules {
 /// Every field rule of the scenario document, in document order (for the README table).
 pub fn all_rules() -> Vec<&'static FieldRule> {
     let mut v: Vec<&'static FieldRule> = field_rules::ALL.to_vec();
+    v.extend_from_slice(kinds::RULES);
     v.extend_from_slice(crate::gyro::RULES);
     v.extend_from_slice(crate::covariance::RULES);
     v.extend_from_slice(crate::budget::RULES);
@@ -560,6 +579,8 @@ impl Scenario {
                 noise_arcsec: Some(r.tracker.noise_along_scan_arcsec),
                 noise_cross_scan_arcsec: None,
                 noise_along_scan_arcsec: None,
+                kind: Some(r.tracker_kinds.kind),
+                ..TrackerInput::default()
             }),
             gyro: Some(GyroInput::from_model(&r.gyro)),
             filter: Some(FilterInput::from_config(&r.filter)),
@@ -631,11 +652,37 @@ impl Scenario {
             Fidelity::Corrected => CatalogName::Hipparcos,
         });
 
-        let tracker = resolve_tracker(
-            self.tracker.as_ref(),
-            epoch.is_some() || self.epoch_utc.is_some(),
-            &mut errors,
-        );
+        let has_epoch = epoch.is_some() || self.epoch_utc.is_some();
+        let tracker = resolve_tracker(self.tracker.as_ref(), has_epoch, &mut errors);
+        let tracker_kinds = {
+            let t = self.tracker.as_ref();
+            let fields = kinds::KindFields {
+                kind: t.and_then(|t| t.kind),
+                measurements_per_pass: t.and_then(|t| t.measurements_per_pass),
+                pass_interval_s: t.and_then(|t| t.pass_interval_s),
+                two_axis: t.and_then(|t| t.two_axis.as_ref()),
+                heads: t.and_then(|t| t.heads.as_deref()),
+            };
+            kinds::resolve(&fields, &tracker, has_epoch, &mut errors)
+        };
+        if tracker_kinds.kind != kinds::TrackerKind::SingleGimbal {
+            if fidelity == Fidelity::Seed1974 {
+                errors.push(ScenarioError::new(
+                    "tracker.kind",
+                    json_string(tracker_kinds.kind.name()),
+                    "single_gimbal with \"fidelity\": \"seed1974\"",
+                    "the 1974 program models only the single gimbal",
+                ));
+            }
+            if self.sightings.is_some() {
+                errors.push(ScenarioError::new(
+                    "tracker.kind",
+                    json_string(tracker_kinds.kind.name()),
+                    "single_gimbal when sightings are given",
+                    "a user sighting list is a single-gimbal schedule",
+                ));
+            }
+        }
 
         let gyro = match &self.gyro {
             Some(g) => g.resolve(&mut errors),
@@ -658,6 +705,7 @@ impl Scenario {
                 obliquity_rad,
                 catalog,
                 tracker,
+                tracker_kinds,
                 gyro,
                 filter,
                 fidelity,
