@@ -1,5 +1,5 @@
-//! Scenario JSON → validation → availability → covariance must return Ok or an error, never
-//! panic.
+//! Scenario JSON → validation → availability (of the scenario's tracker kind) → covariance must
+//! return Ok or an error, never panic.
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
@@ -22,10 +22,8 @@ fuzz_target!(|data: &[u8]| {
     let catalog = Catalog::seed1974();
     let prepared = catalog.prepare(resolved.epoch.as_ref());
     let result = availability::compute(&resolved.availability_input(), &prepared);
-    let schedule = match &resolved.schedule {
-        Some(user) => Schedule::from_user(user),
-        None => Schedule::from_availability(&result),
-    };
+    assert!(result.sightings.windows(2).all(|w| w[0].t_s <= w[1].t_s));
+    let schedule = Schedule::for_scenario(&resolved, catalog);
     let options = RunOptions {
         dense_points: 0,
         ..RunOptions::default()
