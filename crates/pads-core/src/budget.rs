@@ -543,6 +543,16 @@ pub fn compute(
         json_number(scenario.filter.settle_s),
         json_number(scenario.filter.duration_s)
     )];
+    if let Some(e) = scenario.tracker.encoder {
+        notes.push(format!(
+            "star tracker noise: the along-scan noise includes the simulated gimbal encoder \
+             readout ({}: {:.2}″ 1σ noise and quantisation, report §2.2 and Table 3-3 \
+             \"Noise-Quantization\") in quadrature: {:.2}″",
+            e.configuration.name(),
+            e.sigma_arcsec,
+            scenario.tracker.along_scan_sigma_arcsec()
+        ));
+    }
     if scenario.fidelity == Fidelity::Seed1974 {
         notes.push(
             "the scenario asks for the 1974 arithmetic; the budget uses the corrected analysis"

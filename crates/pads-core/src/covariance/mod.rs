@@ -556,7 +556,7 @@ pub fn tracker_model(scenario: &ResolvedScenario) -> measurement::TrackerModel {
     measurement::TrackerModel {
         gimbal: measurement::GimbalLos {
             noise_cross_scan_arcsec: t.noise_cross_scan_arcsec,
-            noise_along_scan_arcsec: t.noise_along_scan_arcsec,
+            noise_along_scan_arcsec: t.along_scan_sigma_arcsec(),
             extra_variance_arcsec2: extra,
         },
         heads: scenario
@@ -665,7 +665,7 @@ pub fn run_raw(
                 sigma_v: g.sigma_v_arcsec_per_sqrt_s,
                 sigma_u: g.sigma_u_arcsec_per_s3_2,
                 noise_cross_scan_arcsec: t.noise_cross_scan_arcsec,
-                noise_along_scan_arcsec: t.noise_along_scan_arcsec,
+                noise_along_scan_arcsec: t.along_scan_sigma_arcsec(),
                 extra_variance_arcsec2: g.angle_noise_variance_arcsec2(),
             };
             program.run(

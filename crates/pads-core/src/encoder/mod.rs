@@ -485,6 +485,16 @@ pub fn noise_quantization_1sigma_arcsec(config: &EncoderConfig, variant: Variant
     phase_averages(&sweep).1 * timing_summary(config).lsb_arcsec_fine
 }
 
+/// [`noise_quantization_1sigma_arcsec`] of the default encoder ([`EncoderConfig::default`])
+/// in configuration `variant`, computed once per configuration (a few tens of ms) and cached:
+/// the figure a scenario's `tracker.encoder` adds to the along-scan noise.
+pub fn default_readout_sigma_arcsec(variant: Variant) -> f64 {
+    use std::sync::OnceLock;
+    static CACHE: [OnceLock<f64>; 5] = [const { OnceLock::new() }; 5];
+    let i = Variant::ALL.iter().position(|v| *v == variant).unwrap_or(0);
+    *CACHE[i].get_or_init(|| noise_quantization_1sigma_arcsec(&EncoderConfig::default(), variant))
+}
+
 /// Statistics of one configuration at the fixed angle only (no histogram, no phase sweep).
 pub fn fixed_angle_summary(config: &EncoderConfig, noise: NoiseModel) -> NoiseSummary {
     let cpr = config.counter.counts_per_revolution();

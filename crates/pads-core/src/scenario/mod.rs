@@ -133,6 +133,10 @@ pub struct TrackerInput {
     /// 1σ along-scan (gimbal angle) noise, arcsec (overrides `noise_arcsec` for that angle).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub noise_along_scan_arcsec: Option<f64>,
+    /// The gimbal encoder configuration (report §2.2) whose simulated 1σ readout error is added
+    /// in quadrature to the along-scan noise (default: none, the noise figures alone).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub encoder: Option<crate::encoder::Variant>,
     /// Which tracker the analysis uses (default `single_gimbal`; see [`kinds`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub kind: Option<kinds::TrackerKind>,
@@ -959,6 +963,7 @@ fn resolve_tracker(
             noise,
             errors,
         ),
+        encoder: t.encoder.map(crate::tracker::EncoderReadout::new),
     }
 }
 

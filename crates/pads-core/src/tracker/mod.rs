@@ -94,8 +94,31 @@ pub struct TrackerConfig {
     pub cross_scan_fov_deg: Option<f64>,
     /// 1σ noise of the cross-scan angle, arcsec.
     pub noise_cross_scan_arcsec: f64,
-    /// 1σ noise of the along-scan (gimbal) angle, arcsec.
+    /// 1σ noise of the along-scan (gimbal) angle, arcsec (the sensor's, without the encoder).
     pub noise_along_scan_arcsec: f64,
+    /// The gimbal angle encoder whose simulated readout error adds to the along-scan noise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub encoder: Option<EncoderReadout>,
+}
+
+/// The gimbal encoder of a tracker: a configuration of the readout simulator (report §2.2) and
+/// its 1σ noise-and-quantisation error on the 256-speed channel.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct EncoderReadout {
+    /// The hardware configuration.
+    pub configuration: crate::encoder::Variant,
+    /// Its 1σ readout error, arcsec ([`crate::encoder::default_readout_sigma_arcsec`]).
+    pub sigma_arcsec: f64,
+}
+
+impl EncoderReadout {
+    /// The default encoder in `configuration`.
+    pub fn new(configuration: crate::encoder::Variant) -> Self {
+        Self {
+            configuration,
+            sigma_arcsec: crate::encoder::default_readout_sigma_arcsec(configuration),
+        }
+    }
 }
 
 /// Wraps an angle in degrees to (−180, 180].
@@ -118,6 +141,15 @@ impl TrackerConfig {
             cross_scan_fov_deg: None,
             noise_cross_scan_arcsec: 3.0,
             noise_along_scan_arcsec: 3.0,
+            encoder: None,
+        }
+    }
+
+    /// 1σ along-scan noise with the encoder's readout error in quadrature, arcsec.
+    pub fn along_scan_sigma_arcsec(&self) -> f64 {
+        match self.encoder {
+            Some(e) => self.noise_along_scan_arcsec.hypot(e.sigma_arcsec),
+            None => self.noise_along_scan_arcsec,
         }
     }
 
