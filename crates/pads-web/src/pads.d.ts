@@ -43,6 +43,42 @@ export interface TrackerInput {
   noise_arcsec?: number;
   noise_cross_scan_arcsec?: number;
   noise_along_scan_arcsec?: number;
+  /** Gimbal encoder configuration whose simulated readout error adds to the along-scan noise. */
+  encoder?: EncoderConfigurationName;
+  /** The tracker the analysis uses (default single_gimbal); all three are compared by `pads compare`. */
+  kind?: TrackerKindName;
+  /** Single gimbal: measurements per star pass through the cross-scan field (needs cross_scan_fov_deg). */
+  measurements_per_pass?: number;
+  pass_interval_s?: number;
+  /** The two-axis tracker's inner gimbal and policy (outer gimbal: the fields above). */
+  two_axis?: TwoAxisInput;
+  /** Fixed heads (1 to 4; default one example head). */
+  heads?: HeadInput[];
+}
+
+export type TrackerKindName = "single_gimbal" | "two_axis" | "fixed_head";
+export type EncoderConfigurationName =
+  "as_built" | "passive_phase_shifter" | "quiet_amplifiers" | "crystal_vco" | "both_fixes";
+
+export interface TwoAxisInput {
+  inner_min_deg?: number;
+  inner_max_deg?: number;
+  update_period_s?: number;
+  selection?: "brightest" | "best_conditioned";
+}
+
+export interface HeadInput {
+  /** Boresight in the body frame (x_r, y_r = orbit normal, z_r = nadir). */
+  boresight_body?: [number, number, number];
+  fov_deg?: number;
+  mag_limit?: number;
+  min_stars?: number;
+  nea_cross_arcsec?: number;
+  nea_roll_arcsec?: number;
+  update_period_s?: number;
+  sun_exclusion_deg?: number;
+  earth_margin_deg?: number;
+  moon_exclusion_deg?: number;
 }
 
 export interface GyroInput {
@@ -142,6 +178,21 @@ export interface ResolvedScenario {
     boresight_deg: number; gimbal_min_deg: number; gimbal_max_deg: number; mag_limit: number;
     sun_exclusion_deg: number; earth_margin_deg: number; moon_exclusion_deg: number | null;
     cross_scan_fov_deg: number | null; noise_cross_scan_arcsec: number; noise_along_scan_arcsec: number;
+    encoder?: { configuration: EncoderConfigurationName; sigma_arcsec: number };
+  };
+  tracker_kinds: {
+    kind: TrackerKindName;
+    passes: { measurements_per_pass: number; pass_interval_s: number | null };
+    two_axis: {
+      boresight_deg: number; outer_min_deg: number; outer_max_deg: number; inner_min_deg: number;
+      inner_max_deg: number; mag_limit: number; sun_exclusion_deg: number; earth_margin_deg: number;
+      moon_exclusion_deg: number | null; update_period_s: number; selection: "brightest" | "best_conditioned";
+    };
+    heads: {
+      boresight_body: [number, number, number]; fov_deg: number; mag_limit: number; min_stars: number;
+      nea_cross_arcsec: number; nea_roll_arcsec: number; update_period_s: number;
+      sun_exclusion_deg: number; earth_margin_deg: number; moon_exclusion_deg: number | null;
+    }[];
   };
   gyro: GyroModel;
   budget: { goal_arcsec: number; rows: BudgetRowInput[] };

@@ -67,6 +67,19 @@ fn typescript_declarations_name_every_field() {
         &serde_json::to_value(api::parse(arw).unwrap()).unwrap(),
         &mut all,
     );
+    let kinds = r#"{"tracker": {"kind": "two_axis", "encoder": "both_fixes",
+        "cross_scan_fov_deg": 1, "measurements_per_pass": 3, "pass_interval_s": 10,
+        "two_axis": {"inner_min_deg": -5, "inner_max_deg": 5, "update_period_s": 100,
+            "selection": "brightest"},
+        "heads": [{"boresight_body": [0, 0, -1], "fov_deg": 10, "mag_limit": 5, "min_stars": 2,
+            "nea_cross_arcsec": 1, "nea_roll_arcsec": 5, "update_period_s": 5,
+            "sun_exclusion_deg": 30, "earth_margin_deg": 5, "moon_exclusion_deg": 10}]},
+        "epoch_utc": "2026-03-20T00:00:00Z"}"#;
+    keys(
+        &serde_json::to_value(api::parse(kinds).unwrap()).unwrap(),
+        &mut all,
+    );
+    keys(&serde_json::to_value(api::validate(kinds)).unwrap(), &mut all);
     let bias = r#"{"gyro": {"bias_stability_deg_per_h": 0.01}}"#;
     keys(
         &serde_json::to_value(api::parse(bias).unwrap()).unwrap(),
