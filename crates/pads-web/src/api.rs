@@ -123,17 +123,29 @@ pub struct Analysis {
     pub prepared: Rc<PreparedCatalog<'static>>,
     /// Star availability over one orbit.
     pub availability: AvailabilityResult,
+    schedule: std::cell::OnceCell<Rc<Schedule>>,
     covariance: std::cell::OnceCell<Result<Rc<CovarianceResult>, ApiError>>,
     budget: std::cell::OnceCell<Result<Rc<BudgetResult>, ApiError>>,
 }
 
 impl Analysis {
-    /// The covariance run's star schedule: the user's, or this availability repeated.
-    pub fn schedule(&self) -> Schedule {
-        match &self.resolved.schedule {
-            Some(user) => Schedule::from_user(user),
-            None => Schedule::from_availability(&self.availability),
-        }
+    /// The covariance run's star schedule: the user's, or the availability of the scenario's
+    /// tracker kind (the single gimbal's with its tracking passes, the two-axis tracker's
+    /// choices, the fixed heads' outputs), repeated.
+    pub fn schedule(&self) -> Rc<Schedule> {
+        self.schedule
+            .get_or_init(|| {
+                Rc::new(match &self.resolved.schedule {
+                    Some(user) => Schedule::from_user(user),
+                    None => Schedule::for_kind_prepared(
+                        &self.resolved,
+                        self.resolved.tracker_kinds.kind,
+                        &self.prepared,
+                        Some(&self.availability),
+                    ),
+                })
+            })
+            .clone()
     }
 
     /// The covariance run over the scenario's duration, with the dense σ(t) history.
@@ -285,6 +297,7 @@ impl Engine {
             resolved,
             prepared,
             availability,
+            schedule: Default::default(),
             covariance: Default::default(),
             budget: Default::default(),
         });

@@ -79,7 +79,10 @@ fn typescript_declarations_name_every_field() {
         &serde_json::to_value(api::parse(kinds).unwrap()).unwrap(),
         &mut all,
     );
-    keys(&serde_json::to_value(api::validate(kinds)).unwrap(), &mut all);
+    keys(
+        &serde_json::to_value(api::validate(kinds)).unwrap(),
+        &mut all,
+    );
     let bias = r#"{"gyro": {"bias_stability_deg_per_h": 0.01}}"#;
     keys(
         &serde_json::to_value(api::parse(bias).unwrap()).unwrap(),

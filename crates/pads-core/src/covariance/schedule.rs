@@ -141,13 +141,31 @@ impl Schedule {
     /// The availability schedule of tracker `kind` on `scenario` (ignoring any user list).
     pub fn for_kind(scenario: &ResolvedScenario, kind: TrackerKind, catalog: &Catalog) -> Self {
         let prepared = catalog.prepare(scenario.epoch.as_ref());
+        Self::for_kind_prepared(scenario, kind, &prepared, None)
+    }
+
+    /// [`Schedule::for_kind`] with the catalog prepared for the scenario's epoch, and the
+    /// single gimbal's availability when already computed.
+    pub fn for_kind_prepared(
+        scenario: &ResolvedScenario,
+        kind: TrackerKind,
+        prepared: &PreparedCatalog<'_>,
+        single_gimbal: Option<&AvailabilityResult>,
+    ) -> Self {
         let kinds = &scenario.tracker_kinds;
         match kind {
             TrackerKind::SingleGimbal => {
-                let result =
-                    crate::availability::compute(&scenario.availability_input(), &prepared);
-                Self::from_availability(&result).with_passes(
-                    &result,
+                let computed;
+                let result = match single_gimbal {
+                    Some(r) => r,
+                    None => {
+                        computed =
+                            crate::availability::compute(&scenario.availability_input(), prepared);
+                        &computed
+                    }
+                };
+                Self::from_availability(result).with_passes(
+                    result,
                     &kinds.passes,
                     scenario.orbit.rate_rad_s(),
                 )
@@ -158,9 +176,9 @@ impl Schedule {
                     &kinds.two_axis,
                     &scenario.sun_direction(),
                     scenario.epoch.as_ref(),
-                    &prepared,
+                    prepared,
                 );
-                Self::from_two_axis_slots(scenario, &slots, &prepared)
+                Self::from_two_axis_slots(scenario, &slots, prepared)
             }
             TrackerKind::FixedHead => {
                 let a = fixed_head::availability(
@@ -168,7 +186,7 @@ impl Schedule {
                     &kinds.heads,
                     &scenario.sun_direction(),
                     scenario.epoch.as_ref(),
-                    &prepared,
+                    prepared,
                 );
                 Self::from_fixed_heads(&a)
             }
