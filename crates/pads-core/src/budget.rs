@@ -97,6 +97,23 @@ pub enum CovarianceTerm {
     GyroRateRandomWalk,
     /// What is left of the initial attitude and bias uncertainty.
     InitialUncertainty,
+    /// Due to the gyro scale-factor errors (prior and stability) after in-flight calibration
+    /// (needs a `calibration` section).
+    GyroScaleFactor,
+    /// Due to the gyro input-axis misalignments after in-flight calibration.
+    GyroMisalignment,
+    /// Due to the tracker-to-body misalignment after in-flight calibration.
+    TrackerMisalignment,
+}
+
+impl CovarianceTerm {
+    /// Whether the term comes from the calibration filter.
+    pub fn needs_calibration(&self) -> bool {
+        matches!(
+            self,
+            Self::GyroScaleFactor | Self::GyroMisalignment | Self::TrackerMisalignment
+        )
+    }
 }
 
 /// One value for every axis, or one per axis.
@@ -254,11 +271,54 @@ pub fn default_rows() -> Vec<BudgetRowInput> {
     ]
 }
 
+/// The default rows of a scenario with a `calibration` section: [`default_rows`] with the
+/// "alignment stability" and "scale factor stability" rows taken from the calibration filter
+/// (the report's figures kept in their report column) and a "tracker alignment" row.
+pub fn default_rows_calibrated() -> Vec<BudgetRowInput> {
+    let calibrated =
+        Some("from the in-flight calibration filter (report: uniform change over 20 minutes)");
+    let mut rows = default_rows();
+    for r in &mut rows {
+        let term = match r.name.as_str() {
+            "alignment stability" => CovarianceTerm::GyroMisalignment,
+            "scale factor stability" => CovarianceTerm::GyroScaleFactor,
+            _ => continue,
+        };
+        r.sigma_arcsec = None;
+        r.from_covariance = Some(term);
+        r.note = calibrated.map(str::to_string);
+    }
+    let at = rows
+        .iter()
+        .rposition(|r| r.group == BudgetGroup::StarTracker)
+        .map_or(0, |i| i + 1);
+    rows.insert(
+        at,
+        row(
+            BudgetGroup::StarTracker,
+            "tracker alignment",
+            None,
+            Some(CovarianceTerm::TrackerMisalignment),
+            None,
+            Some("tracker-to-body misalignment after in-flight calibration (no report row)"),
+        ),
+    );
+    rows
+}
+
 impl BudgetInput {
     /// Validates the section and applies defaults; errors are pushed to `errors`.
     pub fn resolve(&self, errors: &mut Vec<ScenarioError>) -> BudgetConfig {
+        self.resolve_with(false, errors)
+    }
+
+    /// [`Self::resolve`] for a scenario with (`calibrated`) or without a `calibration`
+    /// section: the default rows are then [`default_rows_calibrated`], and rows with a
+    /// calibration term need the section.
+    pub fn resolve_with(&self, calibrated: bool, errors: &mut Vec<ScenarioError>) -> BudgetConfig {
         let goal_arcsec = check_or_default(&GOAL, self.goal_arcsec, 3.6, errors);
         let rows = match &self.rows {
+            None if calibrated => default_rows_calibrated(),
             None => default_rows(),
             Some(rows) => {
                 if rows.len() > MAX_ROWS {
@@ -283,7 +343,16 @@ impl BudgetInput {
                                 }
                             }
                         }
-                        (None, Some(_)) => {}
+                        (None, Some(t)) => {
+                            if t.needs_calibration() && !calibrated {
+                                errors.push(ScenarioError::new(
+                                    format!("{path}.from_covariance"),
+                                    serde_json::to_string(&t).unwrap_or_default(),
+                                    "a calibration term only with a calibration section",
+                                    "needs the calibration section",
+                                ));
+                            }
+                        }
                         _ => errors.push(ScenarioError::new(
                             path.clone(),
                             r.name.clone(),
@@ -346,8 +415,18 @@ pub struct CovarianceContributions {
     pub gyro_rate_random_walk_arcsec: [f64; 3],
     /// Initial uncertainty.
     pub initial_uncertainty_arcsec: [f64; 3],
-    /// RMS of the total σ over the window (the RSS of the four above).
+    /// RMS of the total σ over the window (the RSS of the four above, and of the three
+    /// calibration terms when present).
     pub total_rms_arcsec: [f64; 3],
+    /// Gyro scale factors (with a calibration section).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gyro_scale_factor_arcsec: Option<[f64; 3]>,
+    /// Gyro misalignments (with a calibration section).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gyro_misalignment_arcsec: Option<[f64; 3]>,
+    /// Tracker misalignment (with a calibration section).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tracker_misalignment_arcsec: Option<[f64; 3]>,
 }
 
 impl CovarianceContributions {
@@ -357,6 +436,11 @@ impl CovarianceContributions {
             CovarianceTerm::GyroAngleRandomWalk => self.gyro_angle_random_walk_arcsec,
             CovarianceTerm::GyroRateRandomWalk => self.gyro_rate_random_walk_arcsec,
             CovarianceTerm::InitialUncertainty => self.initial_uncertainty_arcsec,
+            CovarianceTerm::GyroScaleFactor => self.gyro_scale_factor_arcsec.unwrap_or([0.0; 3]),
+            CovarianceTerm::GyroMisalignment => self.gyro_misalignment_arcsec.unwrap_or([0.0; 3]),
+            CovarianceTerm::TrackerMisalignment => {
+                self.tracker_misalignment_arcsec.unwrap_or([0.0; 3])
+            }
         }
     }
 }
@@ -465,6 +549,33 @@ pub fn contributions(
         gyro_angle_random_walk_arcsec: rms[2],
         gyro_rate_random_walk_arcsec: rms[3],
         total_rms_arcsec: total,
+        gyro_scale_factor_arcsec: None,
+        gyro_misalignment_arcsec: None,
+        tracker_misalignment_arcsec: None,
+    })
+}
+
+/// The contributions of the 18-state calibration filter (all seven sources, each propagated
+/// alone through that filter's gains).
+pub fn calibration_contributions(
+    scenario: &ResolvedScenario,
+    config: &covariance::calibration::CalibrationConfig,
+    schedule: &Schedule,
+) -> Result<CovarianceContributions, PadsError> {
+    let options = covariance::calibration::CalibrationOptions {
+        history_points: 0,
+        ..Default::default()
+    };
+    let c = covariance::calibration::run_raw(scenario, config, schedule, &options)?.contributions;
+    Ok(CovarianceContributions {
+        tracker_noise_arcsec: c.tracker_noise_arcsec,
+        gyro_angle_random_walk_arcsec: c.gyro_angle_random_walk_arcsec,
+        gyro_rate_random_walk_arcsec: c.gyro_rate_random_walk_arcsec,
+        initial_uncertainty_arcsec: c.initial_uncertainty_arcsec,
+        total_rms_arcsec: c.total_rms_arcsec,
+        gyro_scale_factor_arcsec: Some(c.gyro_scale_factor_arcsec),
+        gyro_misalignment_arcsec: Some(c.gyro_misalignment_arcsec),
+        tracker_misalignment_arcsec: Some(c.tracker_misalignment_arcsec),
     })
 }
 
@@ -497,7 +608,10 @@ pub fn compute(
     config: &BudgetConfig,
     schedule: &Schedule,
 ) -> Result<BudgetResult, PadsError> {
-    let cov = contributions(scenario, schedule)?;
+    let cov = match &scenario.calibration {
+        Some(c) => calibration_contributions(scenario, c, schedule)?,
+        None => contributions(scenario, schedule)?,
+    };
     let rows: Vec<BudgetRow> = config
         .rows
         .iter()
@@ -546,6 +660,13 @@ pub fn compute(
     if scenario.fidelity == Fidelity::Seed1974 {
         notes.push(
             "the scenario asks for the 1974 arithmetic; the budget uses the corrected analysis"
+                .into(),
+        );
+    }
+    if scenario.calibration.is_some() {
+        notes.push(
+            "calibration section: every covariance row comes from the 18-state calibration \
+             filter (attitude, bias, gyro scale factors and misalignments, tracker misalignment)"
                 .into(),
         );
     }

@@ -21,6 +21,7 @@
 //! plotting history. [`farrenkopf`] is the analytic single-axis steady state (spec §7).
 #![allow(clippy::needless_range_loop)] // index loops mirror the matrix formulas
 
+pub mod calibration;
 pub mod dynamics;
 pub mod engine;
 pub mod farrenkopf;

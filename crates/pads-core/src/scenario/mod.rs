@@ -184,6 +184,10 @@ pub struct Scenario {
     /// The error budget (default: report Table 3-2 with covariance random terms).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub budget: Option<crate::budget::BudgetInput>,
+    /// In-flight calibration states (extended filter) and manoeuvres; also switches the
+    /// budget's alignment and scale-factor rows to the calibration filter.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub calibration: Option<crate::covariance::calibration::CalibrationInput>,
 }
 
 /// A user star schedule, validated.
@@ -222,6 +226,9 @@ pub struct ResolvedScenario {
     pub schedule: Option<UserSchedule>,
     /// The error budget.
     pub budget: crate::budget::BudgetConfig,
+    /// The calibration section, when given.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub calibration: Option<crate::covariance::calibration::CalibrationConfig>,
 }
 
 /// Rules of the top-level, orbit, time and tracker fields.
@@ -439,6 +446,7 @@ pub fn all_rules() -> Vec<&'static FieldRule> {
     v.extend_from_slice(crate::gyro::RULES);
     v.extend_from_slice(crate::covariance::RULES);
     v.extend_from_slice(crate::budget::RULES);
+    v.extend_from_slice(crate::covariance::calibration::RULES);
     v
 }
 
@@ -567,6 +575,7 @@ impl Scenario {
             sightings: None,
             repeat_period_s: None,
             budget: None,
+            calibration: None,
         }
     }
 
@@ -647,7 +656,15 @@ impl Scenario {
         };
 
         let schedule = resolve_schedule(self, &orbit, &mut errors);
-        let budget = self.budget.clone().unwrap_or_default().resolve(&mut errors);
+        let calibration = self
+            .calibration
+            .as_ref()
+            .map(|c| c.resolve(filter.duration_s, &mut errors));
+        let budget = self
+            .budget
+            .clone()
+            .unwrap_or_default()
+            .resolve_with(calibration.is_some(), &mut errors);
 
         if errors.is_empty() {
             Ok(ResolvedScenario {
@@ -663,6 +680,7 @@ impl Scenario {
                 fidelity,
                 schedule,
                 budget,
+                calibration,
             })
         } else {
             Err(ValidationErrors(errors))
