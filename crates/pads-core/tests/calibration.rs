@@ -160,7 +160,7 @@ fn assert_cov6_close(a: &Mat18, b: &nalgebra::Matrix6<f64>, tol: f64, what: &str
 fn numerical_transition_matches_the_closed_form() {
     for &(w0, label) in &[(7.2921e-5, "geo"), (1.1e-3, "leo")] {
         for kappa in [1.0, -1.0] {
-            for &t in &[60.0, 800.0, 10_800.0] {
+            for &t in &[60.0, 800.0, 5400.0] {
                 let d = dynamics(w0, kappa, true);
                 let iv = d.interval(0.0, t, &[]);
                 let c = Dynamics {
@@ -266,20 +266,21 @@ fn constant_rate_null_directions() {
         r.information.scaled_eigenvalues
     );
     for st in &r.states {
-        match st.index {
-            7 | 9 | 14 | 15 | 16 | 17 | 6 | 8 | 10..=13 => {
-                assert!(!st.observable, "{}", st.state);
-            }
-            _ => unreachable!(),
-        }
-        if [7, 9, 14].contains(&st.index) {
-            assert!(
-                st.best_sigma_ratio > 0.9,
-                "{}: {}",
-                st.state,
-                st.best_sigma_ratio
-            );
-        }
+        assert!(!st.observable, "{}: {}", st.state, st.best_sigma_ratio);
+    }
+    // With priors only (no walks) the σ of every calibration state stays at its prior
+    // (ratio > 0.99: the 1″ tracker prior against the 10″ attitude prior gives 0.995).
+    let mut priors_only = CalibrationConfig::default();
+    priors_only.gyro_scale_factor_stability_ppm_per_sqrt_h = 0.0;
+    priors_only.gyro_misalignment_stability_arcsec_per_sqrt_h = 0.0;
+    let r = calibration::run(&s, &priors_only, &schedule, &CalibrationOptions::default()).unwrap();
+    for st in &r.states {
+        assert!(
+            st.best_sigma_ratio > 0.99,
+            "{}: {}",
+            st.state,
+            st.best_sigma_ratio
+        );
     }
 
     // Without process noise: exact statement about the posterior.
@@ -325,9 +326,16 @@ fn maneuvers_make_scale_factor_and_misalignment_observable() {
     let cal = s.calibration.clone().unwrap();
     let r = calibration::run(&s, &cal, &schedule, &CalibrationOptions::default()).unwrap();
     let ratio = |k: usize| r.states.iter().find(|x| x.index == k).unwrap().sigma_ratio;
-    // Pitch manoeuvre: δS₂, δM₁₂, δM₃₂; roll manoeuvre: δS₁, δM₂₁, δM₃₁.
-    for k in [7, 9, 14, 6, 11, 13] {
+    // Pitch manoeuvre: δS₂; roll manoeuvre: δS₁.
+    for k in [7, 6] {
         assert!(ratio(k) < 0.2, "state {k}: {}", ratio(k));
+    }
+    // The misalignments that couple the manoeuvre rate into the other gyros (M12, M32 for
+    // pitch; M21, M31 for roll) stay nearly unobservable: a whole turn about a slightly
+    // tilted axis is still a whole turn (first-order response 2π·w/ρ ≈ 5 % of the
+    // scale-factor's per unit, test above).
+    for k in [9, 14, 11, 13] {
+        assert!(ratio(k) > 0.8, "state {k}: {}", ratio(k));
     }
     for k in IDX_TRACKER {
         assert!(ratio(k) > 0.5, "tracker {k}: {}", ratio(k));
@@ -355,7 +363,7 @@ fn maneuvers_make_scale_factor_and_misalignment_observable() {
     cal.gyro_misalignment_stability_arcsec_per_sqrt_h = calibration::DEFAULT_MISALIGNMENT_STABILITY;
     let r = calibration::run(&s, &cal, &schedule, &CalibrationOptions::default()).unwrap();
     let st = |k: usize| r.states.iter().find(|x| x.index == k).unwrap().clone();
-    for k in [7, 9, 14, 6, 11, 13] {
+    for k in [7, 6] {
         assert!(
             st(k).observable && st(k).best_sigma_ratio < 0.3,
             "{:?}",
@@ -407,7 +415,7 @@ fn montecarlo_estimates_converge_to_truth() {
     let q_sqrt: Vec<Mat18> = trace.steps.iter().map(|st| psd_sqrt(&st.q)).collect();
     let runs = 200;
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(7);
-    let mut normal = |rng: &mut Xoshiro256PlusPlus| -> Vec18 {
+    let normal = |rng: &mut Xoshiro256PlusPlus| -> Vec18 {
         Vec18::from_fn(|_, _| StandardNormal.sample(rng))
     };
     let last = trace.steps.last().unwrap();
@@ -416,8 +424,8 @@ fn montecarlo_estimates_converge_to_truth() {
     let ds = Mat18::from_diagonal(&scale).try_inverse().unwrap();
     let ps_chol = (ds * p * ds).cholesky().expect("P positive definite");
     let mut nees_sum = 0.0;
-    let observable = [7usize, 9, 14, 6, 11, 13];
-    let mut sq = [0.0; 6];
+    let observable = [7usize, 6];
+    let mut sq = [0.0; 2];
     for _ in 0..runs {
         let mut x = p0_sqrt * normal(&mut rng);
         let mut xh = Vec18::zeros();

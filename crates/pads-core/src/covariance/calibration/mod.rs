@@ -818,9 +818,21 @@ impl Sample {
 fn sample_at(point: &model::GridPoint, p_src: &[Mat18; SOURCES]) -> Sample {
     let mut var_src = [[0.0; 3]; SOURCES];
     for s in 0..SOURCES {
+        let p = p_src[s].as_slice(); // column-major, symmetric
         for i in 0..3 {
-            let r = Vec18::from_column_slice(&point.phi_theta[i]);
-            let mut v = (r.transpose() * p_src[s] * r)[(0, 0)];
+            let r = &point.phi_theta[i];
+            let mut v = 0.0;
+            for l in 0..N {
+                if r[l] == 0.0 {
+                    continue;
+                }
+                let col = &p[l * N..(l + 1) * N];
+                let mut t = 0.0;
+                for k in 0..N {
+                    t += r[k] * col[k];
+                }
+                v += r[l] * t;
+            }
             if s >= 2 {
                 v += point.q_theta[s - 2][i];
             }
@@ -1004,15 +1016,14 @@ pub fn run_raw(
             &store[idx]
         };
         integrate_interval(iv, t_prev, p_src, w0, w1, acc);
-        let pt = iv.phi.transpose();
         for s in 0..SOURCES {
-            let mut p = iv.phi * p_src[s] * pt;
+            let mut p = model::propagate_sparse(&p_src[s], &iv.phi_theta);
             if s >= 2 {
                 p += iv.q[s - 2];
             }
             p_src[s] = (p + p.transpose()) * 0.5;
         }
-        *phi_cum = iv.phi * *phi_cum;
+        *phi_cum = model::left_multiply_sparse(phi_cum, &iv.phi_theta);
         Some((iv.phi, iv.q_total()))
     };
 
@@ -1030,7 +1041,19 @@ pub fn run_raw(
                 });
                 continue;
             }
-            let pq = advance(t_prev, t, &mut p_src, &mut acc, &mut phi_cum);
+            let pq = if t_prev < w0 && w0 < t {
+                // Split at the window start so that both parts integrate by Simpson.
+                let a = advance(t_prev, w0, &mut p_src, &mut acc, &mut phi_cum);
+                let b = advance(w0, t, &mut p_src, &mut acc, &mut phi_cum);
+                match (a, b) {
+                    (Some((f1, q1)), Some((f2, q2))) => {
+                        Some((f2 * f1, f2 * q1 * f2.transpose() + q2))
+                    }
+                    (x, None) | (None, x) => x,
+                }
+            } else {
+                advance(t_prev, t, &mut p_src, &mut acc, &mut phi_cum)
+            };
             let pre = sigmas(&total(&p_src), &IDX_THETA);
             let mut ups = Vec::new();
             for (h, r) in &rows[k] {
@@ -1075,6 +1098,10 @@ pub fn run_raw(
             t_prev = t;
         }
         period += 1;
+    }
+    if t_prev < w0 && w0 < duration {
+        advance(t_prev, w0, &mut p_src, &mut acc, &mut phi_cum);
+        t_prev = w0;
     }
     advance(t_prev, duration, &mut p_src, &mut acc, &mut phi_cum);
     let p_final = total(&p_src);

@@ -212,10 +212,52 @@ pub struct IntervalModel {
     pub dt_s: f64,
     /// Φ(dt).
     pub phi: Mat18,
+    /// The attitude rows of Φ(dt) (the others are the identity's).
+    pub phi_theta: [[f64; N]; 3],
     /// Q(dt) of each noise source.
     pub q: [Mat18; NOISE_SOURCES],
     /// The grid, segment by segment.
     pub segments: Vec<GridSegment>,
+}
+
+/// ΦPΦᵀ for Φ = identity except its attitude rows `rows`.
+pub fn propagate_sparse(p: &Mat18, rows: &[[f64; N]; 3]) -> Mat18 {
+    let mut b = *p;
+    for i in 0..3 {
+        for c in 0..N {
+            let mut s = 0.0;
+            for k in 0..N {
+                s += rows[i][k] * p[(k, c)];
+            }
+            b[(IDX_THETA[i], c)] = s;
+        }
+    }
+    let mut out = b;
+    for j in 0..3 {
+        for r in 0..N {
+            let mut s = 0.0;
+            for k in 0..N {
+                s += b[(r, k)] * rows[j][k];
+            }
+            out[(r, IDX_THETA[j])] = s;
+        }
+    }
+    out
+}
+
+/// ΦX for Φ = identity except its attitude rows `rows`.
+pub fn left_multiply_sparse(x: &Mat18, rows: &[[f64; N]; 3]) -> Mat18 {
+    let mut out = *x;
+    for i in 0..3 {
+        for c in 0..N {
+            let mut s = 0.0;
+            for k in 0..N {
+                s += rows[i][k] * x[(k, c)];
+            }
+            out[(IDX_THETA[i], c)] = s;
+        }
+    }
+    out
 }
 
 impl IntervalModel {
@@ -231,55 +273,105 @@ pub const MAX_STEP_ANGLE_RAD: f64 = 0.004;
 /// Fewest sub-steps per segment (even, for Simpson).
 pub const MIN_STEPS: usize = 8;
 
-/// F·X for F given by its attitude rows (sparse: only the attitude rows of the result are
-/// non-zero).
-fn f_times(rows: &[[f64; N]; 3], nz: &[Vec<usize>; 3], x: &Mat18) -> Mat18 {
-    let mut y = Mat18::zeros();
+/// A dense 18×18 array (row-major), the working form of the integration.
+type Arr = [[f64; N]; N];
+/// The attitude rows of Φ (the other rows of Φ are those of the identity: only the attitude
+/// has dynamics).
+type Rows = [[f64; N]; 3];
+
+/// The sparse attitude rows of F: (column, coefficient) of the non-zero entries.
+fn sparse_rows(omega: &[f64; 3]) -> [Vec<(usize, f64)>; 3] {
+    let rows = ExtendedDynamics::theta_rows(omega);
+    std::array::from_fn(|i| {
+        (0..N)
+            .filter(|&k| rows[i][k] != 0.0)
+            .map(|k| (k, rows[i][k]))
+            .collect()
+    })
+}
+
+/// (F·X) restricted to its attitude rows, for X given by a row accessor.
+#[inline]
+fn f_rows(f: &[Vec<(usize, f64)>; 3], x: impl Fn(usize, usize) -> f64) -> Rows {
+    let mut y = [[0.0; N]; 3];
     for i in 0..3 {
-        let r = IDX_THETA[i];
-        for col in 0..N {
-            let mut s = 0.0;
-            for &k in &nz[i] {
-                s += rows[i][k] * x[(k, col)];
+        for &(k, a) in &f[i] {
+            for col in 0..N {
+                y[i][col] += a * x(k, col);
             }
-            y[(r, col)] = s;
         }
     }
     y
 }
 
+/// The state of the integration: attitude rows of Φ and the Q of every source.
+#[derive(Clone)]
+struct State {
+    phi: Rows,
+    q: [Arr; NOISE_SOURCES],
+}
+
+/// Φ entry (k, col) from its attitude rows.
+#[inline]
+fn phi_entry(phi: &Rows, k: usize, col: usize) -> f64 {
+    match k {
+        0 => phi[0][col],
+        2 => phi[1][col],
+        4 => phi[2][col],
+        _ => f64::from(u8::from(k == col)),
+    }
+}
+
+/// dΦ = FΦ (attitude rows) and dQ = FQ + QFᵀ + W (attitude rows/columns and the diagonal W).
 struct Deriv {
-    phi: Mat18,
-    q: [Mat18; NOISE_SOURCES],
+    phi: Rows,
+    /// (FQ) attitude rows per source.
+    fq: [Rows; NOISE_SOURCES],
 }
 
-fn derivative(
-    omega: &[f64; 3],
-    w: &[[f64; N]; NOISE_SOURCES],
-    phi: &Mat18,
-    q: &[Mat18; NOISE_SOURCES],
-) -> Deriv {
-    let rows = ExtendedDynamics::theta_rows(omega);
-    let nz: [Vec<usize>; 3] =
-        std::array::from_fn(|i| (0..N).filter(|&k| rows[i][k] != 0.0).collect());
-    let dphi = f_times(&rows, &nz, phi);
-    let dq = std::array::from_fn(|s| {
-        let a = f_times(&rows, &nz, &q[s]);
-        let mut d = a + a.transpose();
-        for k in 0..N {
-            d[(k, k)] += w[s][k];
+fn derivative(f: &[Vec<(usize, f64)>; 3], st: &State) -> Deriv {
+    Deriv {
+        phi: f_rows(f, |k, c| phi_entry(&st.phi, k, c)),
+        fq: std::array::from_fn(|s| f_rows(f, |k, c| st.q[s][k][c])),
+    }
+}
+
+/// st + h·d (with the noise densities `w`).
+fn step_state(st: &State, d: &Deriv, w: &[[f64; N]; NOISE_SOURCES], h: f64) -> State {
+    let mut out = st.clone();
+    axpy_deriv(&mut out, d, w, h);
+    out
+}
+
+/// st += h·d.
+fn axpy_deriv(st: &mut State, d: &Deriv, w: &[[f64; N]; NOISE_SOURCES], h: f64) {
+    for i in 0..3 {
+        for c in 0..N {
+            st.phi[i][c] += h * d.phi[i][c];
         }
-        d
-    });
-    Deriv { phi: dphi, q: dq }
+    }
+    for s in 0..NOISE_SOURCES {
+        let q = &mut st.q[s];
+        let a = &d.fq[s];
+        for i in 0..3 {
+            let r = IDX_THETA[i];
+            for c in 0..N {
+                q[r][c] += h * a[i][c];
+                q[c][r] += h * a[i][c];
+            }
+        }
+        for k in 0..N {
+            q[k][k] += h * w[s][k];
+        }
+    }
 }
 
-fn grid_point(tau_s: f64, phi: &Mat18, q: &[Mat18; NOISE_SOURCES]) -> GridPoint {
+fn grid_point(tau_s: f64, st: &State) -> GridPoint {
     GridPoint {
         tau_s,
-        phi_theta: std::array::from_fn(|i| std::array::from_fn(|k| phi[(IDX_THETA[i], k)])),
+        phi_theta: st.phi,
         q_theta: std::array::from_fn(|s| {
-            std::array::from_fn(|i| q[s][(IDX_THETA[i], IDX_THETA[i])])
+            std::array::from_fn(|i| st.q[s][IDX_THETA[i]][IDX_THETA[i]])
         }),
     }
 }
@@ -289,10 +381,13 @@ impl ExtendedDynamics {
     /// each piece between manoeuvre boundaries (`maneuvers` sorted, non-overlapping).
     pub fn interval(&self, t0_s: f64, t1_s: f64, maneuvers: &[ManeuverSegment]) -> IntervalModel {
         let w = self.noise_densities();
-        let mut phi = Mat18::identity();
-        let mut q = [Mat18::zeros(); NOISE_SOURCES];
+        let mut st = State {
+            phi: std::array::from_fn(|i| {
+                std::array::from_fn(|c| f64::from(u8::from(c == IDX_THETA[i])))
+            }),
+            q: [[[0.0; N]; N]; NOISE_SOURCES],
+        };
         let mut segments = Vec::new();
-        // Pieces: boundaries of manoeuvres inside (t0, t1).
         let mut cuts = vec![t0_s];
         for m in maneuvers {
             for b in [m.start_s, m.end_s] {
@@ -315,40 +410,50 @@ impl ExtendedDynamics {
             n += n % 2;
             let h = (b - a) / n as f64;
             let mut points = Vec::with_capacity(n + 1);
-            points.push(grid_point(a - t0_s, &phi, &q));
+            points.push(grid_point(a - t0_s, &st));
+            // A constant-rate piece has one F for every stage.
+            let fixed = man
+                .is_none()
+                .then(|| sparse_rows(&self.reference_rate_rad_s()));
             for j in 0..n {
                 let t = a + j as f64 * h;
-                let w1 = self.body_rate_rad_s(man, t);
-                let w2 = self.body_rate_rad_s(man, t + 0.5 * h);
-                let w3 = self.body_rate_rad_s(man, t + h);
-                let k1 = derivative(&w1, &w, &phi, &q);
-                let add = |x: &Mat18, d: &Mat18, f: f64| x + d * f;
-                let p2 = add(&phi, &k1.phi, 0.5 * h);
-                let q2: [Mat18; NOISE_SOURCES] =
-                    std::array::from_fn(|s| add(&q[s], &k1.q[s], 0.5 * h));
-                let k2 = derivative(&w2, &w, &p2, &q2);
-                let p3 = add(&phi, &k2.phi, 0.5 * h);
-                let q3: [Mat18; NOISE_SOURCES] =
-                    std::array::from_fn(|s| add(&q[s], &k2.q[s], 0.5 * h));
-                let k3 = derivative(&w2, &w, &p3, &q3);
-                let p4 = add(&phi, &k3.phi, h);
-                let q4: [Mat18; NOISE_SOURCES] = std::array::from_fn(|s| add(&q[s], &k3.q[s], h));
-                let k4 = derivative(&w3, &w, &p4, &q4);
-                phi += (k1.phi + (k2.phi + k3.phi) * 2.0 + k4.phi) * (h / 6.0);
+                let f_at = |tt: f64| match &fixed {
+                    Some(f) => f.clone(),
+                    None => sparse_rows(&self.body_rate_rad_s(man, tt)),
+                };
+                let (f1, f2, f3) = (f_at(t), f_at(t + 0.5 * h), f_at(t + h));
+                let k1 = derivative(&f1, &st);
+                let k2 = derivative(&f2, &step_state(&st, &k1, &w, 0.5 * h));
+                let k3 = derivative(&f2, &step_state(&st, &k2, &w, 0.5 * h));
+                let k4 = derivative(&f3, &step_state(&st, &k3, &w, h));
+                // W is constant: its four stage terms sum to h·W, added once.
+                axpy_deriv(&mut st, &k1, &[[0.0; N]; NOISE_SOURCES], h / 6.0);
+                axpy_deriv(&mut st, &k2, &[[0.0; N]; NOISE_SOURCES], h / 3.0);
+                axpy_deriv(&mut st, &k3, &[[0.0; N]; NOISE_SOURCES], h / 3.0);
+                axpy_deriv(&mut st, &k4, &w, h / 6.0);
                 for s in 0..NOISE_SOURCES {
-                    q[s] += (k1.q[s] + (k2.q[s] + k3.q[s]) * 2.0 + k4.q[s]) * (h / 6.0);
-                    // Keep Q exactly symmetric.
-                    q[s] = (q[s] + q[s].transpose()) * 0.5;
+                    for k in 0..N {
+                        st.q[s][k][k] += h * (5.0 / 6.0) * w[s][k];
+                    }
                 }
                 let tau = if j + 1 == n { b - t0_s } else { t + h - t0_s };
-                points.push(grid_point(tau, &phi, &q));
+                points.push(grid_point(tau, &st));
             }
             segments.push(GridSegment { points });
+        }
+        let mut phi = Mat18::identity();
+        for i in 0..3 {
+            for c in 0..N {
+                phi[(IDX_THETA[i], c)] = st.phi[i][c];
+            }
         }
         IntervalModel {
             dt_s: t1_s - t0_s,
             phi,
-            q,
+            phi_theta: st.phi,
+            q: std::array::from_fn(|s| {
+                Mat18::from_fn(|r, c| 0.5 * (st.q[s][r][c] + st.q[s][c][r]))
+            }),
             segments,
         }
     }
