@@ -43,6 +43,9 @@ enum Command {
     Montecarlo(commands::montecarlo::Args),
     /// The attitude error budget (report Tables 3-2, 3-3).
     Budget(commands::budget::Args),
+    /// In-flight calibration: observability of gyro scale factors, misalignments and the
+    /// tracker misalignment, and their share of the attitude error.
+    Calibration(commands::calibration::Args),
     /// The gimbal encoder readout simulator (report §2.2).
     Encoder(commands::encoder::Args),
     /// Render a chart as SVG.
@@ -65,6 +68,7 @@ fn main() -> ExitCode {
         Command::SeedReport(a) => commands::seed_report::run(a),
         Command::Montecarlo(a) => commands::montecarlo::run(a),
         Command::Budget(a) => commands::budget::run(a),
+        Command::Calibration(a) => commands::calibration::run(a),
         Command::Encoder(a) => commands::encoder::run(a),
         Command::Chart(a) => commands::chart::run(a),
         Command::Catalog(a) => commands::catalog::run(a),

@@ -2,6 +2,7 @@
 
 pub mod availability;
 pub mod budget;
+pub mod calibration;
 pub mod catalog;
 pub mod chart;
 pub mod covariance;
