@@ -465,3 +465,41 @@ fn montecarlo_estimates_converge_to_truth() {
         );
     }
 }
+
+/// With a calibration section the budget's covariance rows are the calibration filter's
+/// split: they RSS to the filter's RMS total (the split is exact, so to rounding: 1e-9), and
+/// the alignment, scale-factor and tracker rows carry the calibration groups.
+#[test]
+fn budget_takes_the_calibration_rows() {
+    let (s, schedule) = baseline(6.0, r#", "calibration": {}"#);
+    let b = pads_core::budget::compute(&s, &s.budget, &schedule).unwrap();
+    let cal = s.calibration.clone().unwrap();
+    let raw = calibration::run_raw(&s, &cal, &schedule, &CalibrationOptions::default()).unwrap();
+    let find = |n: &str| b.rows.iter().find(|r| r.name == n).unwrap();
+    assert_eq!(
+        find("alignment stability").sigma_arcsec,
+        raw.contributions.gyro_misalignment_arcsec
+    );
+    assert_eq!(
+        find("scale factor stability").sigma_arcsec,
+        raw.contributions.gyro_scale_factor_arcsec
+    );
+    assert_eq!(
+        find("tracker alignment").sigma_arcsec,
+        raw.contributions.tracker_misalignment_arcsec
+    );
+    assert_eq!(find("alignment stability").report_arcsec, Some(0.45));
+    for i in 0..3 {
+        let rss: f64 = b
+            .rows
+            .iter()
+            .filter(|r| r.source == "covariance")
+            .map(|r| r.sigma_arcsec[i].powi(2))
+            .sum::<f64>()
+            .sqrt();
+        assert!(
+            rel(rss, raw.contributions.total_rms_arcsec[i]) < 1e-9,
+            "{rss}"
+        );
+    }
+}
