@@ -112,7 +112,10 @@ fn bad_calibration_input_names_the_field() {
     );
     assert_eq!(out.status.code(), Some(2));
     let err: Value = serde_json::from_slice(&out.stderr).unwrap();
-    assert_eq!(err["error"][0]["field"], "calibration.maneuvers[0].start_s");
+    assert_eq!(
+        err["error"]["details"][0]["field"],
+        "calibration.maneuvers[0].start_s"
+    );
     let out = pads(&["calibration"], r#"{"calibration": {"scale": 1}}"#);
     assert_eq!(out.status.code(), Some(2));
 }
