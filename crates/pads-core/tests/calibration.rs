@@ -239,13 +239,13 @@ fn numerical_transition_matches_the_closed_form() {
 }
 
 /// (3) At constant rate the 12 analytic null vectors (tracker misalignment vs attitude offset
-/// + bias, pitch scale factor vs pitch bias, M12/M32 vs roll/yaw bias, six unexcited
-/// parameters) are in the null space of the sightings' information (relative residual
-/// < 1e-10, rounding ~1e-15), the information has rank 6, and the states of those
-/// combinations keep their open-loop σ (ratio > 0.9). Without process noise, the information
-/// of the posterior along each null vector n equals the prior's exactly: P_T·(P_open⁻¹n) = n,
-/// P_open = ΦP₀Φᵀ (to 1e-8 of |n| in prior-scaled units; the solve with P_open conditions at
-/// ~1e6).
+/// with bias, pitch scale factor vs pitch bias, M12/M32 vs roll/yaw bias, six unexcited
+/// parameters) are in the null space of the sightings' information (relative residual below
+/// 1e-10; rounding ~1e-15) and the information has rank 6. No calibration state is observable
+/// with the default walks, and with priors only every calibration σ stays at its prior
+/// (ratio > 0.99). Without process noise, the information of the posterior along each null
+/// vector n equals the prior's exactly: P_T·(P_open⁻¹n) = n, P_open = ΦP₀Φᵀ (to 1e-8 of |n|
+/// in prior-scaled units; the solve with P_open conditions at ~1e6).
 #[test]
 fn constant_rate_null_directions() {
     let (s, schedule) = baseline(24.0, "");
@@ -270,9 +270,11 @@ fn constant_rate_null_directions() {
     }
     // With priors only (no walks) the σ of every calibration state stays at its prior
     // (ratio > 0.99: the 1″ tracker prior against the 10″ attitude prior gives 0.995).
-    let mut priors_only = CalibrationConfig::default();
-    priors_only.gyro_scale_factor_stability_ppm_per_sqrt_h = 0.0;
-    priors_only.gyro_misalignment_stability_arcsec_per_sqrt_h = 0.0;
+    let priors_only = CalibrationConfig {
+        gyro_scale_factor_stability_ppm_per_sqrt_h: 0.0,
+        gyro_misalignment_stability_arcsec_per_sqrt_h: 0.0,
+        ..Default::default()
+    };
     let r = calibration::run(&s, &priors_only, &schedule, &CalibrationOptions::default()).unwrap();
     for st in &r.states {
         assert!(
@@ -287,9 +289,11 @@ fn constant_rate_null_directions() {
     let (mut s0, schedule) = baseline(6.0, "");
     s0.gyro.sigma_v_arcsec_per_sqrt_s = 0.0;
     s0.gyro.sigma_u_arcsec_per_s3_2 = 0.0;
-    let mut cal0 = CalibrationConfig::default();
-    cal0.gyro_scale_factor_stability_ppm_per_sqrt_h = 0.0;
-    cal0.gyro_misalignment_stability_arcsec_per_sqrt_h = 0.0;
+    let cal0 = CalibrationConfig {
+        gyro_scale_factor_stability_ppm_per_sqrt_h: 0.0,
+        gyro_misalignment_stability_arcsec_per_sqrt_h: 0.0,
+        ..Default::default()
+    };
     let raw = calibration::run_raw(&s0, &cal0, &schedule, &CalibrationOptions::default()).unwrap();
     let d = extended_dynamics(&s0, &cal0, 1.0);
     let phi = d.interval(0.0, s0.filter.duration_s, &[]).phi;

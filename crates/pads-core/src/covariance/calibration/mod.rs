@@ -1028,7 +1028,10 @@ pub fn run_raw(
     };
 
     let mut period = 0usize;
-    'outer: while n > 0 {
+    'outer: loop {
+        if n == 0 {
+            break;
+        }
         for k in 0..n {
             let t = period as f64 * schedule.period_s + schedule.sightings[k].t_s;
             if t > duration {
@@ -1060,7 +1063,7 @@ pub fn run_raw(
                 let p = total(&p_src);
                 let c = p * h;
                 let s = h.dot(&c) + r;
-                if !(s > 0.0) {
+                if s.is_nan() || s <= 0.0 {
                     continue;
                 }
                 let gain = c / s;
