@@ -20,6 +20,19 @@ export interface Scenario {
   repeat_period_s?: number;
   /** The error budget (report Table 3-2): goal and rows. */
   budget?: BudgetInput;
+  /** In-flight calibration states (extended 18-state filter) and calibration manoeuvres. */
+  calibration?: CalibrationInput;
+}
+
+export interface CalibrationInput {
+  gyro_scale_factor_sigma_ppm?: number;
+  gyro_misalignment_sigma_arcsec?: number;
+  tracker_misalignment_sigma_arcsec?: number;
+  gyro_scale_factor_stability_ppm_per_sqrt_h?: number;
+  gyro_misalignment_stability_arcsec_per_sqrt_h?: number;
+  tracker_misalignment_stability_arcsec_per_sqrt_h?: number;
+  /** Whole turns about a body axis; sightings during a turn are skipped. */
+  maneuvers?: { start_s: number; axis: "roll" | "pitch" | "yaw"; rate_deg_per_s: number; turns?: number }[];
 }
 
 export interface OrbitInput {
@@ -80,7 +93,8 @@ export interface GyroPresetInfo {
 }
 
 export type BudgetGroup = "star_tracker" | "gyro_reference" | "computation";
-export type CovarianceTerm = "tracker_noise" | "gyro_angle_random_walk" | "gyro_rate_random_walk" | "initial_uncertainty";
+export type CovarianceTerm = "tracker_noise" | "gyro_angle_random_walk" | "gyro_rate_random_walk" | "initial_uncertainty"
+  | "gyro_scale_factor" | "gyro_misalignment" | "tracker_misalignment";
 
 export interface BudgetRowInput {
   group: BudgetGroup;
@@ -145,6 +159,13 @@ export interface ResolvedScenario {
   };
   gyro: GyroModel;
   budget: { goal_arcsec: number; rows: BudgetRowInput[] };
+  /** The resolved calibration section, when given (manoeuvres with their end times). */
+  calibration?: {
+    gyro_scale_factor_sigma_ppm: number; gyro_misalignment_sigma_arcsec: number; tracker_misalignment_sigma_arcsec: number;
+    gyro_scale_factor_stability_ppm_per_sqrt_h: number; gyro_misalignment_stability_arcsec_per_sqrt_h: number;
+    tracker_misalignment_stability_arcsec_per_sqrt_h: number;
+    maneuvers: { start_s: number; end_s: number; axis: "roll" | "pitch" | "yaw"; rate_deg_per_s: number; turns: number }[];
+  };
   filter: { initial_attitude_sigma_arcsec: [number, number, number]; initial_bias_sigma_deg_per_h: number; duration_s: number; settle_s: number };
   fidelity: "corrected" | "seed1974";
   schedule: { sightings: { t_s: number; gimbal_deg: number }[]; repeat_period_s: number } | null;
@@ -266,6 +287,8 @@ export interface BudgetResult {
   covariance: {
     tracker_noise_arcsec: Axes; gyro_angle_random_walk_arcsec: Axes; gyro_rate_random_walk_arcsec: Axes;
     initial_uncertainty_arcsec: Axes; total_rms_arcsec: Axes;
+    /** With a calibration section (from the 18-state calibration filter). */
+    gyro_scale_factor_arcsec?: Axes; gyro_misalignment_arcsec?: Axes; tracker_misalignment_arcsec?: Axes;
   };
   notes: string[];
 }
