@@ -451,6 +451,12 @@ fn montecarlo_estimates_converge_to_truth() {
     }
     let dof = (N * runs) as f64;
     let (lo, hi) = (chi2_quantile(dof, -3.29), chi2_quantile(dof, 3.29));
+    eprintln!(
+        "mean NEES {:.3} (18 expected; 99.9 % interval [{:.3}, {:.3}])",
+        nees_sum / runs as f64,
+        lo / runs as f64,
+        hi / runs as f64
+    );
     assert!(
         nees_sum > lo && nees_sum < hi,
         "NEES sum {nees_sum} outside [{lo}, {hi}]"
@@ -462,6 +468,11 @@ fn montecarlo_estimates_converge_to_truth() {
         let (lo, hi) = (chi2_quantile(r, -3.29), chi2_quantile(r, 3.29));
         assert!(ratio > lo && ratio < hi, "state {k}: N s²/σ² = {ratio}");
         let rms = (sq[j] / r).sqrt();
+        eprintln!(
+            "state {k}: RMS error {rms:.3}, filter σ {:.3}, prior {}",
+            p[(k, k)].sqrt(),
+            prior[k]
+        );
         assert!(
             rms < 0.3 * prior[k],
             "state {k}: RMS error {rms} vs prior {}",

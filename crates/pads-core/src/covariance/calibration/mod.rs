@@ -110,6 +110,9 @@ pub const DEFAULT_TRACKER_SIGMA: f64 = 1.0;
 
 /// Largest number of manoeuvres.
 pub const MAX_MANEUVERS: usize = 50;
+/// Largest number of turns of all manoeuvres together (each turn is ~1600 RK4 sub-steps and
+/// as many grid points: ~1 MB and a few ms per turn).
+pub const MAX_TOTAL_TURNS: u32 = 60;
 /// Largest number of updates of one calibration run (18-state: ~0.1 ms each).
 pub const MAX_CALIBRATION_UPDATES: usize = 50_000;
 /// Final σ / open-loop σ below which a state counts as observable: the sightings then carry
@@ -433,6 +436,15 @@ impl CalibrationInput {
                 rate_deg_per_s: rate,
                 turns: turns as u32,
             });
+        }
+        let total: u32 = c.maneuvers.iter().map(|m| m.turns).sum();
+        if total > MAX_TOTAL_TURNS {
+            errors.push(ScenarioError::new(
+                "calibration.maneuvers",
+                format!("{total} turns in all"),
+                format!("at most {MAX_TOTAL_TURNS} turns in all"),
+                "too many turns",
+            ));
         }
         c
     }
@@ -1258,6 +1270,22 @@ pub fn run(
              walk without sightings) at some update"
         ),
     ];
+    notes.push(format!(
+        "information of the sightings (no process noise): rank {} of 18; at constant orbit rate \
+         the pitch scale factor and M12/M32 are indistinguishable from bias, the other six gyro \
+         parameters are not excited, and the tracker misalignment is indistinguishable from an \
+         attitude offset",
+        information.rank
+    ));
+    if !config.maneuvers.is_empty() {
+        notes.push(
+            "whole-turn manoeuvres calibrate the scale factor of their axis; the misalignments \
+             coupling the turn rate into the other gyros stay nearly unobservable (a whole turn \
+             about a slightly tilted axis is still a whole turn: first-order response 2π·ω₀/ρ \
+             per turn), and sightings during the turn are not modelled"
+                .into(),
+        );
+    }
     if !raw.skipped.is_empty() {
         notes.push(format!(
             "{} sightings inside manoeuvres skipped",
@@ -1333,6 +1361,17 @@ mod tests {
             "{errors:?}"
         );
         assert_eq!(c.maneuvers[0].end_s, 460.0);
+        let many: CalibrationInput = serde_json::from_str(
+            r#"{"maneuvers": [{"start_s": 0, "axis": "roll", "rate_deg_per_s": 10, "turns": 20},
+                {"start_s": 1000, "axis": "roll", "rate_deg_per_s": 10, "turns": 20},
+                {"start_s": 2000, "axis": "roll", "rate_deg_per_s": 10, "turns": 20},
+                {"start_s": 3000, "axis": "roll", "rate_deg_per_s": 10, "turns": 1}]}"#,
+        )
+        .unwrap();
+        let mut errors = vec![];
+        many.resolve(86_400.0, &mut errors);
+        assert_eq!(errors.len(), 1);
+        assert_eq!(errors[0].field, "calibration.maneuvers");
         assert!(serde_json::from_str::<CalibrationInput>(r#"{"maneuvres": []}"#).is_err());
         assert!(
             serde_json::from_str::<CalibrationInput>(
