@@ -3,25 +3,8 @@
 //! histogram), and bad input rejected with exit status 2 and errors naming the field.
 //! Exact comparisons: the run is seeded, so the same document gives the same bytes.
 
-use std::io::Write;
-use std::process::{Command, Output, Stdio};
-
-fn pads(args: &[&str], stdin: &str) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_pads"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("pads runs");
-    child
-        .stdin
-        .take()
-        .expect("stdin")
-        .write_all(stdin.as_bytes())
-        .expect("write stdin");
-    child.wait_with_output().expect("pads finishes")
-}
+mod common;
+use common::pads;
 
 const SMALL: &str = r#"{"readings": 1000, "readings_per_phase": 200,
                         "static_errors": {"curve_points": 201}}"#;
