@@ -11,6 +11,8 @@
 //!   (report Fig. 3-5), and the gyro-bias σ.
 //! - [`gyro`]: the gyro's integrated-angle error σ_θ(t) and Allan deviation (report Fig. 3-3).
 //! - [`sweep`]: a season sweep, sighting count and largest gap per day.
+//! - [`encoder`]: the gimbal encoder readout — reading histograms of the five hardware
+//!   configurations (report Fig. 2-4) and the coarse error vs gimbal angle (Figs. 2-2, 2-3).
 //!
 //! Text is laid out with fixed metrics ([`backend`]), so the same inputs give byte-identical SVG
 //! natively (CLI, tests) and in WebAssembly (page, Web Worker). Charts draw numbers they are
@@ -18,6 +20,7 @@
 
 pub mod attitude;
 pub mod backend;
+pub mod encoder;
 pub mod gaps;
 pub mod gyro;
 mod plot;

@@ -11,6 +11,7 @@
 //! TypeScript declarations of the shapes: `src/pads.d.ts`, emitted into `pads_web.d.ts`.
 
 pub mod api;
+pub mod encoder_api;
 pub mod presets;
 
 use api::{ApiError, Engine};
@@ -23,6 +24,7 @@ const TS_TYPES: &str = include_str!("pads.d.ts");
 
 thread_local! {
     static ENGINE: Engine = Engine::new();
+    static ENCODER: encoder_api::EncoderEngine = encoder_api::EncoderEngine::new();
 }
 
 /// Installs the panic hook (once): a panic would be a bug, reported on the console with its
@@ -266,4 +268,48 @@ pub fn sweep_chart_svg(
     enter();
     let text = scenario_text(&scenario)?;
     ENGINE.with(|e| Ok(e.sweep_chart_svg(&text, days, width, height)?))
+}
+
+/// The gimbal encoder readout simulator (report §2.2): the five hardware configurations with
+/// histograms and statistics, noise vs gate phase, the error-vs-angle curves and the report's
+/// figures. `config` is an encoder document (`{}` or `undefined` = the defaults); the last
+/// result is cached per document.
+#[wasm_bindgen(unchecked_return_type = "EncoderResult")]
+pub fn encoder(
+    #[wasm_bindgen(unchecked_param_type = "EncoderDocument | string")] config: JsValue,
+) -> Result<JsValue, JsValue> {
+    enter();
+    let text = scenario_text(&config)?;
+    ENCODER.with(|e| to_js(&*e.result(&text)?))
+}
+
+/// The rule of every field of the encoder document.
+#[wasm_bindgen(js_name = encoderRules, unchecked_return_type = "FieldRule[]")]
+pub fn encoder_rules() -> Result<JsValue, JsValue> {
+    enter();
+    to_js(&encoder_api::encoder_rules())
+}
+
+/// The encoder's reading histograms of the five configurations (report Fig. 2-4) as SVG.
+#[wasm_bindgen(js_name = encoderHistogramSvg)]
+pub fn encoder_histogram_svg(
+    #[wasm_bindgen(unchecked_param_type = "EncoderDocument | string")] config: JsValue,
+    width: f64,
+    height: f64,
+) -> Result<String, JsValue> {
+    enter();
+    let text = scenario_text(&config)?;
+    ENCODER.with(|e| Ok(e.histogram_svg(&text, width, height)?))
+}
+
+/// The encoder's coarse error vs gimbal angle (report Figs. 2-2, 2-3) as SVG.
+#[wasm_bindgen(js_name = encoderErrorCurveSvg)]
+pub fn encoder_error_curve_svg(
+    #[wasm_bindgen(unchecked_param_type = "EncoderDocument | string")] config: JsValue,
+    width: f64,
+    height: f64,
+) -> Result<String, JsValue> {
+    enter();
+    let text = scenario_text(&config)?;
+    ENCODER.with(|e| Ok(e.error_curve_svg(&text, width, height)?))
 }

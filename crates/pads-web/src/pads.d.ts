@@ -269,3 +269,156 @@ export interface BudgetResult {
   };
   notes: string[];
 }
+
+// ---------- the gimbal encoder readout simulator (report §2.2): encoder(), encoderRules() ----------
+
+/** The encoder document: every field optional (`{}` = the defaults); `encoderRules()` gives each
+ *  field's unit, range and default. */
+export interface EncoderDocument {
+  seed?: number;
+  readings?: number;
+  histogram_samples?: number;
+  angle_deg?: number;
+  channel_speed?: number;
+  phase_sweep_points?: number;
+  readings_per_phase?: number;
+  counter?: {
+    clock_hz?: number; counts_per_clock_period?: number; excitation_numerator?: number;
+    excitation_denominator?: number; cycles_per_reading?: number; bits?: number;
+    clock_lead_lsb?: number; quantized?: boolean;
+  };
+  noise?: {
+    front_end_jitter_rms_ns?: number; vco_period_jitter_rms_ns?: number; vco_period_correlation?: number;
+    pll_correction_per_cycle?: number; quiet_amplifier_factor?: number; crystal_vco_period_jitter_rms_ns?: number;
+  };
+  static_errors?: {
+    multi_speed?: number; as_found_quadrature_error_deg?: number; quadrature_error_deg?: number;
+    gain_unbalance_percent?: number; coupling_ripple_p_p_deg?: number; coupling_phase_deg?: number;
+    inductosyn_coarse_error_deg?: number; inductosyn_coarse_error_phase_deg?: number;
+    inductosyn_fine_error_arcsec?: number; electrical_zero_deg?: number; travel_min_deg?: number;
+    travel_max_deg?: number; curve_points?: number;
+  };
+}
+
+/** The noise sources of one configuration. */
+export interface EncoderNoiseModel {
+  front_end_jitter_rms_ns: number;
+  vco_period_jitter_rms_ns: number;
+  vco_period_correlation: number;
+  pll_correction_per_cycle: number;
+}
+
+/** The resolved encoder document (every default applied). */
+export interface EncoderConfig {
+  seed: number;
+  readings: number;
+  histogram_samples: number;
+  angle_deg: number;
+  channel_speed: number;
+  phase_sweep_points: number;
+  readings_per_phase: number;
+  counter: {
+    clock_hz: number; counts_per_clock_period: number; excitation_numerator: number;
+    excitation_denominator: number; cycles_per_reading: number; bits: number;
+    clock_lead_lsb: number; quantized: boolean;
+  };
+  noise: { as_built: EncoderNoiseModel; quiet_amplifier_factor: number; crystal_vco_period_jitter_rms_ns: number };
+  static_errors: {
+    multi_speed: number; as_found_quadrature_error_deg: number; quadrature_error_deg: number;
+    gain_unbalance_percent: number; coupling_ripple_p_p_deg: number; coupling_phase_deg: number;
+    inductosyn_coarse_error_deg: number; inductosyn_coarse_error_phase_deg: number;
+    inductosyn_fine_error_arcsec: number; electrical_zero_deg: number; travel_min_deg: number;
+    travel_max_deg: number; curve_points: number;
+  };
+}
+
+/** Statistics of repeated readings (counts). */
+export interface EncoderNoiseSummary {
+  readings: number;
+  std_counts: number;
+  mean_offset_counts: number;
+  rms_error_counts: number;
+  /** Mean over whole batches of `batch_size` readings of max − min. */
+  peak_to_peak_counts: number;
+  peak_to_peak_min_counts: number;
+  peak_to_peak_max_counts: number;
+  batch_size: number;
+  excess_kurtosis: number;
+  levels_spanned: number;
+}
+
+/** One histogram bin (one count wide). */
+export interface EncoderHistogramBin {
+  reading_counts: number;
+  /** Bin centre minus the exact phase, counts. */
+  offset_counts: number;
+  offset_arcsec: number;
+  readings: number;
+  fraction: number;
+}
+
+export type EncoderConfigurationName = "as_built" | "passive_phase_shifter" | "quiet_amplifiers" | "crystal_vco" | "both_fixes";
+
+/** One hardware configuration's noise at the fixed angle and over the gate phase. */
+export interface EncoderConfigurationResult {
+  name: EncoderConfigurationName;
+  description: string;
+  noise: EncoderNoiseModel;
+  std_counts: number;
+  peak_to_peak_counts: number;
+  half_width_counts: number;
+  std_arcsec: number;
+  half_width_arcsec: number;
+  summary: EncoderNoiseSummary;
+  histogram: EncoderHistogramBin[];
+  first_batch_histogram: EncoderHistogramBin[];
+  vco_phase_rms_ns: number;
+  phase_sweep: { gate_fraction_of_pulse: number; phase_counts: number; std_counts: number; mean_offset_counts: number; peak_to_peak_counts: number }[];
+  phase_averaged_std_counts: number;
+  phase_averaged_rms_error_counts: number;
+  noise_quantization_1sigma_arcsec: number;
+}
+
+/** The error-vs-angle curve of one hardware state. */
+export interface EncoderStaticCurve {
+  name: "as_found" | "capacitor_fixed" | "shielded";
+  description: string;
+  coarse_p_p_deg: number;
+  ripple_p_p_deg: number;
+  ripple_period_deg: number;
+  ripple_period_measured_deg: number | null;
+  coarse_alignment_deg: number;
+  fine_p_p_arcsec: number;
+  combined_p_p_arcsec: number;
+  slip_margin_deg: number;
+  slip_fraction: number;
+  samples: { gimbal_deg: number; coarse_error_deg: number; ripple_deg: number; fine_error_arcsec: number; combined_error_arcsec: number; cycle_slip: number }[];
+}
+
+/** A report figure beside the simulated value. */
+export interface EncoderReportCheck {
+  quantity: string;
+  report: string;
+  simulated: string;
+  basis: string;
+  agrees: boolean | null;
+  comparison: string;
+}
+
+/** What `encoder()` returns (core `EncoderResult`). */
+export interface EncoderResult {
+  config: EncoderConfig;
+  timing: {
+    excitation_hz: number; clock_periods_per_cycle: number; pulses_per_cycle: number; count_pulse_period_ns: number;
+    precession_pulses: number; counts_per_revolution: number; vernier_quantum_counts: number; lsb_ns: number;
+    lsb_arcsec: number; lsb_arcsec_fine: number; reading_rate_hz: number;
+  };
+  fixed_angle: {
+    angle_deg: number; channel_speed: number; electrical_phase_deg: number; phase_counts: number;
+    gate_width_pulses: number; gate_fraction_of_pulse: number; ideal_reading_counts: number;
+  };
+  configurations: EncoderConfigurationResult[];
+  static_errors: EncoderStaticCurve[];
+  both_fixes_unquantized: EncoderNoiseSummary;
+  report_checks: EncoderReportCheck[];
+}

@@ -55,6 +55,23 @@ fn typescript_declarations_name_every_field() {
         &serde_json::to_value(api::gyro_presets()).unwrap(),
         &mut all,
     );
+    // The encoder simulator's result and rules (a small run: every key is there at any size).
+    let enc = pads_web::encoder_api::EncoderEngine::new();
+    let r = enc
+        .result(r#"{"readings": 200, "phase_sweep_points": 2, "readings_per_phase": 20}"#)
+        .unwrap();
+    assert!(!r.configurations[0].phase_sweep.is_empty());
+    keys(&serde_json::to_value(&*r).unwrap(), &mut all);
+    keys(
+        &serde_json::to_value(pads_web::encoder_api::encoder_rules()).unwrap(),
+        &mut all,
+    );
+    let doc = pads_core::encoder::EncoderInput::from_json(
+        r#"{"counter": {"quantized": true, "clock_hz": 2.8e6}, "noise": {"quiet_amplifier_factor": 5},
+        "static_errors": {"curve_points": 3}}"#,
+    )
+    .unwrap();
+    keys(&serde_json::to_value(&doc).unwrap(), &mut all);
     let full = r#"{"budget": {"goal_arcsec": 3.6, "rows": [{"group": "computation", "name": "x",
         "sigma_arcsec": 1, "from_covariance": "tracker_noise", "report_arcsec": 1, "note": "n"}]},
         "gyro": {"preset": "stim300", "angle_white_noise_arcsec": 0.1, "quantization_arcsec": 0.1}}"#;

@@ -4,12 +4,18 @@
 //! `sky` (sky map in the orbit frame) and `gaps` (sightings along the orbit and the gap histogram,
 //! report Fig. 3-1) draw the availability result, `sweep` a season sweep of `--days` days,
 //! `attitude` the covariance run (report Fig. 3-5), `gyro` the gyro model (report Fig. 3-3).
+//! `encoder-histogram` (reading histograms of the five configurations, report Fig. 2-4) and
+//! `encoder-error` (coarse error vs gimbal angle, Figs. 2-2/2-3) draw the encoder simulator's
+//! result for the encoder document `--config FILE` (absent or `-`: standard input; `{}` or
+//! empty: the defaults), as `pads encoder` reads it.
 
 use crate::commands::io_args::ScenarioArgs;
-use crate::io::{CliError, catalog_for, read_resolved, read_user_catalog};
+use crate::io::{CliError, catalog_for, read_resolved, read_text, read_user_catalog};
 use pads_charts::sweep::SweepDay;
 use pads_charts::{ChartError, ChartSize};
 use pads_core::covariance::{self, Schedule};
+use pads_core::encoder::{self, EncoderInput};
+use pads_core::error::PadsError;
 use pads_core::{availability, sweep};
 use std::io::Write;
 
@@ -26,6 +32,10 @@ pub enum Kind {
     Gyro,
     /// Season sweep: count and largest gap per day.
     Sweep,
+    /// Encoder reading histograms of the five configurations (report Fig. 2-4).
+    EncoderHistogram,
+    /// Encoder coarse error vs gimbal angle (report Figs. 2-2, 2-3).
+    EncoderError,
 }
 
 /// Arguments.
@@ -45,6 +55,9 @@ pub struct Args {
     /// Days of a `sweep` chart (1–3660).
     #[arg(long, default_value_t = 365)]
     pub days: u32,
+    /// Encoder document of the `encoder-*` charts (JSON; `-` or absent: standard input).
+    #[arg(long, value_name = "FILE")]
+    pub config: Option<std::path::PathBuf>,
 }
 
 fn chart_error(e: ChartError) -> CliError {
@@ -57,6 +70,20 @@ fn chart_error(e: ChartError) -> CliError {
 /// Runs the command.
 pub fn run(args: Args) -> Result<(), CliError> {
     let size = ChartSize::new(args.width, args.height).map_err(chart_error)?;
+    if matches!(args.kind, Kind::EncoderHistogram | Kind::EncoderError) {
+        let text = read_text(args.config.as_deref())?;
+        let config = EncoderInput::from_json(&text)
+            .and_then(|i| i.resolve())
+            .map_err(|e| CliError::Input(PadsError::Validation(e)))?;
+        let r = encoder::simulate(&config);
+        let svg = if args.kind == Kind::EncoderHistogram {
+            pads_charts::encoder::encoder_histogram_svg(&r, size)
+        } else {
+            pads_charts::encoder::encoder_error_curve_svg(&r, size)
+        }
+        .map_err(chart_error)?;
+        return write_svg(&svg);
+    }
     let scenario = read_resolved(args.input.scenario.as_deref())?;
     let user = read_user_catalog(args.input.catalog_csv.as_deref())?;
     let catalog = catalog_for(scenario.catalog, user.as_ref())?;
@@ -89,8 +116,16 @@ pub fn run(args: Args) -> Result<(), CliError> {
             pads_charts::attitude::covariance_history_svg(&scenario, &c, size)
         }
         Kind::Gyro => pads_charts::gyro::gyro_model_svg(&scenario.gyro, size),
+        // Drawn from the encoder document, above.
+        Kind::EncoderHistogram | Kind::EncoderError => {
+            return Err(CliError::Io("an encoder chart needs --config".into()));
+        }
     }
     .map_err(chart_error)?;
+    write_svg(&svg)
+}
+
+fn write_svg(svg: &str) -> Result<(), CliError> {
     let mut out = std::io::stdout().lock();
     writeln!(out, "{svg}").map_err(|e| CliError::Io(format!("cannot write the chart: {e}")))
 }
