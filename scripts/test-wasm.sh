@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The wasm-bindgen-test suites of pads-web (crates/pads-web/tests/{web,worker}.rs) in headless
+# The wasm-bindgen-test suites of pads-web (crates/pads-web/tests/{web,worker,encoder}.rs) in headless
 # Chromium through chromedriver. First writes the native references they compare with: the
 # native CLI's availability JSON and charts of each scenario in crates/pads-web/tests/scenarios/.
 set -euo pipefail
@@ -23,6 +23,13 @@ for f in crates/pads-web/tests/scenarios/*.json; do
   "$pads" chart gaps --scenario "$f" --width 800 --height 450 > "$ref/$name.gaps.svg"
   "$pads" chart attitude --scenario "$f" --width 800 --height 450 > "$ref/$name.attitude.svg"
   "$pads" chart gyro --scenario "$f" --width 800 --height 450 > "$ref/$name.gyro.svg"
+done
+# The encoder simulator (tests/encoder.rs): the default document and a small custom one.
+for doc in default:/dev/null small:crates/pads-web/tests/encoder/small.json; do
+  name="${doc%%:*}" f="${doc#*:}"
+  "$pads" encoder --config "$f" > "$ref/encoder-$name.json"
+  "$pads" chart encoder-histogram --config "$f" --width 800 --height 450 > "$ref/encoder-$name.histogram.svg"
+  "$pads" chart encoder-error --config "$f" --width 800 --height 450 > "$ref/encoder-$name.error.svg"
 done
 
 export PADS_NATIVE_REFERENCE_DIR="$ref"

@@ -7,6 +7,7 @@
 // shown comes from the engine; this file only moves values and draws tables.
 
 import init, * as pads from './pkg/pads_web.js';
+import { initEncoder } from './encoder.js';
 
 const $ = (id) => document.getElementById(id);
 const STORAGE_KEY = 'pads.scenario.v1';
@@ -673,6 +674,7 @@ async function main() {
   }
   recompute();
   attach();
+  initEncoder(pads);
   const ms = performance.now() - t0;
   window.padsLoad = { initToFirstChartMs: ms, navigationToFirstChartMs: performance.now() };
   document.body.dataset.ready = 'true';

@@ -1,0 +1,425 @@
+// The Encoder section of the page: the gimbal encoder readout simulator (report §2.2).
+//
+// Its own document (the encoder document of `pads encoder`, `{}` = the defaults), its own
+// controls (data-enc-path, so that the scenario controls of app.js never see them) and its own
+// views: the configuration comparison table, the reading histograms (report Fig. 2-4), the coarse
+// error vs gimbal angle (Figs. 2-2, 2-3) and the report's figures beside the simulated ones. Every
+// number comes from the engine (`encoder()`, whose result is cached per document, so a redraw
+// does not simulate again); every string is put into the DOM as text.
+//
+// Hook: app.js calls `initEncoder(pads)` once the engine is loaded. The first simulation runs
+// when the section is first scrolled into view, so the page's first paint does not wait for it.
+
+const $ = (id) => document.getElementById(id);
+const STORAGE_KEY = 'pads.encoder.v1';
+const DEBOUNCE_MS = 250;
+const CHARTS = {
+  'encoder-histogram': { fn: (p, d, w, h) => p.encoderHistogramSvg(d, w, h), aspect: 0.5 },
+  'encoder-error': { fn: (p, d, w, h) => p.encoderErrorCurveSvg(d, w, h), aspect: 0.45 },
+};
+/** The report check shown beside each configuration (its `quantity`, from the engine). */
+const REPORT_CHECK = {
+  as_built: 'present noise performance',
+  passive_phase_shifter: 'passive phase shifter: width of the distribution',
+  quiet_amplifiers: 'quiet_amplifiers: one fix alone',
+  crystal_vco: 'crystal_vco: one fix alone',
+  both_fixes: "both fixes, ideal phase meter (the report's assumption)",
+};
+const LABELS = {
+  as_built: 'as built',
+  passive_phase_shifter: 'passive phase shifter',
+  quiet_amplifiers: 'quiet amplifiers',
+  crystal_vco: 'crystal VCO',
+  both_fixes: 'both fixes',
+};
+
+const state = {
+  doc: {},          // the encoder document being edited (may be invalid)
+  result: null,     // the last valid result on screen
+  resultDoc: null,  // its document
+  svgs: {},         // chart name → SVG text on screen
+  runs: 0,          // updates done (valid or not): the browser tests wait on it
+  timings: [],      // engine time of each valid update, ms: { simulateMs, chartsMs }
+};
+let pads = null;
+let started = false;
+let timer = 0;
+
+const controls = () => [...document.querySelectorAll('[data-enc-path]')];
+const fmt = (v, d) => (typeof v === 'number' && Number.isFinite(v) ? v.toFixed(d) : '—');
+const errorText = (e) => (e && e.message ? e.message : String(e));
+
+function setPath(obj, path, value) {
+  const keys = path.split('.');
+  let o = obj;
+  for (const k of keys.slice(0, -1)) {
+    if (o[k] == null || typeof o[k] !== 'object') o[k] = {};
+    o = o[k];
+  }
+  o[keys[keys.length - 1]] = value;
+}
+
+function getPath(obj, path) {
+  return path.split('.').reduce((o, k) => (o == null ? undefined : o[k]), obj);
+}
+
+/** The document of the controls: a number where the text parses, else the text (the engine
+ *  then names the field and its type); an empty control leaves its field out. */
+function readControls() {
+  const doc = {};
+  for (const el of controls()) {
+    const t = el.value.trim();
+    if (t === '') continue;
+    const n = Number(t);
+    setPath(doc, el.dataset.encPath, Number.isFinite(n) ? n : t);
+  }
+  return doc;
+}
+
+function writeControls() {
+  for (const el of controls()) {
+    const v = getPath(state.doc, el.dataset.encPath);
+    el.value = v === undefined || v === null ? '' : String(v);
+  }
+}
+
+/** Units, ranges and defaults from the engine's rules, next to each control (as app.js). */
+function decorate(rules) {
+  for (const el of controls()) {
+    const rule = rules.get(el.dataset.encPath);
+    const field = el.closest('.field');
+    el.type = 'text';
+    el.inputMode = 'decimal';
+    if (rule) {
+      const unit = document.createElement('span');
+      unit.className = 'unit';
+      unit.textContent = rule.unit;
+      el.after(unit);
+      const hint = document.createElement('p');
+      hint.className = 'hint';
+      hint.id = `${el.id}-rule`;
+      hint.textContent = `${rule.allowed}; default ${rule.default}`;
+      field.appendChild(hint);
+      el.placeholder = rule.default;
+      el.title = rule.description;
+    }
+    const err = document.createElement('p');
+    err.className = 'error';
+    err.id = `${el.id}-error`;
+    err.setAttribute('role', 'alert');
+    err.dataset.testid = `error-${el.id}`;
+    field.appendChild(err);
+    el.setAttribute('aria-describedby', [`${el.id}-rule`, err.id].filter((id) => $(id)).join(' '));
+  }
+}
+
+/** Each field error at its control (the page's wording), the others below the controls. */
+function showErrors(errors) {
+  for (const el of controls()) {
+    el.removeAttribute('aria-invalid');
+    $(`${el.id}-error`).textContent = '';
+  }
+  const unplaced = [];
+  for (const e of errors) {
+    const msg = `${e.field} = ${e.value}: ${e.reason} (allowed: ${e.allowed})`;
+    const el = controls().find((c) => c.dataset.encPath === e.field);
+    if (el) {
+      el.setAttribute('aria-invalid', 'true');
+      const box = $(`${el.id}-error`);
+      box.textContent = box.textContent ? `${box.textContent}\n${msg}` : msg;
+    } else {
+      unplaced.push(msg);
+    }
+  }
+  $('encoder-other-errors').textContent = unplaced.join('\n');
+}
+
+function save() {
+  try { localStorage.setItem(STORAGE_KEY, JSON.stringify(state.doc)); } catch (_) { /* storage off */ }
+}
+
+function restore() {
+  try {
+    const d = JSON.parse(localStorage.getItem(STORAGE_KEY) || 'null');
+    return d && typeof d === 'object' && !Array.isArray(d) ? d : {};
+  } catch (_) {
+    return {};
+  }
+}
+
+// ---------- views ----------
+
+function chartSize(name) {
+  const box = $(`chart-${name}`);
+  const w = Math.max(320, Math.min(1600, Math.round(box.clientWidth / 10) * 10 || 800));
+  return [w, Math.round(w * CHARTS[name].aspect)];
+}
+
+const chartUrls = {};
+function showSvg(name, svg) {
+  state.svgs[name] = svg;
+  const box = $(`chart-${name}`);
+  let img = box.querySelector('img');
+  if (!img) {
+    box.textContent = '';
+    img = document.createElement('img');
+    img.alt = box.getAttribute('aria-label');
+    box.appendChild(img);
+  }
+  const previous = chartUrls[name];
+  chartUrls[name] = URL.createObjectURL(new Blob([svg], { type: 'image/svg+xml' }));
+  if (previous) {
+    const release = () => URL.revokeObjectURL(previous);
+    img.addEventListener('load', release, { once: true });
+    img.addEventListener('error', release, { once: true });
+  }
+  const [w, h] = [svg.match(/width="(\d+)"/), svg.match(/height="(\d+)"/)];
+  if (w && h) {
+    img.width = Number(w[1]);
+    img.height = Number(h[1]);
+  }
+  img.src = chartUrls[name];
+}
+
+function showNote(name, text) {
+  delete state.svgs[name];
+  const box = $(`chart-${name}`);
+  box.textContent = '';
+  const p = document.createElement('p');
+  p.className = 'note';
+  p.textContent = text;
+  box.appendChild(p);
+}
+
+function cell(row, text, tag = 'td') {
+  const c = document.createElement(tag);
+  c.textContent = text;
+  if (tag === 'th') c.scope = 'row';
+  row.appendChild(c);
+  return c;
+}
+
+/** One row per configuration: the table the CSV/JSON downloads hold. */
+function tableRows(r) {
+  return r.configurations.map((c) => {
+    const check = r.report_checks.find((k) => k.quantity === REPORT_CHECK[c.name]);
+    return {
+      configuration: c.name,
+      description: c.description,
+      std_counts: c.std_counts,
+      peak_to_peak_counts: c.peak_to_peak_counts,
+      half_width_counts: c.half_width_counts,
+      std_arcsec: c.std_arcsec,
+      half_width_arcsec: c.half_width_arcsec,
+      noise_quantization_1sigma_arcsec: c.noise_quantization_1sigma_arcsec,
+      report: check ? check.report : null,
+      report_simulated: check ? check.simulated : null,
+      report_agrees: check ? check.agrees : null,
+    };
+  });
+}
+
+function renderTable(r) {
+  const body = $('encoder-rows');
+  body.textContent = '';
+  for (const row of tableRows(r)) {
+    const tr = document.createElement('tr');
+    tr.dataset.configuration = row.configuration;
+    cell(tr, LABELS[row.configuration] || row.configuration, 'th').title = row.description;
+    cell(tr, fmt(row.std_counts, 2));
+    cell(tr, fmt(row.peak_to_peak_counts, 1));
+    cell(tr, `±${fmt(row.half_width_counts, 1)}`);
+    cell(tr, fmt(row.std_arcsec, 2));
+    cell(tr, fmt(row.noise_quantization_1sigma_arcsec, 2));
+    const rep = cell(tr, row.report === null ? '—' : row.report);
+    if (row.report_agrees !== null) {
+      rep.className = row.report_agrees ? 'pass' : 'fail';
+      rep.textContent = `${row.report} (simulated ${row.report_simulated}: ${row.report_agrees ? 'agrees' : 'differs'})`;
+    }
+    body.appendChild(tr);
+  }
+  const checks = $('encoder-checks');
+  checks.textContent = '';
+  for (const k of r.report_checks) {
+    const tr = document.createElement('tr');
+    cell(tr, k.quantity, 'th');
+    cell(tr, k.report);
+    cell(tr, k.simulated);
+    cell(tr, k.basis);
+    const a = cell(tr, k.agrees === null ? '—' : (k.agrees ? 'yes' : 'no'));
+    if (k.agrees !== null) a.className = k.agrees ? 'pass' : 'fail';
+    cell(tr, k.comparison);
+    checks.appendChild(tr);
+  }
+  const t = r.timing;
+  const fa = r.fixed_angle;
+  $('encoder-summary').textContent = `${r.config.readings} readings per configuration at ${fmt(fa.angle_deg, 2)}° `
+    + `(${fa.channel_speed}-speed electrical ${fmt(fa.electrical_phase_deg, 2)}°, gate ${fmt(fa.gate_fraction_of_pulse, 2)} of a count pulse past a whole one); `
+    + `1 count = ${fmt(t.lsb_arcsec, 3)}″ on that channel, ${fmt(t.lsb_arcsec_fine, 3)}″ on the ${r.config.static_errors.multi_speed}-speed channel; `
+    + `excitation ${fmt(t.excitation_hz, 1)} Hz, ${fmt(t.reading_rate_hz, 1)} readings/s. `
+    + `Both fixes with an ideal phase meter: ±${fmt(r.both_fixes_unquantized.peak_to_peak_counts / 2, 2)} counts.`;
+}
+
+/** Simulates the document (or takes the cached result) and draws everything. */
+function update() {
+  clearTimeout(timer);
+  timer = 0;
+  const doc = state.doc;
+  const sizes = Object.fromEntries(Object.keys(CHARTS).map((n) => [n, chartSize(n)]));
+  const t0 = performance.now();
+  let r;
+  try {
+    r = pads.encoder(doc);
+  } catch (e) {
+    showErrors(e.errors && e.errors.length ? e.errors : [{ field: '(document)', value: '', reason: errorText(e), allowed: '' }]);
+    $('encoder-stale').hidden = state.result === null;
+    $('encoder-status').textContent = 'Invalid input: see the highlighted field.';
+    finish();
+    return;
+  }
+  const t1 = performance.now();
+  const charts = {};
+  for (const [name, c] of Object.entries(CHARTS)) {
+    try { charts[name] = { ok: c.fn(pads, doc, ...sizes[name]) }; } catch (e) { charts[name] = { err: e }; }
+  }
+  const t2 = performance.now();
+  showErrors([]);
+  state.result = r;
+  state.resultDoc = structuredClone(doc);
+  renderTable(r);
+  for (const [name, c] of Object.entries(charts)) {
+    if ('ok' in c) showSvg(name, c.ok);
+    else showNote(name, errorText(c.err));
+  }
+  $('encoder-stale').hidden = true;
+  state.timings.push({ simulateMs: t1 - t0, chartsMs: t2 - t1 });
+  $('encoder-status').textContent = `Engine ${fmt(t1 - t0, 1)} ms (simulation or cached result), charts ${fmt(t2 - t1, 1)} ms.`;
+  finish();
+}
+
+function finish() {
+  save();
+  state.runs += 1;
+  $('encoder').dataset.runs = String(state.runs);
+}
+
+/** Redraws the charts at the current size from the cached result (no new simulation). */
+function redraw() {
+  if (!state.resultDoc) return;
+  for (const [name, c] of Object.entries(CHARTS)) {
+    try { showSvg(name, c.fn(pads, state.resultDoc, ...chartSize(name))); } catch (e) { showNote(name, errorText(e)); }
+  }
+}
+
+// ---------- downloads ----------
+
+function download(name, type, data) {
+  const url = URL.createObjectURL(data instanceof Blob ? data : new Blob([data], { type }));
+  const a = document.createElement('a');
+  a.href = url;
+  a.download = name;
+  document.body.appendChild(a);
+  a.click();
+  a.remove();
+  setTimeout(() => URL.revokeObjectURL(url), 1000);
+}
+
+function csvCell(v) {
+  const s = v === null || v === undefined ? '' : String(v);
+  return /[",\n]/.test(s) ? `"${s.replace(/"/g, '""')}"` : s;
+}
+
+function tableCsv(r) {
+  const rows = tableRows(r);
+  const head = Object.keys(rows[0]);
+  return [head.join(','), ...rows.map((row) => head.map((k) => csvCell(row[k])).join(','))].join('\n') + '\n';
+}
+
+function downloadChart(name, format) {
+  const svg = state.svgs[name];
+  if (!svg) return;
+  if (format === 'svg') {
+    download(`pads-${name}.svg`, 'image/svg+xml', svg);
+    return;
+  }
+  const [w, h] = [Number(svg.match(/width="(\d+)"/)[1]), Number(svg.match(/height="(\d+)"/)[1])];
+  const img = new Image();
+  const url = URL.createObjectURL(new Blob([svg], { type: 'image/svg+xml' }));
+  img.onload = () => {
+    const canvas = document.createElement('canvas');
+    canvas.width = w * 2;
+    canvas.height = h * 2;
+    const ctx = canvas.getContext('2d');
+    ctx.scale(2, 2);
+    ctx.drawImage(img, 0, 0);
+    URL.revokeObjectURL(url);
+    canvas.toBlob((b) => download(`pads-${name}.png`, 'image/png', b), 'image/png');
+  };
+  img.src = url;
+}
+
+// ---------- wiring ----------
+
+function start() {
+  if (started) return;
+  started = true;
+  update();
+}
+
+/** Sets up the section; `engine` is the initialised wasm module. */
+export function initEncoder(engine) {
+  pads = engine;
+  const section = $('encoder');
+  if (!section) return;
+  decorate(new Map(pads.encoderRules().map((r) => [r.field, r])));
+  state.doc = restore();
+  writeControls();
+  $('encoder-controls').addEventListener('submit', (ev) => ev.preventDefault());
+  $('encoder-controls').addEventListener('input', (ev) => {
+    if (!ev.target.dataset.encPath) return;
+    state.doc = readControls();
+    started = true;
+    clearTimeout(timer);
+    timer = setTimeout(update, DEBOUNCE_MS);
+  });
+  $('encoder-reset').addEventListener('click', () => {
+    state.doc = {};
+    writeControls();
+    started = true;
+    update();
+  });
+  for (const b of document.querySelectorAll('[data-enc-download]')) {
+    b.addEventListener('click', () => downloadChart(b.dataset.encDownload, b.dataset.format));
+  }
+  $('encoder-csv').addEventListener('click', () => {
+    if (state.result) download('pads-encoder-configurations.csv', 'text/csv', tableCsv(state.result));
+  });
+  $('encoder-json').addEventListener('click', () => {
+    if (state.result) {
+      download('pads-encoder-configurations.json', 'application/json',
+        `${JSON.stringify({ config: state.result.config, configurations: tableRows(state.result) }, null, 2)}\n`);
+    }
+  });
+  $('encoder-result-json').addEventListener('click', () => {
+    if (state.result) download('pads-encoder-result.json', 'application/json', `${JSON.stringify(state.result, null, 2)}\n`);
+  });
+  let resizeTimer = 0;
+  window.addEventListener('resize', () => {
+    clearTimeout(resizeTimer);
+    resizeTimer = setTimeout(redraw, 150);
+  });
+  if ('IntersectionObserver' in window) {
+    const io = new IntersectionObserver((entries) => {
+      if (entries.some((e) => e.isIntersecting)) {
+        io.disconnect();
+        start();
+      }
+    });
+    io.observe(section);
+  } else {
+    start();
+  }
+  section.dataset.ready = 'true';
+}
+
+window.padsEncoderState = state; // for the console and the browser tests
