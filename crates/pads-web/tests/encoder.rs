@@ -165,5 +165,8 @@ fn encoder_errors_are_js_errors_naming_the_field() {
     let e = pads_web::encoder(object(r#"{"nois": {}}"#)).expect_err("unknown field");
     assert_eq!(error_property(&e, "field").as_deref(), Some("nois"));
     let e = pads_web::encoder_histogram_svg(object("{}"), 10.0, HEIGHT).expect_err("too narrow");
-    assert_eq!(error_property(&e, "field").as_deref(), Some("chart.width_px"));
+    assert_eq!(
+        error_property(&e, "field").as_deref(),
+        Some("chart.width_px")
+    );
 }
