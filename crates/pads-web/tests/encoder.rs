@@ -5,13 +5,16 @@
 //! encoder-histogram|encoder-error` (written by `scripts/test-wasm.sh` into
 //! `$PADS_NATIVE_REFERENCE_DIR`).
 //!
-//! Tolerance: integers, strings and structure exactly; floats to 1e-12 relative plus 1e-11
+//! Tolerance: integers, strings and structure exactly; floats to 1e-12 relative plus 1e-9
 //! absolute. The simulation draws its random numbers from an integer generator and uses
-//! `exp`/`ln`/`sin`/`cos`, which come from Rust's libm in wasm and from the C library natively and
-//! may differ in the last bit; the counts themselves are whole numbers of pulses, so a last-bit
-//! difference could at most move an edge lying exactly on a pulse, which the exact comparison of
-//! the histograms' reading counts would show. The charts must be byte-identical (fixed text
-//! metrics, integer pixel coordinates).
+//! `exp`/`ln`/`sin`/`cos`/`atan2`, which come from Rust's libm in wasm and from the C library
+//! natively and may differ in the last bit. The readings are whole numbers of pulses, so a
+//! last-bit difference could at most move an edge lying exactly on a pulse, which the exact
+//! comparison of the histograms' reading counts would show. The absolute floor is set by the
+//! fine channel's static error: it is the difference of two electrical angles of up to
+//! 256 × 45° = 201 rad (one ulp 2.8e-14 rad), divided by the speed and expressed in mechanical
+//! arcsec, so one ulp there is 2.8e-14 / 256 × 206 265 = 2.3e-11″ (observed); 1e-9″ allows ≈ 40.
+//! The charts must be byte-identical (fixed text metrics, integer pixel coordinates).
 #![cfg(target_arch = "wasm32")]
 
 use serde_json::Value;
@@ -32,7 +35,7 @@ const SMALL: &str = include_str!("encoder/small.json");
 const WIDTH: f64 = 800.0;
 const HEIGHT: f64 = 450.0;
 
-const ABS_TOL: f64 = 1e-11;
+const ABS_TOL: f64 = 1e-9;
 
 fn to_json(v: &JsValue) -> Value {
     let text: String = js_sys::JSON::stringify(v).expect("result is JSON").into();
