@@ -2,9 +2,10 @@
 //! encoder document's JSON text in, the [`EncoderResult`] or its charts out, in plain Rust
 //! (tested natively); `lib.rs` only converts values.
 //!
-//! An [`EncoderEngine`] keeps the last result, keyed by the normalised document (the parsed
-//! input written back as JSON, so spacing and key order do not matter), so that the page's
-//! table and both charts of one document cost one simulation.
+//! An [`EncoderEngine`] keeps the last [`ENCODER_CACHE`] results, keyed by the normalised
+//! document (the parsed input written back as JSON, so spacing and key order do not matter), so
+//! that the page's table and both charts of one document cost one simulation, and going back to
+//! a recent document (an input cleared after an error) costs none.
 
 use crate::api::{ApiError, RuleDoc};
 use pads_charts::ChartSize;
@@ -12,10 +13,14 @@ use pads_core::encoder::{self, EncoderInput, EncoderResult};
 use std::cell::{Cell, RefCell};
 use std::rc::Rc;
 
-/// The encoder simulator with a one-entry cache.
+/// Results kept by an [`EncoderEngine`] (a default result is ≈ 0.85 MB as pretty JSON).
+pub const ENCODER_CACHE: usize = 4;
+
+/// The encoder simulator with a small cache of recent results.
 #[derive(Debug, Default)]
 pub struct EncoderEngine {
-    last: RefCell<Option<(String, Rc<EncoderResult>)>>,
+    /// Least recently used first.
+    recent: RefCell<Vec<(String, Rc<EncoderResult>)>>,
     simulations: Cell<u64>,
 }
 
@@ -30,21 +35,29 @@ impl EncoderEngine {
         self.simulations.get()
     }
 
-    /// The simulation of an encoder document (`""` or `{}` = the defaults); cached, so the same
-    /// document is simulated once. Errors name the field, value and allowed range.
+    /// The simulation of an encoder document (`""` or `{}` = the defaults); cached, so a recent
+    /// document is not simulated again. Errors name the field, value and allowed range.
     pub fn result(&self, text: &str) -> Result<Rc<EncoderResult>, ApiError> {
         let input = EncoderInput::from_json(text)?;
         // Serialising a parsed document (options of numbers and booleans) cannot fail.
         let key = serde_json::to_string(&input).unwrap_or_default();
-        if let Some((k, r)) = self.last.borrow().as_ref() {
-            if *k == key {
-                return Ok(r.clone());
+        {
+            let mut recent = self.recent.borrow_mut();
+            if let Some(i) = recent.iter().position(|(k, _)| *k == key) {
+                let hit = recent.remove(i);
+                let r = hit.1.clone();
+                recent.push(hit);
+                return Ok(r);
             }
         }
         let config = input.resolve()?;
         let r = Rc::new(encoder::simulate(&config));
         self.simulations.set(self.simulations.get() + 1);
-        *self.last.borrow_mut() = Some((key, r.clone()));
+        let mut recent = self.recent.borrow_mut();
+        if recent.len() >= ENCODER_CACHE {
+            recent.remove(0);
+        }
+        recent.push((key, r.clone()));
         Ok(r)
     }
 
