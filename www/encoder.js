@@ -4,8 +4,9 @@
 // controls (data-enc-path, so that the scenario controls of app.js never see them) and its own
 // views: the configuration comparison table, the reading histograms (report Fig. 2-4), the coarse
 // error vs gimbal angle (Figs. 2-2, 2-3) and the report's figures beside the simulated ones. Every
-// number comes from the engine (`encoder()`, whose result is cached per document, so a redraw
-// does not simulate again); every string is put into the DOM as text.
+// number comes from the engine (`encoder()` in a Web Worker, encoder-worker.js, whose results
+// are cached per document, so a redraw does not simulate again); every string is put into the
+// DOM as text.
 //
 // Hook: app.js calls `initEncoder(pads)` once the engine is loaded. The first simulation runs
 // when the section is first scrolled into view, so the page's first paint does not wait for it.
@@ -13,9 +14,10 @@
 const $ = (id) => document.getElementById(id);
 const STORAGE_KEY = 'pads.encoder.v1';
 const DEBOUNCE_MS = 250;
+/** The charts (drawn by encoder-worker.js) and their aspect ratios. */
 const CHARTS = {
-  'encoder-histogram': { fn: (p, d, w, h) => p.encoderHistogramSvg(d, w, h), aspect: 0.5 },
-  'encoder-error': { fn: (p, d, w, h) => p.encoderErrorCurveSvg(d, w, h), aspect: 0.45 },
+  'encoder-histogram': { aspect: 0.5 },
+  'encoder-error': { aspect: 0.45 },
 };
 /** The report check shown beside each configuration (its `quantity`, from the engine). */
 const REPORT_CHECK = {
@@ -44,6 +46,9 @@ const state = {
 let pads = null;
 let started = false;
 let timer = 0;
+let encoderWorker = null;
+let requestId = 0;
+const pending = new Map(); // request id → handler of its answer
 
 const controls = () => [...document.querySelectorAll('[data-enc-path]')];
 const fmt = (v, d) => (typeof v === 'number' && Number.isFinite(v) ? v.toFixed(d) : '—');
@@ -260,41 +265,54 @@ function renderTable(r) {
     + `Both fixes with an ideal phase meter: ±${fmt(r.both_fixes_unquantized.peak_to_peak_counts / 2, 2)} counts.`;
 }
 
-/** Simulates the document (or takes the cached result) and draws everything. */
+/** Asks the worker to simulate the document (it caches recent results) and draws everything
+ * when the answer to the latest request arrives; the page stays responsive meanwhile. */
 function update() {
   clearTimeout(timer);
   timer = 0;
-  const doc = state.doc;
+  const doc = structuredClone(state.doc);
   const sizes = Object.fromEntries(Object.keys(CHARTS).map((n) => [n, chartSize(n)]));
-  const t0 = performance.now();
-  let r;
-  try {
-    r = pads.encoder(doc);
-  } catch (e) {
-    showErrors(e.errors && e.errors.length ? e.errors : [{ field: '(document)', value: '', reason: errorText(e), allowed: '' }]);
-    $('encoder-stale').hidden = state.result === null;
-    $('encoder-status').textContent = 'Invalid input: see the highlighted field.';
+  const id = ++requestId;
+  $('encoder-status').textContent = 'Simulating…';
+  worker().postMessage({ id, doc, sizes });
+  pending.set(id, (m) => {
+    if (m.error) {
+      const errors = m.error.errors && m.error.errors.length ? m.error.errors
+        : [{ field: '(document)', value: '', reason: m.error.message, allowed: '' }];
+      showErrors(errors);
+      $('encoder-stale').hidden = state.result === null;
+      $('encoder-status').textContent = 'Invalid input: see the highlighted field.';
+      finish();
+      return;
+    }
+    showErrors([]);
+    state.result = m.result;
+    state.resultDoc = doc;
+    renderTable(m.result);
+    for (const [name, c] of Object.entries(m.charts)) {
+      if ('ok' in c) showSvg(name, c.ok);
+      else showNote(name, c.err);
+    }
+    $('encoder-stale').hidden = true;
+    state.timings.push({ simulateMs: m.simulateMs, chartsMs: m.chartsMs });
+    $('encoder-status').textContent = `Engine ${fmt(m.simulateMs, 1)} ms (simulation or cached result, in a Web Worker), charts ${fmt(m.chartsMs, 1)} ms.`;
     finish();
-    return;
+  });
+}
+
+/** The encoder's Web Worker (started on first use). */
+function worker() {
+  if (!encoderWorker) {
+    encoderWorker = new Worker(new URL('./encoder-worker.js', import.meta.url), { type: 'module' });
+    encoderWorker.onmessage = (ev) => {
+      const m = ev.data;
+      const handle = pending.get(m.id);
+      // Answers to superseded requests are dropped: only the latest document is shown.
+      for (const k of [...pending.keys()]) if (k <= m.id) pending.delete(k);
+      if (handle && m.id === requestId) handle(m);
+    };
   }
-  const t1 = performance.now();
-  const charts = {};
-  for (const [name, c] of Object.entries(CHARTS)) {
-    try { charts[name] = { ok: c.fn(pads, doc, ...sizes[name]) }; } catch (e) { charts[name] = { err: e }; }
-  }
-  const t2 = performance.now();
-  showErrors([]);
-  state.result = r;
-  state.resultDoc = structuredClone(doc);
-  renderTable(r);
-  for (const [name, c] of Object.entries(charts)) {
-    if ('ok' in c) showSvg(name, c.ok);
-    else showNote(name, errorText(c.err));
-  }
-  $('encoder-stale').hidden = true;
-  state.timings.push({ simulateMs: t1 - t0, chartsMs: t2 - t1 });
-  $('encoder-status').textContent = `Engine ${fmt(t1 - t0, 1)} ms (simulation or cached result), charts ${fmt(t2 - t1, 1)} ms.`;
-  finish();
+  return encoderWorker;
 }
 
 function finish() {
@@ -303,12 +321,19 @@ function finish() {
   $('encoder').dataset.runs = String(state.runs);
 }
 
-/** Redraws the charts at the current size from the cached result (no new simulation). */
+/** Redraws the charts at the current size from the shown result (the worker's cache: no new
+ * simulation). */
 function redraw() {
   if (!state.resultDoc) return;
-  for (const [name, c] of Object.entries(CHARTS)) {
-    try { showSvg(name, c.fn(pads, state.resultDoc, ...chartSize(name))); } catch (e) { showNote(name, errorText(e)); }
-  }
+  const sizes = Object.fromEntries(Object.keys(CHARTS).map((n) => [n, chartSize(n)]));
+  const id = ++requestId;
+  worker().postMessage({ id, doc: state.resultDoc, sizes, charts: false });
+  pending.set(id, (m) => {
+    for (const [name, c] of Object.entries(m.charts)) {
+      if ('ok' in c) showSvg(name, c.ok);
+      else showNote(name, c.err);
+    }
+  });
 }
 
 // ---------- downloads ----------
