@@ -11,6 +11,8 @@
 //!   (report Fig. 3-5), and the gyro-bias σ.
 //! - [`gyro`]: the gyro's integrated-angle error σ_θ(t) and Allan deviation (report Fig. 3-3).
 //! - [`sweep`]: a season sweep, sighting count and largest gap per day.
+//! - [`montecarlo`]: a Monte-Carlo check, sample RMS against covariance σ per axis and the NEES
+//!   against its χ² interval.
 //!
 //! Text is laid out with fixed metrics ([`backend`]), so the same inputs give byte-identical SVG
 //! natively (CLI, tests) and in WebAssembly (page, Web Worker). Charts draw numbers they are
@@ -20,6 +22,7 @@ pub mod attitude;
 pub mod backend;
 pub mod gaps;
 pub mod gyro;
+pub mod montecarlo;
 mod plot;
 pub mod sky;
 pub mod sweep;

@@ -8,10 +8,11 @@
 use pads_charts::{ChartError, ChartSize};
 use pads_core::availability::{self, AvailabilityResult};
 use pads_core::budget::{self, BudgetResult};
-use pads_core::catalog::{Catalog, PreparedCatalog};
+use pads_core::catalog::{Catalog, CatalogInfo, PreparedCatalog};
 use pads_core::covariance::{self, CovarianceResult, Schedule};
 use pads_core::error::{PadsError, ScenarioError, ValidationErrors};
 use pads_core::gyro::{GyroPreset, GyroPresetInfo};
+use pads_core::montecarlo::{self, MonteCarloConfig, MonteCarloResult};
 use pads_core::scenario::rules::FieldRule;
 use pads_core::scenario::{CatalogName, Fidelity, OrbitPreset, ResolvedScenario, Scenario};
 use pads_core::sweep::{self, SweepResult};
@@ -90,6 +91,89 @@ impl From<ChartError> for ApiError {
     fn from(e: ChartError) -> Self {
         Self::Chart(e)
     }
+}
+
+/// Largest scenario file the page imports, bytes (the core's own document limit).
+pub const MAX_SCENARIO_FILE_BYTES: usize = pads_core::scenario::MAX_SCENARIO_BYTES;
+/// Deepest nesting of arrays and objects accepted in a scenario document. The deepest valid
+/// document nests 4 levels (`budget.rows[].sigma_arcsec[]`); the limit leaves room for a wrong
+/// but readable document while refusing a pathological one before any parser recurses into it.
+pub const MAX_JSON_DEPTH: usize = 32;
+/// Largest user catalog CSV the page loads, bytes (16 MiB: about 400 000 stars of ~40 bytes).
+pub const MAX_USER_CATALOG_BYTES: usize = 16 * 1024 * 1024;
+
+/// The input limits, as the page shows and applies them before reading a file.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct InputLimits {
+    /// [`MAX_SCENARIO_FILE_BYTES`].
+    pub scenario_bytes: usize,
+    /// [`MAX_JSON_DEPTH`].
+    pub json_depth: usize,
+    /// [`MAX_USER_CATALOG_BYTES`].
+    pub user_catalog_bytes: usize,
+    /// Largest number of data rows of a user catalog (the core's limit).
+    pub user_catalog_rows: usize,
+}
+
+/// The input limits.
+pub fn input_limits() -> InputLimits {
+    InputLimits {
+        scenario_bytes: MAX_SCENARIO_FILE_BYTES,
+        json_depth: MAX_JSON_DEPTH,
+        user_catalog_bytes: MAX_USER_CATALOG_BYTES,
+        user_catalog_rows: pads_core::catalog::csv::MAX_CSV_ROWS,
+    }
+}
+
+/// Nesting depth of JSON text (arrays and objects; brackets inside strings do not count),
+/// stopping as soon as it exceeds `limit`. No parsing: a malformed text is left to the parser.
+pub fn json_depth_exceeds(text: &str, limit: usize) -> Option<usize> {
+    let (mut depth, mut in_string, mut escaped) = (0usize, false, false);
+    for b in text.bytes() {
+        if in_string {
+            match (escaped, b) {
+                (true, _) => escaped = false,
+                (false, b'\\') => escaped = true,
+                (false, b'"') => in_string = false,
+                _ => {}
+            }
+            continue;
+        }
+        match b {
+            b'"' => in_string = true,
+            b'[' | b'{' => {
+                depth += 1;
+                if depth > limit {
+                    return Some(depth);
+                }
+            }
+            b']' | b'}' => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+    }
+    None
+}
+
+/// Checks scenario JSON text against the size and depth limits (before any parsing): an
+/// error naming the limit, or `Ok`.
+pub fn check_scenario_text(text: &str) -> Result<(), ApiError> {
+    if text.len() > MAX_SCENARIO_FILE_BYTES {
+        return Err(ApiError::Argument(ScenarioError::new(
+            "(document)",
+            format!("{} bytes", text.len()),
+            format!("at most {MAX_SCENARIO_FILE_BYTES} bytes"),
+            "scenario file too large",
+        )));
+    }
+    if let Some(depth) = json_depth_exceeds(text, MAX_JSON_DEPTH) {
+        return Err(ApiError::Argument(ScenarioError::new(
+            "(document)",
+            format!("nesting depth > {}", depth - 1),
+            format!("at most {MAX_JSON_DEPTH} nested arrays and objects"),
+            "scenario file nested too deeply",
+        )));
+    }
+    Ok(())
 }
 
 /// The outcome of `validate`: never an error, the errors are the data.
@@ -182,6 +266,17 @@ pub struct FidelitySummary {
     pub final_bias_sigma_deg_per_h: [f64; 3],
 }
 
+/// The size of a Monte-Carlo of a scenario.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct MonteCarloSize {
+    /// Updates (sightings processed) per run.
+    pub updates: usize,
+    /// Largest runs × updates of one Monte-Carlo.
+    pub max_steps: usize,
+    /// Largest number of updates of one Monte-Carlo.
+    pub max_updates: usize,
+}
+
 /// Key of a prepared catalog: catalog and epoch (Julian date TT bits; `None` = as printed).
 type PrepKey = (CatalogName, Option<u64>);
 
@@ -189,20 +284,34 @@ type PrepKey = (CatalogName, Option<u64>);
 /// comparison, plus one for a date change).
 const PREPARED_CACHE: usize = 4;
 
-/// The API's state: caches of the last analysis, the last sweep and the last prepared catalogs.
+/// Longest name of a user catalog, characters.
+pub const MAX_USER_CATALOG_NAME_CHARS: usize = 200;
+
+/// The API's state: caches of the last analysis, the last sweep, the last Monte-Carlo and the
+/// last prepared catalogs, and the user catalog (the scenario's `"catalog": "user"`).
+///
+/// A loaded user catalog lives as long as the engine's thread (it is leaked, because the
+/// prepared catalogs and analyses borrow it for `'static`); loading the same catalog again
+/// reuses it, so the memory held is that of each distinct catalog loaded in a page session.
 #[derive(Default)]
 pub struct Engine {
     last: RefCell<Option<(String, Rc<Analysis>)>>,
     last_sweep: RefCell<Option<(String, u32, Rc<SweepResult>)>>,
+    last_montecarlo: RefCell<Option<(String, MonteCarloConfig, Rc<MonteCarloResult>)>>,
     /// Most recently used last.
     prepared: RefCell<Vec<(PrepKey, Rc<PreparedCatalog<'static>>)>>,
+    user: RefCell<Option<&'static Catalog>>,
+    /// Every distinct user catalog loaded so far.
+    user_pool: RefCell<Vec<&'static Catalog>>,
 }
 
-/// Parses scenario JSON text (empty text = the default scenario).
+/// Parses scenario JSON text (empty text = the default scenario), within the size and depth
+/// limits ([`check_scenario_text`]).
 pub fn parse(text: &str) -> Result<Scenario, ApiError> {
     if text.trim().is_empty() {
         return Ok(Scenario::default());
     }
+    check_scenario_text(text)?;
     Ok(Scenario::from_json(text)?)
 }
 
@@ -244,6 +353,120 @@ impl Engine {
         Self::default()
     }
 
+    /// Forgets every cached result that may depend on the user catalog.
+    fn drop_user_results(&self) {
+        *self.last.borrow_mut() = None;
+        *self.last_sweep.borrow_mut() = None;
+        *self.last_montecarlo.borrow_mut() = None;
+        self.prepared
+            .borrow_mut()
+            .retain(|((name, _), _)| *name != CatalogName::User);
+    }
+
+    /// Reads a user catalog from CSV text (columns: see `pads_core::catalog::csv`) and makes it
+    /// the catalog of scenarios with `"catalog": "user"`. Errors name the line, the column and
+    /// the value; a file over [`MAX_USER_CATALOG_BYTES`] is refused before parsing.
+    pub fn load_user_catalog(&self, csv_text: &str, name: &str) -> Result<CatalogInfo, ApiError> {
+        if csv_text.len() > MAX_USER_CATALOG_BYTES {
+            return Err(ApiError::Argument(ScenarioError::new(
+                "(catalog file)",
+                format!("{} bytes", csv_text.len()),
+                format!("at most {MAX_USER_CATALOG_BYTES} bytes"),
+                "catalog file too large",
+            )));
+        }
+        let name = name.trim();
+        if name.is_empty() || name.chars().count() > MAX_USER_CATALOG_NAME_CHARS {
+            return Err(ApiError::Argument(ScenarioError::new(
+                "(catalog name)",
+                name.chars().take(40).collect::<String>(),
+                format!("1 to {MAX_USER_CATALOG_NAME_CHARS} characters"),
+                "bad catalog name",
+            )));
+        }
+        let parsed = Catalog::from_csv(csv_text, name).map_err(PadsError::Catalog)?;
+        let existing = self
+            .user_pool
+            .borrow()
+            .iter()
+            .copied()
+            .find(|c| **c == parsed);
+        let catalog = match existing {
+            Some(c) => c,
+            None => {
+                let c: &'static Catalog = Box::leak(Box::new(parsed));
+                self.user_pool.borrow_mut().push(c);
+                c
+            }
+        };
+        self.drop_user_results();
+        *self.user.borrow_mut() = Some(catalog);
+        Ok(catalog.info())
+    }
+
+    /// Forgets the user catalog: scenarios with `"catalog": "user"` then fail with
+    /// "no_user_catalog" until one is loaded again.
+    pub fn clear_user_catalog(&self) {
+        self.drop_user_results();
+        *self.user.borrow_mut() = None;
+    }
+
+    /// The loaded user catalog's summary, if one is loaded.
+    pub fn user_catalog_info(&self) -> Option<CatalogInfo> {
+        self.user.borrow().map(|c| c.info())
+    }
+
+    /// A Monte-Carlo check of the scenario's covariance run (`pads_core::montecarlo`; the
+    /// arguments are validated by its rules `montecarlo.runs` and `montecarlo.seed`). Cached:
+    /// the same scenario, runs and seed are run once.
+    pub fn montecarlo(
+        &self,
+        text: &str,
+        runs: f64,
+        seed: f64,
+    ) -> Result<Rc<MonteCarloResult>, ApiError> {
+        let runs = montecarlo::RUNS.check(runs).map_err(ApiError::Argument)? as usize;
+        let seed = montecarlo::SEED.check(seed).map_err(ApiError::Argument)? as u64;
+        let config = MonteCarloConfig { runs, seed };
+        let scenario = parse(text)?;
+        let key = serde_json::to_string(&scenario).unwrap_or_default();
+        if let Some((k, c, r)) = self.last_montecarlo.borrow().as_ref() {
+            if *k == key && *c == config {
+                return Ok(r.clone());
+            }
+        }
+        let a = self.analysis(text)?;
+        let r = Rc::new(montecarlo::run(&a.resolved, &a.schedule(), &config)?);
+        *self.last_montecarlo.borrow_mut() = Some((key, config, r.clone()));
+        Ok(r)
+    }
+
+    /// The number of updates a Monte-Carlo of the scenario processes per run, and the core's
+    /// bounds (runs × updates ≤ `max_steps`, updates ≤ `max_updates`): the page's cost estimate.
+    pub fn montecarlo_size(&self, text: &str) -> Result<MonteCarloSize, ApiError> {
+        let a = self.analysis(text)?;
+        Ok(MonteCarloSize {
+            updates: a.schedule().updates_until(a.resolved.filter.duration_s),
+            max_steps: montecarlo::MAX_STEPS,
+            max_updates: montecarlo::MAX_UPDATES,
+        })
+    }
+
+    /// The Monte-Carlo chart (sample RMS against covariance σ per axis, NEES against its 95 %
+    /// interval); the Monte-Carlo is run if it is not the cached one.
+    pub fn montecarlo_chart_svg(
+        &self,
+        text: &str,
+        runs: f64,
+        seed: f64,
+        width: f64,
+        height: f64,
+    ) -> Result<String, ApiError> {
+        let size = ChartSize::new(width, height)?;
+        let r = self.montecarlo(text, runs, seed)?;
+        Ok(pads_charts::montecarlo::montecarlo_chart_svg(&r, size)?)
+    }
+
     fn prepared(&self, r: &ResolvedScenario) -> Result<Rc<PreparedCatalog<'static>>, ApiError> {
         let key: PrepKey = (r.catalog, r.epoch.map(|e| e.jd_tt().to_bits()));
         {
@@ -258,7 +481,10 @@ impl Engine {
         let catalog: &'static Catalog = match r.catalog {
             CatalogName::Hipparcos => Catalog::hipparcos(),
             CatalogName::Seed1974 => Catalog::seed1974(),
-            CatalogName::User => return Err(PadsError::NoUserCatalog.into()),
+            CatalogName::User => match *self.user.borrow() {
+                Some(c) => c,
+                None => return Err(PadsError::NoUserCatalog.into()),
+            },
         };
         let p = Rc::new(catalog.prepare(r.epoch.as_ref()));
         let mut cache = self.prepared.borrow_mut();
@@ -590,6 +816,122 @@ mod tests {
         let svg = e.gyro_curve_svg(SEED_BASELINE, 900.0, 400.0).unwrap();
         assert!(svg.contains("σ_v 0.115"));
         assert_eq!(gyro_presets().len(), GyroPreset::ALL.len());
+    }
+
+    /// Oversized and deeply nested documents are refused before parsing, naming the limit; a
+    /// bracket inside a string does not count as nesting.
+    #[test]
+    fn scenario_text_limits() {
+        let deep = format!(
+            "{}{}",
+            "[".repeat(MAX_JSON_DEPTH + 1),
+            "]".repeat(MAX_JSON_DEPTH + 1)
+        );
+        let e = check_scenario_text(&deep).unwrap_err();
+        assert_eq!(e.kind(), "argument");
+        assert_eq!(
+            e.field_errors()[0].allowed,
+            format!("at most {MAX_JSON_DEPTH} nested arrays and objects")
+        );
+        assert_eq!(
+            json_depth_exceeds(&"[".repeat(MAX_JSON_DEPTH), MAX_JSON_DEPTH),
+            None
+        );
+        let quoted = format!(r#"{{"name": "{}\"{}"}}"#, "[".repeat(100), "{".repeat(100));
+        assert_eq!(json_depth_exceeds(&quoted, MAX_JSON_DEPTH), None);
+        assert!(
+            validate(&quoted)
+                .errors
+                .iter()
+                .all(|e| e.field != "(document)")
+        );
+        // Through every entry point: `parse` applies the check.
+        let nested = format!(r#"{{"name": {}1{}}}"#, "[".repeat(40), "]".repeat(40));
+        let v = validate(&nested);
+        assert_eq!(v.errors[0].reason, "scenario file nested too deeply");
+        let big = format!(r#"{{"name": "{}"}}"#, "x".repeat(MAX_SCENARIO_FILE_BYTES));
+        let e = check_scenario_text(&big).unwrap_err();
+        assert_eq!(e.field_errors()[0].reason, "scenario file too large");
+        assert_eq!(
+            e.field_errors()[0].allowed,
+            format!("at most {MAX_SCENARIO_FILE_BYTES} bytes")
+        );
+    }
+
+    /// A user catalog: the analysis of a `"catalog": "user"` scenario is the core's with that
+    /// catalog; errors carry line, column and value; clearing it brings back the core's
+    /// "no user catalog" error; the same file loaded twice is held once.
+    #[test]
+    fn user_catalogs() {
+        let e = Engine::new();
+        let scenario = r#"{"catalog": "user", "fidelity": "seed1974"}"#;
+        assert_eq!(e.analysis(scenario).unwrap_err().kind(), "no_user_catalog");
+        let csv = include_str!("../../../catalog/seed1974.csv");
+        let info = e.load_user_catalog(csv, "my list").unwrap();
+        assert_eq!(info.name, "my list");
+        assert_eq!(info.star_count, Catalog::seed1974().stars.len());
+        let a = e.analysis(scenario).unwrap();
+        let r = Scenario::from_json(scenario).unwrap().resolve().unwrap();
+        let user = Catalog::from_csv(csv, "my list").unwrap();
+        let direct =
+            availability::compute(&r.availability_input(), &user.prepare(r.epoch.as_ref()));
+        assert_eq!(a.availability, direct);
+        assert_eq!(a.availability.catalog.name, "my list");
+        // The 1974 list read as a user file gives the report's 104 sightings (App. B.2).
+        assert_eq!(a.availability.sightings.len(), 104);
+        e.load_user_catalog(csv, "my list").unwrap();
+        assert_eq!(
+            e.user_pool.borrow().len(),
+            1,
+            "the same catalog is held once"
+        );
+
+        let bad = "ra_deg,dec_deg,vmag\n10,20,3\n10,95,3\n";
+        let err = e.load_user_catalog(bad, "bad").unwrap_err();
+        assert_eq!(err.kind(), "catalog");
+        let ApiError::Pads(PadsError::Catalog(c)) = &err else {
+            panic!("{err:?}")
+        };
+        assert_eq!(
+            (c.line, c.column.as_str(), c.value.as_str()),
+            (3, "dec_deg", "95")
+        );
+        // A failed load keeps the catalog that was loaded.
+        assert_eq!(e.user_catalog_info().unwrap().name, "my list");
+        let huge = "x".repeat(MAX_USER_CATALOG_BYTES + 1);
+        let err = e.load_user_catalog(&huge, "huge").unwrap_err();
+        assert_eq!(err.field_errors()[0].reason, "catalog file too large");
+        e.clear_user_catalog();
+        assert!(e.user_catalog_info().is_none());
+        assert_eq!(e.analysis(scenario).unwrap_err().kind(), "no_user_catalog");
+    }
+
+    /// The API's Monte-Carlo is the core's for the same schedule, runs and seed; it is cached
+    /// and validates its arguments with the core's rules.
+    #[test]
+    fn montecarlo_is_the_cores() {
+        let e = Engine::new();
+        let s = r#"{"fidelity": "seed1974", "filter": {"duration_s": 20000}}"#;
+        let r = e.montecarlo(s, 50.0, 3.0).unwrap();
+        let resolved = Scenario::from_json(s).unwrap().resolve().unwrap();
+        let schedule = Schedule::for_scenario(&resolved, Catalog::seed1974());
+        let direct = montecarlo::run(
+            &resolved,
+            &schedule,
+            &MonteCarloConfig { runs: 50, seed: 3 },
+        )
+        .unwrap();
+        assert_eq!(*r, direct);
+        assert!(!r.updates.is_empty());
+        assert!(Rc::ptr_eq(&r, &e.montecarlo(s, 50.0, 3.0).unwrap()));
+        let size = e.montecarlo_size(s).unwrap();
+        assert_eq!(size.updates, r.updates.len());
+        let err = e.montecarlo(s, 1.0, 3.0).unwrap_err();
+        assert_eq!(err.field_errors()[0].field, "montecarlo.runs");
+        let err = e.montecarlo(s, 10.0, -1.0).unwrap_err();
+        assert_eq!(err.field_errors()[0].field, "montecarlo.seed");
+        let svg = e.montecarlo_chart_svg(s, 50.0, 3.0, 900.0, 500.0).unwrap();
+        assert!(svg.contains("Monte-Carlo, 50 runs (seed 3)"));
     }
 
     #[test]

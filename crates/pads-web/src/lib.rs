@@ -65,7 +65,19 @@ fn js_error(kind: &str, message: &str, fields: &[pads_core::error::ScenarioError
 
 impl From<ApiError> for JsValue {
     fn from(e: ApiError) -> Self {
-        js_error(e.kind(), &e.to_string(), &e.field_errors())
+        let err = js_error(e.kind(), &e.to_string(), &e.field_errors());
+        // A user catalog's error: the line, column, value and what was expected there.
+        if let ApiError::Pads(pads_core::error::PadsError::Catalog(c)) = &e {
+            let set = |k: &str, v: JsValue| {
+                let _ = js_sys::Reflect::set(&err, &JsValue::from_str(k), &v);
+            };
+            set("line", JsValue::from_f64(c.line as f64));
+            set("column", JsValue::from_str(&c.column));
+            set("value", JsValue::from_str(&c.value));
+            set("expected", JsValue::from_str(&c.expected));
+            set("reason", JsValue::from_str(&c.reason));
+        }
+        err
     }
 }
 
@@ -266,4 +278,110 @@ pub fn sweep_chart_svg(
     enter();
     let text = scenario_text(&scenario)?;
     ENGINE.with(|e| Ok(e.sweep_chart_svg(&text, days, width, height)?))
+}
+
+/// The input limits the page applies to files before reading them: scenario bytes and JSON
+/// nesting depth, user catalog bytes and rows.
+#[wasm_bindgen(js_name = inputLimits, unchecked_return_type = "InputLimits")]
+pub fn input_limits() -> Result<JsValue, JsValue> {
+    enter();
+    to_js(&api::input_limits())
+}
+
+/// Checks scenario JSON text against the size and nesting-depth limits before it is parsed;
+/// throws an Error (kind "argument") naming the limit. Every API call applies the same check.
+#[wasm_bindgen(js_name = checkScenarioText)]
+pub fn check_scenario_text(text: &str) -> Result<(), JsValue> {
+    enter();
+    Ok(api::check_scenario_text(text)?)
+}
+
+/// Loads a user star catalog from CSV text (header line; columns `ra_deg`, `dec_deg`, one
+/// magnitude column, optional `id`, `name`, proper motions…) as the catalog of scenarios with
+/// `"catalog": "user"`. Returns its summary; a malformed cell throws an Error (kind "catalog")
+/// with `line`, `column`, `value`, `expected` and `reason`.
+#[wasm_bindgen(js_name = loadUserCatalog, unchecked_return_type = "CatalogInfo")]
+pub fn load_user_catalog(csv_text: &str, name: &str) -> Result<JsValue, JsValue> {
+    enter();
+    ENGINE.with(|e| to_js(&e.load_user_catalog(csv_text, name)?))
+}
+
+/// Forgets the user catalog (scenarios with `"catalog": "user"` then throw "no_user_catalog").
+#[wasm_bindgen(js_name = clearUserCatalog)]
+pub fn clear_user_catalog() {
+    enter();
+    ENGINE.with(|e| e.clear_user_catalog());
+}
+
+/// The loaded user catalog's summary, or `null`.
+#[wasm_bindgen(js_name = userCatalog, unchecked_return_type = "CatalogInfo | null")]
+pub fn user_catalog() -> Result<JsValue, JsValue> {
+    enter();
+    ENGINE.with(|e| to_js(&e.user_catalog_info()))
+}
+
+/// A Monte-Carlo check of the scenario's covariance run: `runs` truth runs seeded by `seed`
+/// (the same as `pads montecarlo --runs --seed`). `onProgress(done, total)`, if given, is called
+/// with 0 before and `runs` after the runs (the core runs them in one call; the page cancels
+/// a long one by terminating its worker).
+#[wasm_bindgen(unchecked_return_type = "MonteCarloResult")]
+pub fn montecarlo(
+    #[wasm_bindgen(unchecked_param_type = "Scenario | string")] scenario: JsValue,
+    runs: f64,
+    seed: f64,
+    #[wasm_bindgen(js_name = onProgress, unchecked_param_type = "((done: number, total: number) => boolean | void) | undefined")]
+    on_progress: JsValue,
+) -> Result<JsValue, JsValue> {
+    enter();
+    let text = scenario_text(&scenario)?;
+    let callback = on_progress.dyn_ref::<js_sys::Function>().cloned();
+    let report = |done: f64| -> Result<(), JsValue> {
+        if let Some(f) = &callback {
+            let go = f
+                .call2(&JsValue::NULL, &done.into(), &runs.into())
+                .map(|v| v.as_bool() != Some(false))
+                .unwrap_or(false);
+            if !go {
+                return Err(ApiError::Cancelled {
+                    done: done as u32,
+                    total: runs as u32,
+                }
+                .into());
+            }
+        }
+        Ok(())
+    };
+    ENGINE.with(|e| {
+        // Validate first, so that a wrong argument is reported before any progress.
+        e.montecarlo_size(&text)?;
+        report(0.0)?;
+        let r = e.montecarlo(&text, runs, seed)?;
+        report(runs)?;
+        to_js(&*r)
+    })
+}
+
+/// Updates per run of the scenario's Monte-Carlo and the core's bounds on its size.
+#[wasm_bindgen(js_name = montecarloSize, unchecked_return_type = "MonteCarloSize")]
+pub fn montecarlo_size(
+    #[wasm_bindgen(unchecked_param_type = "Scenario | string")] scenario: JsValue,
+) -> Result<JsValue, JsValue> {
+    enter();
+    let text = scenario_text(&scenario)?;
+    ENGINE.with(|e| to_js(&e.montecarlo_size(&text)?))
+}
+
+/// The Monte-Carlo chart as SVG: sample RMS against covariance σ per axis, and the NEES
+/// against its 95 % interval (the Monte-Carlo is run if it is not the last one computed).
+#[wasm_bindgen(js_name = montecarloChartSvg)]
+pub fn montecarlo_chart_svg(
+    #[wasm_bindgen(unchecked_param_type = "Scenario | string")] scenario: JsValue,
+    runs: f64,
+    seed: f64,
+    width: f64,
+    height: f64,
+) -> Result<String, JsValue> {
+    enter();
+    let text = scenario_text(&scenario)?;
+    ENGINE.with(|e| Ok(e.montecarlo_chart_svg(&text, runs, seed, width, height)?))
 }

@@ -269,3 +269,59 @@ export interface BudgetResult {
   };
   notes: string[];
 }
+
+/** The limits the page applies to files before reading them (`inputLimits()`). */
+export interface InputLimits {
+  scenario_bytes: number;
+  /** Deepest nesting of arrays and objects in a scenario document. */
+  json_depth: number;
+  user_catalog_bytes: number;
+  user_catalog_rows: number;
+}
+
+/** A loaded user catalog (`loadUserCatalog`, `userCatalog`). */
+export interface CatalogInfo {
+  name: string;
+  magnitude_system: "johnson_v" | "s20" | "hipparcos_hp" | "unspecified";
+  star_count: number;
+}
+
+/** Updates per run of a Monte-Carlo and the core's bounds (runs × updates ≤ max_steps). */
+export interface MonteCarloSize {
+  updates: number;
+  max_steps: number;
+  max_updates: number;
+}
+
+/** Statistics of a Monte-Carlo at one update (σ and RMS in arcsec, bias in °/h). */
+export interface McUpdate {
+  t_s: number;
+  covariance_pre_sigma_arcsec: Axes;
+  sample_pre_rms_arcsec: Axes;
+  covariance_post_sigma_arcsec: Axes;
+  sample_post_rms_arcsec: Axes;
+  covariance_post_bias_sigma_deg_per_h: Axes;
+  sample_post_bias_rms_deg_per_h: Axes;
+  /** Run-averaged NEES before / after the update (expected: nees_dof). */
+  nees_pre: number;
+  nees_post: number;
+}
+
+/** A Monte-Carlo check of the covariance (`montecarlo`; the CLI's `pads montecarlo`). */
+export interface MonteCarloResult {
+  fidelity: "corrected" | "seed1974";
+  runs: number;
+  seed: number;
+  updates: McUpdate[];
+  nees_dof: number;
+  /** 95 % interval of the run-averaged NEES at one update (χ² of nees_dof × runs). */
+  nees_interval_95: [number, number];
+  fraction_pre_nees_inside_95: number;
+  fraction_post_nees_inside_95: number;
+  mean_nees: number;
+  /** Bounds of s²/σ² at a family-wise 1 % level (Bonferroni over updates and axes). */
+  variance_ratio_bounds_99_family: [number, number];
+  all_variance_ratios_within_bounds: boolean;
+  max_variance_ratio_deviation: number;
+  notes: string[];
+}

@@ -86,6 +86,19 @@ fn typescript_declarations_name_every_field() {
         final_bias_sigma_deg_per_h: [0.0; 3],
     };
     keys(&serde_json::to_value(summary).unwrap(), &mut all);
+    keys(
+        &serde_json::to_value(api::input_limits()).unwrap(),
+        &mut all,
+    );
+    let mc = r#"{"fidelity": "seed1974", "filter": {"duration_s": 3000}}"#;
+    keys(
+        &serde_json::to_value(&*e.montecarlo(mc, 2.0, 1.0).unwrap()).unwrap(),
+        &mut all,
+    );
+    keys(
+        &serde_json::to_value(e.montecarlo_size(mc).unwrap()).unwrap(),
+        &mut all,
+    );
     // The epoch's inner fields are opaque in the declarations (`epoch: unknown`).
     let epoch_keys: BTreeSet<String> = {
         let mut s = BTreeSet::new();
