@@ -24,6 +24,13 @@ for f in crates/pads-web/tests/scenarios/*.json; do
   "$pads" chart attitude --scenario "$f" --width 800 --height 450 > "$ref/$name.attitude.svg"
   "$pads" chart gyro --scenario "$f" --width 800 --height 450 > "$ref/$name.gyro.svg"
 done
+# The Monte-Carlo (the CLI's numbers; its chart from the API built natively) and a scenario on a
+# user catalog.
+mc=crates/pads-web/tests/montecarlo/scenario.json
+"$pads" montecarlo --scenario "$mc" --runs 50 --seed 3 > "$ref/montecarlo.json"
+cargo run -q -p pads-web --example montecarlo_chart -- "$mc" 50 3 800 450 > "$ref/montecarlo.svg"
+"$pads" availability --scenario crates/pads-web/tests/user-catalog/scenario.json \
+  --catalog-csv crates/pads-web/tests/user-catalog/stars.csv > "$ref/user-catalog.availability.json"
 
 export PADS_NATIVE_REFERENCE_DIR="$ref"
 export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner

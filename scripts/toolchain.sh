@@ -40,7 +40,7 @@ ensure_wasm_bindgen() {
   local want have
   want="$(wasm_bindgen_version)"
   export PATH="$HOME/.cargo/bin:$PATH"
-  have="$(wasm-bindgen --version 2>/dev/null | awk '{print $2}')"
+  have="$(wasm-bindgen --version 2>/dev/null | awk '{print $2}' || true)"
   if [ "$have" != "$want" ]; then
     echo "installing wasm-bindgen-cli $want (found: ${have:-none}; a few minutes, once)" >&2
     _native_cargo install wasm-bindgen-cli --version "$want"

@@ -10,6 +10,11 @@ import init, * as pads from './pkg/pads_web.js';
 
 const $ = (id) => document.getElementById(id);
 const STORAGE_KEY = 'pads.scenario.v1';
+// The user catalog (CSV text and name) is kept under its own key when it is at most this many
+// characters (localStorage holds about 5 M characters per site); a larger one is used for the
+// session only, and the page says so.
+const CATALOG_KEY = 'pads.userCatalog.v1';
+const CATALOG_STORE_MAX_CHARS = 4 * 1024 * 1024;
 const CHARTS = {
   sky: { fn: (s, w, h) => pads.skyMapSvg(s, w, h), aspect: 0.52 },
   gaps: { fn: (s, w, h) => pads.gapChartSvg(s, w, h), aspect: 0.55 },
@@ -23,7 +28,10 @@ const state = {
   availability: null,
   svgs: {},          // chart name → SVG text on screen
   timings: [],       // recompute durations, ms
+  userCatalog: null, // {name, text, info, stored} of the loaded user catalog
+  montecarlo: null,  // the last Monte-Carlo result on screen
 };
+let limits = null;
 let rules = new Map();
 let presets = [];
 
@@ -161,6 +169,32 @@ function writeControls() {
   }
   const sl = doc.sun_longitude_deg;
   $('season').value = [0, 90, 180, 270].includes(sl) ? String(sl) : (sl === undefined ? '0' : '');
+  showCatalogState();
+}
+
+/** The catalog the analyses use, and the user catalog's controls. */
+function showCatalogState() {
+  const u = state.userCatalog;
+  const opt = $('catalog-user-option');
+  opt.disabled = !u;
+  opt.textContent = u ? `user: ${u.info.name} (${u.info.star_count} stars)` : 'user catalog (load a CSV file)';
+  $('user-catalog-clear').disabled = !u;
+  const c = state.scenario.catalog;
+  const shipped = { hipparcos: 'the shipped Hipparcos extract', seed1974: 'the shipped 1974 list' };
+  let text;
+  if (c === 'user') {
+    text = u
+      ? `Active: your catalog “${u.info.name}”, ${u.info.star_count} stars (${u.info.magnitude_system} magnitudes)`
+        + (u.stored ? ', kept in this browser.' : '; too large to keep in this browser: load it again after a reload.')
+      : 'Active: a user catalog, but none is loaded: load its CSV file, or choose a shipped catalog.';
+  } else {
+    text = `Active: ${shipped[c] || 'the catalog of the fidelity (Hipparcos; the 1974 list in 1974 mode)'}.`
+      + (u ? ` Your catalog “${u.info.name}” is loaded: choose “user” to use it.` : '');
+  }
+  $('catalog-active').textContent = text;
+  $('export-note').textContent = c === 'user'
+    ? 'The exported scenario says "catalog": "user": keep your catalog\'s CSV file with it.'
+    : '';
 }
 
 /** Units, ranges and defaults from the engine's rules, next to each control. */
@@ -245,16 +279,24 @@ function save() {
 
 function restore() {
   let stored = null;
-  try { stored = JSON.parse(localStorage.getItem(STORAGE_KEY) || 'null'); } catch (_) { stored = null; }
+  try {
+    const text = localStorage.getItem(STORAGE_KEY) || 'null';
+    pads.checkScenarioText(text);
+    stored = JSON.parse(text);
+  } catch (_) { stored = null; }
   const m = location.hash.match(/^#s=(.*)$/);
   if (m) {
     try {
-      const doc = JSON.parse(decodeURIComponent(m[1]));
+      const text = decodeURIComponent(m[1]);
+      // The same size and nesting limits as an imported file, before parsing.
+      pads.checkScenarioText(text);
+      const doc = JSON.parse(text);
+      if (doc === null || typeof doc !== 'object' || Array.isArray(doc)) throw new Error('not a JSON object');
       // The stored last-valid result belongs to this link only if it was saved with it.
       const sameDoc = stored && JSON.stringify(stored.scenario) === JSON.stringify(doc);
       return { scenario: doc, lastValid: sameDoc ? stored.lastValid : null };
-    } catch (_) {
-      $('other-errors').textContent = 'The scenario in the link is not valid JSON; showing the saved or default scenario.';
+    } catch (e) {
+      $('other-errors').textContent = `The scenario in the link cannot be read (${errorText(e)}); showing the saved or default scenario.`;
     }
   }
   if (stored && stored.scenario && typeof stored.scenario === 'object') return stored;
@@ -312,6 +354,52 @@ function showNote(name, text) {
   box.appendChild(p);
 }
 
+/** Fills a tbody with rows, reusing the row and cell elements already there (a recompute
+ *  changes texts, rarely the table's shape). A row is an array of cells or {cls, cells}; a cell
+ *  is a value (the text of a <td>) or {text, th, cls, note, colspan}. Text only: no value
+ *  reaches the DOM as markup. */
+function fillTable(tbody, rows) {
+  const trs = tbody.rows;
+  for (let i = 0; i < rows.length; i++) {
+    const cells = Array.isArray(rows[i]) ? rows[i] : rows[i].cells;
+    const rowCls = Array.isArray(rows[i]) ? '' : (rows[i].cls || '');
+    const tr = trs[i] || tbody.insertRow();
+    if (tr.className !== rowCls) tr.className = rowCls;
+    for (let j = 0; j < cells.length; j++) {
+      const c = cells[j] !== null && typeof cells[j] === 'object' ? cells[j] : { text: cells[j] };
+      const tag = c.th ? 'TH' : 'TD';
+      let cell = tr.cells[j];
+      if (!cell || cell.tagName !== tag) {
+        const fresh = document.createElement(tag);
+        if (c.th) fresh.scope = 'row';
+        if (cell) cell.replaceWith(fresh);
+        else tr.appendChild(fresh);
+        cell = fresh;
+      }
+      setCell(cell, c);
+    }
+    while (tr.cells.length > cells.length) tr.deleteCell(-1);
+  }
+  while (trs.length > rows.length) tbody.deleteRow(-1);
+}
+
+function setCell(cell, c) {
+  const text = c.text === null || c.text === undefined ? '' : String(c.text);
+  if (c.note) {
+    cell.textContent = text;
+    const span = document.createElement('span');
+    span.className = 'row-note';
+    span.textContent = c.note;
+    cell.appendChild(span);
+  } else if (cell.firstElementChild || cell.textContent !== text) {
+    cell.textContent = text;
+  }
+  const cls = c.cls || '';
+  if (cell.className !== cls) cell.className = cls;
+  const span = c.colspan || 1;
+  if (cell.colSpan !== span) cell.colSpan = span;
+}
+
 function renderAvailability(a) {
   state.availability = a;
   $('sighting-count').textContent = String(a.sightings.length);
@@ -321,8 +409,9 @@ function renderAvailability(a) {
   $('catalog-info').textContent = `${a.catalog.name}, ${a.catalog.star_count} stars`;
   const r = a.rejections;
   $('rejections').textContent = `mag ${r.magnitude}, sun ${r.sun}, gimbal ${r.gimbal}, earth ${r.earth}, moon ${r.moon}`;
-  const rows = a.sightings.map((s, i) => `<tr><td>${i + 1}</td><td>${fmt(s.t_s, 1)}</td><td>${fmt(s.orbit_angle_deg, 3)}</td><td>${fmt(s.gimbal_relative_deg, 2)}</td><td>${s.crossing}</td><td>${escapeHtml(s.star.name)}</td><td>${fmt(s.star.mag, 2)}</td><td>${fmt(s.gap_after_deg, 2)}</td><td>${fmt(s.margins.sun_deg, 1)}</td></tr>`);
-  $('sightings').innerHTML = rows.join('');
+  fillTable($('sightings'), a.sightings.map((s, i) => [i + 1, fmt(s.t_s, 1), fmt(s.orbit_angle_deg, 3),
+    fmt(s.gimbal_relative_deg, 2), s.crossing, s.star.name, fmt(s.star.mag, 2), fmt(s.gap_after_deg, 2),
+    fmt(s.margins.sun_deg, 1)]));
 }
 
 function renderCovariance(c) {
@@ -334,29 +423,28 @@ function renderCovariance(c) {
 
 function renderBudget(b) {
   const groups = { star_tracker: 'Star tracker', gyro_reference: 'Gyro reference', computation: 'Computation' };
-  const cells = (v) => v.map((x) => `<td>${fmt(x, 2)}</td>`).join('');
+  const cells = (v) => v.map((x) => fmt(x, 2));
   const rows = [];
   for (const [g, label] of Object.entries(groups)) {
     for (const r of b.rows.filter((x) => x.group === g)) {
-      rows.push(`<tr><td>${label}</td><td>${escapeHtml(r.name)}</td>${cells(r.sigma_arcsec)}<td>${escapeHtml(r.source)}</td><td>${r.report_arcsec ?? '—'}</td></tr>`);
+      rows.push([label, { text: r.name, note: r.note }, ...cells(r.sigma_arcsec), r.source, r.report_arcsec ?? '—']);
     }
     const sub = b.subtotals.find((x) => x.group === g);
-    if (sub) rows.push(`<tr class="subtotal"><td>${label}</td><td>subtotal, RSS</td>${cells(sub.rss_arcsec)}<td></td><td></td></tr>`);
+    if (sub) rows.push({ cls: 'subtotal', cells: [label, 'subtotal, RSS', ...cells(sub.rss_arcsec), '', ''] });
   }
-  rows.push(`<tr class="total"><td></td><th scope="row">total, RSS</th>${cells(b.total_arcsec)}<td></td><td></td></tr>`);
-  const verdict = b.meets_goal.map((ok, i) => `<td class="${ok ? 'pass' : 'fail'}">${ok ? 'pass' : 'fail'} (${fmt(b.margin_arcsec[i], 2)})</td>`).join('');
-  rows.push(`<tr class="goal"><td></td><th scope="row">goal ${fmt(b.goal_arcsec, 2)}″: margin</th>${verdict}<td></td><td></td></tr>`);
-  $('budget-rows').innerHTML = rows.join('');
+  rows.push({ cls: 'total', cells: ['', { text: 'total, RSS', th: true }, ...cells(b.total_arcsec), '', ''] });
+  const verdict = b.meets_goal.map((ok, i) => ({ text: `${ok ? 'pass' : 'fail'} (${fmt(b.margin_arcsec[i], 2)})`, cls: ok ? 'pass' : 'fail' }));
+  rows.push({ cls: 'goal', cells: ['', { text: `goal ${fmt(b.goal_arcsec, 2)}″: margin`, th: true }, ...verdict, '', ''] });
+  fillTable($('budget-rows'), rows);
   $('budget-note').textContent = b.notes.join(' ');
 }
 
 function renderComparison(list) {
   const label = { seed1974: '1974 program', corrected: 'corrected' };
-  $('comparison').innerHTML = list.map((c) => `<tr><th scope="row">${label[c.fidelity]}</th><td>${escapeHtml(c.catalog)}</td><td>${c.count}</td><td>${fmt(c.max_gap_deg, 2)}°</td><td>${fmt(c.mean_gap_deg, 2)}°</td><td>${fmt(c.orbit_period_s, 1)} s</td><td>${c.mean_sigma_arcsec.map((x) => fmt(x, 2)).join(' / ')} ″</td><td>${fmt(Math.max(...c.final_bias_sigma_deg_per_h), 4)} °/h</td></tr>`).join('');
-}
-
-function escapeHtml(s) {
-  return String(s).replace(/[&<>"']/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;' }[c]));
+  fillTable($('comparison'), list.map((c) => [{ text: label[c.fidelity], th: true }, c.catalog, c.count,
+    `${fmt(c.max_gap_deg, 2)}°`, `${fmt(c.mean_gap_deg, 2)}°`, `${fmt(c.orbit_period_s, 1)} s`,
+    `${c.mean_sigma_arcsec.map((x) => fmt(x, 2)).join(' / ')} ″`,
+    `${fmt(Math.max(...c.final_bias_sigma_deg_per_h), 4)} °/h`]));
 }
 
 function errorText(e) {
@@ -390,7 +478,7 @@ function renderAll(doc) {
     marks[name] = performance.now() - tc;
   }
   if ('ok' in comparison) renderComparison(comparison.ok);
-  else $('comparison').innerHTML = `<tr><td colspan="8">${escapeHtml(errorText(comparison.err))}</td></tr>`;
+  else fillTable($('comparison'), [[{ text: errorText(comparison.err), colspan: 8 }]]);
   if ('ok' in cov) {
     state.covariance = cov.ok;
     renderCovariance(cov.ok);
@@ -400,7 +488,7 @@ function renderAll(doc) {
   }
   if ('ok' in budget) renderBudget(budget.ok);
   else {
-    $('budget-rows').innerHTML = '';
+    fillTable($('budget-rows'), []);
     $('budget-note').textContent = errorText(budget.err);
   }
   state.breakdown = { engineMs: t1 - t0, domMs: performance.now() - t1, tableMs: t2 - t1, ...marks };
@@ -409,6 +497,7 @@ function renderAll(doc) {
 function recompute() {
   const t0 = performance.now();
   const doc = state.scenario;
+  $('scenario-title').textContent = typeof doc.name === 'string' && doc.name !== '' ? `Scenario: ${doc.name}` : '';
   const v = pads.validate(doc);
   showErrors(v.errors);
   const tv = performance.now();
@@ -417,6 +506,7 @@ function recompute() {
       renderAll(doc);
       state.lastValid = structuredClone(doc);
       $('stale').hidden = true;
+      $('mc-stale').hidden = !state.montecarlo || state.montecarlo.doc === JSON.stringify(doc);
     } catch (e) {
       $('other-errors').textContent = errorText(e);
       $('stale').hidden = state.lastValid === null;
@@ -523,7 +613,7 @@ function runSweep() {
     $('sweep-status').textContent = `The sweep worker failed: ${e.message}`;
     finishSweep();
   };
-  worker.postMessage({ job: 'sweep', scenario: doc, days, width: w, height: h });
+  worker.postMessage({ job: 'sweep', scenario: doc, days, width: w, height: h, userCatalog: workerCatalog() });
 }
 
 function finishSweep() {
@@ -538,6 +628,179 @@ function cancelSweep() {
   if (!worker) return;
   finishSweep();
   $('sweep-status').textContent = 'Cancelled.';
+}
+
+// ---------- the user catalog ----------
+
+/** The text of a user-catalog error: line, column and value of the bad cell. */
+function catalogErrorText(e) {
+  if (e && e.kind === 'catalog') {
+    const where = [e.line ? `line ${e.line}` : '', e.column ? `column ${e.column}` : ''].filter(Boolean).join(', ');
+    return `${where ? `${where}: ` : ''}${e.reason}: “${e.value}” (expected: ${e.expected})`;
+  }
+  return errorText(e);
+}
+
+/** Makes a catalog the engine's user catalog; keeps it in localStorage when `persist` and it is
+ *  small enough. Throws the engine's error (nothing changes then). */
+function useUserCatalog(name, text, persist) {
+  const info = pads.loadUserCatalog(text, name);
+  let stored = !persist;
+  if (persist) {
+    try {
+      if (text.length <= CATALOG_STORE_MAX_CHARS) {
+        localStorage.setItem(CATALOG_KEY, JSON.stringify({ name, text }));
+        stored = true;
+      } else {
+        localStorage.removeItem(CATALOG_KEY);
+      }
+    } catch (_) {
+      try { localStorage.removeItem(CATALOG_KEY); } catch (_) { /* storage disabled */ }
+    }
+  }
+  state.userCatalog = { name, text, info, stored };
+}
+
+async function loadCatalogFile(file) {
+  $('user-catalog-error').textContent = '';
+  if (file.size > limits.user_catalog_bytes) {
+    $('user-catalog-error').textContent = `${file.name}: ${file.size} bytes: a user catalog may have at most ${limits.user_catalog_bytes} bytes`;
+    return;
+  }
+  const text = await file.text();
+  const name = file.name.replace(/\.[^.]*$/, '') || 'user';
+  try {
+    useUserCatalog(name, text, true);
+  } catch (e) {
+    $('user-catalog-error').textContent = `${file.name}: ${catalogErrorText(e)}`;
+    return;
+  }
+  state.scenario.catalog = 'user';
+  writeControls();
+  recompute();
+}
+
+function clearUserCatalog() {
+  pads.clearUserCatalog();
+  try { localStorage.removeItem(CATALOG_KEY); } catch (_) { /* storage disabled */ }
+  state.userCatalog = null;
+  $('user-catalog-error').textContent = '';
+  if (state.scenario.catalog === 'user') deletePath(state.scenario, 'catalog');
+  writeControls();
+  recompute();
+}
+
+/** The user catalog kept by an earlier visit, if any. */
+function restoreUserCatalog() {
+  let saved = null;
+  try { saved = JSON.parse(localStorage.getItem(CATALOG_KEY) || 'null'); } catch (_) { saved = null; }
+  if (!saved || typeof saved.text !== 'string' || typeof saved.name !== 'string') return;
+  try {
+    useUserCatalog(saved.name, saved.text, false);
+  } catch (e) {
+    $('user-catalog-error').textContent = `The user catalog kept in this browser cannot be read: ${catalogErrorText(e)}`;
+  }
+}
+
+/** What a worker needs to analyse the document as the page does. */
+function workerCatalog() {
+  const u = state.userCatalog;
+  return u ? { name: u.name, text: u.text } : null;
+}
+
+// ---------- the Monte-Carlo check, in a worker ----------
+
+let mcWorker = null;
+let mcTimer = 0;
+
+function runMonteCarlo() {
+  const doc = state.lastValid;
+  if (!doc) return;
+  stopMonteCarlo();
+  const runs = Number($('mc-runs').value);
+  const seed = Number($('mc-seed').value);
+  let size;
+  try {
+    size = pads.montecarloSize(doc);
+  } catch (e) {
+    $('mc-status').textContent = errorText(e);
+    return;
+  }
+  const box = $('chart-montecarlo');
+  const w = Math.max(320, Math.min(1600, Math.round(box.clientWidth / 10) * 10 || 800));
+  const h = Math.round(w * 0.62);
+  const docText = JSON.stringify(doc);
+  mcWorker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+  $('mc-run').disabled = true;
+  $('mc-cancel').disabled = false;
+  $('mc-progress').removeAttribute('value');
+  const t0 = performance.now();
+  const steps = runs * size.updates;
+  const running = () => `Running ${runs} runs × ${size.updates} updates (${steps} steps): ${((performance.now() - t0) / 1000).toFixed(1)} s…`;
+  $('mc-status').textContent = running();
+  mcTimer = setInterval(() => { $('mc-status').textContent = running(); }, 250);
+  mcWorker.onmessage = (ev) => {
+    const m = ev.data;
+    if (m.type === 'progress') {
+      if (m.done > 0) $('mc-progress').value = m.done / m.total;
+      return;
+    }
+    if (m.type === 'done') {
+      state.montecarlo = { result: m.result, doc: docText };
+      renderMonteCarlo(m.result);
+      showSvg('montecarlo', m.svg);
+      $('mc-stale').hidden = docText === JSON.stringify(state.lastValid);
+      stopMonteCarlo();
+      $('mc-status').textContent = `${runs} runs × ${size.updates} updates in ${((performance.now() - t0) / 1000).toFixed(1)} s (seed ${seed}).`;
+      return;
+    }
+    stopMonteCarlo();
+    $('mc-status').textContent = m.message;
+  };
+  mcWorker.onerror = (e) => {
+    stopMonteCarlo();
+    $('mc-status').textContent = `The Monte-Carlo worker failed: ${e.message}`;
+  };
+  mcWorker.postMessage({ job: 'montecarlo', scenario: doc, runs, seed, width: w, height: h, userCatalog: workerCatalog() });
+}
+
+function stopMonteCarlo() {
+  if (mcWorker) mcWorker.terminate();
+  mcWorker = null;
+  clearInterval(mcTimer);
+  $('mc-run').disabled = false;
+  $('mc-cancel').disabled = true;
+  $('mc-progress').value = 0;
+}
+
+function cancelMonteCarlo() {
+  if (!mcWorker) return;
+  stopMonteCarlo();
+  $('mc-status').textContent = 'Cancelled.';
+}
+
+function renderMonteCarlo(r) {
+  $('mc-nees').textContent = `${fmt(r.mean_nees, 3)} (${r.nees_dof})`;
+  $('mc-bound').textContent = `${fmt(r.nees_interval_95[0], 3)} – ${fmt(r.nees_interval_95[1], 3)}`;
+  $('mc-inside').textContent = `${fmt(100 * r.fraction_pre_nees_inside_95, 1)} % / ${fmt(100 * r.fraction_post_nees_inside_95, 1)} %`;
+  const [lo, hi] = r.variance_ratio_bounds_99_family;
+  $('mc-ratio').textContent = `${r.all_variance_ratios_within_bounds ? 'all within' : 'NOT all within'} ${fmt(lo, 3)}–${fmt(hi, 3)} (99 % family); largest |s²/σ² − 1| ${fmt(r.max_variance_ratio_deviation, 3)}`;
+  const last = r.updates[r.updates.length - 1];
+  fillTable($('mc-axes'), last ? ['roll', 'pitch', 'yaw'].map((axis, i) => [{ text: axis, th: true },
+    fmt(last.covariance_post_sigma_arcsec[i], 3), fmt(last.sample_post_rms_arcsec[i], 3),
+    fmt(last.sample_post_rms_arcsec[i] / last.covariance_post_sigma_arcsec[i], 3),
+    fmt(last.covariance_post_bias_sigma_deg_per_h[i], 5), fmt(last.sample_post_bias_rms_deg_per_h[i], 5)]) : []);
+}
+
+function montecarloCsv(r) {
+  const axes = (p) => ['roll', 'pitch', 'yaw'].map((a) => `${p}_${a}`);
+  const head = ['t_s', ...axes('covariance_pre_sigma_arcsec'), ...axes('sample_pre_rms_arcsec'),
+    ...axes('covariance_post_sigma_arcsec'), ...axes('sample_post_rms_arcsec'),
+    ...axes('covariance_post_bias_sigma_deg_per_h'), ...axes('sample_post_bias_rms_deg_per_h'), 'nees_pre', 'nees_post'];
+  const rows = r.updates.map((u) => [u.t_s, ...u.covariance_pre_sigma_arcsec, ...u.sample_pre_rms_arcsec,
+    ...u.covariance_post_sigma_arcsec, ...u.sample_post_rms_arcsec, ...u.covariance_post_bias_sigma_deg_per_h,
+    ...u.sample_post_bias_rms_deg_per_h, u.nees_pre, u.nees_post].join(','));
+  return [head.join(','), ...rows].join('\n') + '\n';
 }
 
 // ---------- wiring ----------
@@ -603,7 +866,13 @@ function attach() {
     if (!file) return;
     $('import-error').textContent = '';
     try {
-      const doc = JSON.parse(await file.text());
+      // Limits before reading and parsing: the file's size, then the JSON nesting depth.
+      if (file.size > limits.scenario_bytes) {
+        throw new Error(`${file.size} bytes: a scenario file may have at most ${limits.scenario_bytes} bytes`);
+      }
+      const text = await file.text();
+      pads.checkScenarioText(text);
+      const doc = JSON.parse(text);
       if (doc === null || typeof doc !== 'object' || Array.isArray(doc)) throw new Error('a scenario is a JSON object');
       loadDocument(doc);
     } catch (e) {
@@ -626,6 +895,20 @@ function attach() {
     b.addEventListener('click', () => downloadChart(b.dataset.download, b.dataset.format));
   }
   $('sweep-run').addEventListener('click', runSweep);
+  $('mc-run').addEventListener('click', runMonteCarlo);
+  $('mc-cancel').addEventListener('click', cancelMonteCarlo);
+  $('download-mc-csv').addEventListener('click', () => {
+    if (state.montecarlo) download('pads-montecarlo.csv', 'text/csv', montecarloCsv(state.montecarlo.result));
+  });
+  $('download-mc-json').addEventListener('click', () => {
+    if (state.montecarlo) download('pads-montecarlo.json', 'application/json', JSON.stringify(state.montecarlo.result, null, 2));
+  });
+  $('user-catalog-file').addEventListener('change', async (ev) => {
+    const file = ev.target.files[0];
+    ev.target.value = '';
+    if (file) await loadCatalogFile(file);
+  });
+  $('user-catalog-clear').addEventListener('click', clearUserCatalog);
   $('sweep-cancel').addEventListener('click', cancelSweep);
   let resizeTimer = 0;
   window.addEventListener('resize', () => {
@@ -638,6 +921,8 @@ async function main() {
   const t0 = performance.now();
   await init();
   rules = new Map(pads.rules().map((r) => [r.field, r]));
+  limits = pads.inputLimits();
+  restoreUserCatalog();
   presets = pads.presets();
   const gyros = pads.gyroPresets();
   for (const g of gyros) {

@@ -1,7 +1,9 @@
-// Long analyses off the main thread: season sweeps (and, when the core has them, Monte-Carlo
-// runs). One job per worker; the page cancels a job by terminating its worker.
+// Long analyses off the main thread: season sweeps and Monte-Carlo checks. One job per worker;
+// the page cancels a job by terminating its worker. `userCatalog` ({name, text} or null) is the
+// page's user catalog, loaded into this worker's engine first.
 //
-// Messages in:  {job: 'sweep', scenario, days, width, height}
+// Messages in:  {job: 'sweep', scenario, days, width, height, userCatalog}
+//               {job: 'montecarlo', scenario, runs, seed, width, height, userCatalog}
 // Messages out: {type: 'progress', done, total} · {type: 'done', result, svg} ·
 //               {type: 'error', message, kind, field}
 
@@ -13,6 +15,15 @@ self.onmessage = async (ev) => {
   const m = ev.data;
   try {
     await ready;
+    if (m.userCatalog) pads.loadUserCatalog(m.userCatalog.text, m.userCatalog.name);
+    if (m.job === 'montecarlo') {
+      const result = pads.montecarlo(m.scenario, m.runs, m.seed, (done, total) => {
+        self.postMessage({ type: 'progress', done, total });
+      });
+      const svg = pads.montecarloChartSvg(m.scenario, m.runs, m.seed, m.width, m.height);
+      self.postMessage({ type: 'done', result, svg });
+      return;
+    }
     if (m.job !== 'sweep') throw new Error(`unknown job ${m.job}`);
     let last = 0;
     const result = pads.sweep(m.scenario, m.days, (done, total) => {

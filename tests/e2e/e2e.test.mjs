@@ -275,6 +275,378 @@ test('the page loads, matches the CLI, keeps its state and reports invalid input
   assert.deepEqual(consoleErrors, [], 'no console errors, no foreign requests');
 });
 
+/** Loads the page (optionally at a URL suffix) and waits until it is ready. */
+async function open(suffix = '') {
+  await page.goto(`${baseUrl}${suffix}`);
+  await page.waitForSelector('body[data-ready="true"]', { timeout: 60_000 });
+}
+
+/** Imports a scenario file through the page's file input; waits for the recompute. */
+async function importFile(file) {
+  const n = await recomputes();
+  await page.setInputFiles('#import-scenario', file);
+  await page.waitForFunction((k) => Number(document.body.dataset.recomputes) > k, n);
+  await page.setInputFiles('#import-scenario', []);
+}
+
+/** Loads a user catalog file through the page's file input and waits for its effect. */
+async function loadCatalog(file) {
+  const n = await recomputes();
+  await page.setInputFiles('#user-catalog-file', file);
+  await page.waitForFunction((k) => Number(document.body.dataset.recomputes) > k
+    || document.getElementById('user-catalog-error').textContent !== '', n);
+  await page.setInputFiles('#user-catalog-file', []);
+}
+
+const USER_CSV = path.join(ROOT, 'crates', 'pads-web', 'tests', 'user-catalog', 'stars.csv');
+
+test('files and links are read within size and nesting limits', async () => {
+  const errors = consoleErrors.length;
+  await open();
+  const before = await page.evaluate(() => JSON.stringify(window.padsState.scenario));
+  const limits = await page.evaluate(() => window.padsApi.inputLimits());
+  assert.equal(limits.scenario_bytes, 4 * 1024 * 1024);
+  assert.equal(limits.json_depth, 32);
+
+  // Too large: refused by size before it is read.
+  const big = path.join(OUT, 'too-large.json');
+  writeFileSync(big, `{"name": "${'x'.repeat(limits.scenario_bytes)}"}`);
+  await page.setInputFiles('#import-scenario', big);
+  await page.waitForFunction(() => document.getElementById('import-error').textContent !== '');
+  assert.match(await page.textContent('#import-error'),
+    new RegExp(`^too-large\\.json: \\d+ bytes: a scenario file may have at most ${limits.scenario_bytes} bytes$`));
+  await page.setInputFiles('#import-scenario', []);
+
+  // Nested too deeply (small, but 10 000 levels): refused before JSON.parse.
+  const deep = path.join(OUT, 'too-deep.json');
+  writeFileSync(deep, `{"name": ${'['.repeat(10_000)}1${']'.repeat(10_000)}}`);
+  await page.setInputFiles('#import-scenario', deep);
+  await page.waitForFunction(() => /nested/.test(document.getElementById('import-error').textContent));
+  assert.equal((await page.textContent('#import-error')).trim(),
+    'too-deep.json: (document) = nesting depth > 32: scenario file nested too deeply (allowed: at most 32 nested arrays and objects)');
+  await page.setInputFiles('#import-scenario', []);
+  assert.equal(await page.evaluate(() => JSON.stringify(window.padsState.scenario)), before,
+    'a refused file changes nothing');
+
+  // The same limit on a link.
+  await open(`#s=${encodeURIComponent(`{"name": ${'['.repeat(100)}${']'.repeat(100)}}`)}`);
+  assert.match(await page.textContent('#other-errors'), /^The scenario in the link cannot be read \(.*at most 32 nested arrays and objects\)/);
+
+  // A user catalog over its size limit: refused before it is read.
+  const bigCsv = path.join(OUT, 'too-large.csv');
+  writeFileSync(bigCsv, `ra_deg,dec_deg,vmag\n${'1,2,3\n'.repeat(Math.ceil(limits.user_catalog_bytes / 6) + 1)}`);
+  await loadCatalog(bigCsv);
+  assert.match(await page.textContent('#user-catalog-error'),
+    new RegExp(`^too-large\\.csv: \\d+ bytes: a user catalog may have at most ${limits.user_catalog_bytes} bytes$`));
+  rmSync(bigCsv);
+  rmSync(big);
+  assert.deepEqual(consoleErrors.slice(errors), [], 'no console errors, no foreign requests');
+});
+
+test('no user string reaches the page as markup', async () => {
+  const errors = consoleErrors.length;
+  await open();
+  // Every string a user controls that the page shows: the scenario name, budget row names and
+  // notes, star names of a user catalog (sightings table), the catalog's file name (active
+  // catalog line), an invalid value (its error message) and a bad catalog cell (its error).
+  const evil = (tag) => `<img src=x onerror="window.__pwned='${tag}'"><b>${tag}</b>`;
+  const dir = mkdtempSync(path.join(OUT, 'xss-'));
+  const csvName = '<img src=x onerror=alert(1)>.csv';
+  const csv = readFileSync(USER_CSV, 'utf8').split('\n');
+  csv[1] = csv[1].replace('"Sirius"', `"${evil('star').replace(/"/g, '""')}"`);
+  writeFileSync(path.join(dir, csvName), csv.join('\n'));
+  await loadCatalog(path.join(dir, csvName));
+  assert.equal(await page.textContent('#user-catalog-error'), '');
+  const doc = {
+    name: evil('name'),
+    catalog: 'user',
+    fidelity: 'seed1974',
+    budget: { rows: [{ group: 'computation', name: evil('row'), sigma_arcsec: 1, note: evil('note') }] },
+  };
+  const file = path.join(dir, 'scenario.json');
+  writeFileSync(file, JSON.stringify(doc));
+  await importFile(file);
+  assert.equal(await page.evaluate(() => window.padsState.lastValid !== null && document.getElementById('stale').hidden), true);
+  assert.equal(await page.textContent('#scenario-title'), `Scenario: ${evil('name')}`);
+  const budget = await page.textContent('#budget-rows');
+  assert.ok(budget.includes(evil('row')) && budget.includes(evil('note')), budget);
+  assert.ok((await page.textContent('#sightings')).includes(evil('star')), 'the star name as text');
+  assert.ok((await page.textContent('#catalog-active')).includes('<img src=x onerror=alert(1)>'));
+  await change('#mag-limit', evil('value'));
+  assert.ok((await page.textContent('#mag-limit-error')).includes('<img src=x onerror'));
+  const bad = path.join(dir, 'bad.csv');
+  writeFileSync(bad, `ra_deg,dec_deg,vmag\n1,${evil('cell').replace(/"/g, '""').replace(/^/, '"')}",3\n`);
+  await page.setInputFiles('#user-catalog-file', bad);
+  await page.waitForFunction(() => document.getElementById('user-catalog-error').textContent !== '');
+  assert.ok((await page.textContent('#user-catalog-error')).includes('<b>cell</b>'));
+  // Nothing was injected: no <img> outside the chart boxes, no <b> at all, no handler ran.
+  const injected = await page.evaluate(() => ({
+    imgs: [...document.querySelectorAll('img')].filter((i) => !i.parentElement.classList.contains('chart')).length,
+    bolds: document.querySelectorAll('b').length,
+    pwned: window.__pwned ?? null,
+  }));
+  await page.waitForTimeout(300); // an onerror would have fired by now
+  assert.deepEqual(injected, { imgs: 0, bolds: 0, pwned: null });
+  assert.equal(await page.evaluate(() => window.__pwned ?? null), null);
+  await page.screenshot({ path: path.join(OUT, '06-markup-as-text.png'), fullPage: true });
+  // Back to the shipped catalog for what follows.
+  await page.click('#user-catalog-clear');
+  rmSync(dir, { recursive: true, force: true });
+  assert.deepEqual(consoleErrors.slice(errors), [], 'no console errors, no foreign requests');
+});
+
+/** A small seeded PRNG (mulberry32): the same 50 scenarios on every run. */
+function prng(seed) {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+/** A random scenario from the engine's rules: each field present or absent, a value drawn
+ *  uniformly inside its rule's bounds (full double precision), mutually exclusive fields never
+ *  together. The cost drivers are drawn from narrower ranges than their rules allow
+ *  (magnitude limit ≤ 4.5, duration ≤ 1 day) so that 50 recomputes stay within seconds; some
+ *  cross-field rules (e.g. settle_s < duration_s) are left to validation, which filters. */
+function randomScenario(rand, rules, gyroPresets) {
+  const rule = (f) => rules.find((r) => r.field === f);
+  const value = (f, lo, hi) => {
+    const r = rule(f);
+    const min = Math.max(r.min, lo ?? -Infinity);
+    const max = Math.min(r.max, hi ?? Infinity);
+    let v;
+    do { v = min + (max - min) * rand(); } while ((r.min_bound === 'exclusive' && v <= r.min) || (r.max_bound === 'exclusive' && v >= r.max));
+    return r.integer ? Math.round(v) : v;
+  };
+  const maybe = (p = 0.5) => rand() < p;
+  const pick = (xs) => xs[Math.floor(rand() * xs.length)];
+  const set = (doc, f, v) => {
+    const keys = f.split('.');
+    let o = doc;
+    for (const k of keys.slice(0, -1)) o = (o[k] ??= {});
+    o[keys[keys.length - 1]] = v;
+  };
+  const doc = {};
+  const text = () => pick(['GEO trade #1', 'Ünïcödé ★ σ 3.6″', 'a "quoted" & <tagged> % name', 'x'.repeat(200), '']);
+  if (maybe()) doc.name = text();
+  if (maybe()) set(doc, 'orbit.preset', pick(['geo', 'geo1974', 'leo500']));
+  else if (maybe()) set(doc, 'orbit.altitude_km', value('orbit.altitude_km', 500, 36000));
+  else if (maybe()) set(doc, 'orbit.radius_km', value('orbit.radius_km', 7000, 43000));
+  for (const f of ['orbit.inclination_deg', 'orbit.raan_deg']) if (maybe(0.3)) set(doc, f, value(f));
+  const dated = maybe(0.4);
+  if (dated) {
+    const t = Date.UTC(1900, 0, 1) + rand() * (Date.UTC(2100, 0, 1) - Date.UTC(1900, 0, 1));
+    doc.epoch_utc = new Date(Math.floor(t / 1000) * 1000).toISOString().replace('.000Z', 'Z');
+    if (maybe(0.3)) set(doc, 'tracker.moon_exclusion_deg', value('tracker.moon_exclusion_deg', 0, 30));
+  } else if (maybe()) doc.sun_longitude_deg = value('sun_longitude_deg');
+  if (maybe(0.3)) doc.catalog = pick(['hipparcos', 'seed1974']);
+  if (maybe(0.3)) doc.fidelity = pick(['corrected', 'seed1974']);
+  if (maybe()) set(doc, 'tracker.boresight', pick(['zenith', '45N', 'N', '45S', 'S']));
+  else if (maybe()) set(doc, 'tracker.boresight_deg', value('tracker.boresight_deg'));
+  if (maybe()) {
+    const lo = value('tracker.gimbal_min_deg', -90, 0);
+    set(doc, 'tracker.gimbal_min_deg', lo);
+    set(doc, 'tracker.gimbal_max_deg', value('tracker.gimbal_max_deg', lo + 1, 90));
+  }
+  if (maybe()) set(doc, 'tracker.mag_limit', value('tracker.mag_limit', 1, 4.5));
+  for (const f of ['tracker.sun_exclusion_deg', 'tracker.earth_margin_deg', 'tracker.cross_scan_fov_deg']) {
+    if (maybe(0.3)) set(doc, f, value(f, 0, 60));
+  }
+  if (maybe(0.3)) set(doc, 'tracker.noise_arcsec', value('tracker.noise_arcsec', 0, 60));
+  else if (maybe(0.3)) {
+    set(doc, 'tracker.noise_cross_scan_arcsec', value('tracker.noise_cross_scan_arcsec', 0, 60));
+    set(doc, 'tracker.noise_along_scan_arcsec', value('tracker.noise_along_scan_arcsec', 0, 60));
+  }
+  if (maybe(0.3)) set(doc, 'gyro.preset', pick(gyroPresets));
+  else {
+    if (maybe(0.3)) set(doc, 'gyro.sigma_v_arcsec_per_sqrt_s', value('gyro.sigma_v_arcsec_per_sqrt_s', 0, 1));
+    else if (maybe(0.3)) set(doc, 'gyro.arw_deg_per_sqrt_h', value('gyro.arw_deg_per_sqrt_h', 0, 0.02));
+    const u = pick(['gyro.sigma_u_arcsec_per_s3_2', 'gyro.rrw_deg_per_h3_2', 'gyro.bias_stability_deg_per_h', null]);
+    if (u) set(doc, u, value(u, 0, u === 'gyro.sigma_u_arcsec_per_s3_2' ? 1e-3 : 0.05));
+    for (const f of ['gyro.angle_white_noise_arcsec', 'gyro.quantization_arcsec']) if (maybe(0.2)) set(doc, f, value(f, 0, 5));
+  }
+  if (maybe(0.4)) {
+    const a = rule('filter.initial_attitude_sigma_arcsec[]');
+    const draw = () => a.min + (Math.min(a.max, 7200) - a.min) * (rand() || 0.5);
+    set(doc, 'filter.initial_attitude_sigma_arcsec', [draw(), draw(), draw()]);
+  }
+  if (maybe(0.3)) set(doc, 'filter.initial_bias_sigma_deg_per_h', value('filter.initial_bias_sigma_deg_per_h', 0, 10));
+  if (maybe(0.4)) {
+    const d = value('filter.duration_s', 3600, 86_400);
+    set(doc, 'filter.duration_s', d);
+    if (maybe()) set(doc, 'filter.settle_s', value('filter.settle_s', 0, d));
+  }
+  if (maybe(0.3)) {
+    set(doc, 'budget.goal_arcsec', value('budget.goal_arcsec', 0, 30));
+    if (maybe()) {
+      set(doc, 'budget.rows', [
+        { group: 'star_tracker', name: text() || 'row', sigma_arcsec: value('budget.rows[].sigma_arcsec', 0, 5) },
+        { group: 'computation', name: 'from covariance', from_covariance: 'tracker_noise', note: text() },
+      ]);
+    }
+  }
+  return doc;
+}
+
+test('random valid scenarios round-trip exactly through the link, localStorage and export/import', async () => {
+  const errors = consoleErrors.length;
+  await open();
+  const rules = await page.evaluate(() => window.padsApi.rules());
+  const gyros = (await page.evaluate(() => window.padsApi.gyroPresets())).map((g) => g.preset);
+  const rand = prng(20260315);
+  const docs = [];
+  let tried = 0;
+  while (docs.length < 50 && tried < 1000) {
+    tried++;
+    const doc = randomScenario(rand, rules, gyros);
+    if (await page.evaluate((d) => window.padsApi.validate(d).valid, doc)) docs.push(doc);
+  }
+  assert.equal(docs.length, 50, `50 valid scenarios from ${tried} drawn`);
+  const dir = mkdtempSync(path.join(OUT, 'roundtrip-'));
+  const stateNow = () => page.evaluate(() => ({
+    scenario: window.padsState.scenario,
+    link: JSON.parse(decodeURIComponent(location.hash.replace(/^#s=/, ''))),
+    stored: JSON.parse(localStorage.getItem('pads.scenario.v1')).scenario,
+    valid: document.getElementById('stale').hidden && window.padsState.lastValid !== null,
+  }));
+  for (const [i, doc] of docs.entries()) {
+    const file = path.join(dir, `${i}.json`);
+    writeFileSync(file, JSON.stringify(doc));
+    await importFile(file);
+    const imported = await stateNow();
+    assert.deepEqual(imported, { scenario: doc, link: doc, stored: doc, valid: true }, `#${i} imported`);
+    assert.deepEqual(JSON.parse(await downloaded('#export-scenario')), doc, `#${i} exported`);
+    // The link alone (a fresh tab would have no storage: the storage is cleared first).
+    const hash = await page.evaluate(() => location.hash);
+    await page.evaluate(() => localStorage.removeItem('pads.scenario.v1'));
+    await open(hash);
+    assert.deepEqual((await stateNow()).scenario, doc, `#${i} from the link`);
+    // Storage alone (the page without a link).
+    await open();
+    assert.deepEqual((await stateNow()).scenario, doc, `#${i} from localStorage`);
+  }
+  rmSync(dir, { recursive: true, force: true });
+  assert.deepEqual(consoleErrors.slice(errors), [], 'no console errors, no foreign requests');
+});
+
+test('a user catalog replaces the shipped one, is kept, and can be dropped', async () => {
+  const errors = consoleErrors.length;
+  await open();
+  const doc = { fidelity: 'seed1974', tracker: { gimbal_min_deg: -40, gimbal_max_deg: 40 } };
+  const file = path.join(OUT, 'user-catalog-scenario.json');
+  writeFileSync(file, JSON.stringify(doc));
+  await importFile(file);
+  const shipped = cli(['availability'], doc);
+  assert.equal((await page.textContent('#sighting-count')).trim(), String(shipped.sightings.length));
+
+  // A bad file: line, column and value; nothing changes.
+  const bad = path.join(OUT, 'bad-catalog.csv');
+  writeFileSync(bad, 'ra_deg,dec_deg,vmag\n10,20,3\n400,20,3\n');
+  await loadCatalog(bad);
+  assert.match(await page.textContent('#user-catalog-error'), /^bad-catalog\.csv: line 3, column ra_deg: .*“400”/);
+  assert.equal(await page.isDisabled('#catalog-user-option'), true);
+
+  await loadCatalog(USER_CSV);
+  assert.equal(await page.textContent('#user-catalog-error'), '');
+  const withUser = { ...doc, catalog: 'user' };
+  assert.deepEqual(await page.evaluate(() => window.padsState.scenario), withUser);
+  assert.equal(await page.inputValue('#catalog'), 'user');
+  assert.match(await page.textContent('#catalog-active'), /^Active: your catalog “stars”, 250 stars .*kept in this browser\.$/);
+  const native = execFileSync('cargo', ['run', '-q', '-p', 'pads-cli', '--', 'availability', '--catalog-csv', USER_CSV], {
+    cwd: ROOT, input: JSON.stringify(withUser), encoding: 'utf8', maxBuffer: 64 << 20,
+  });
+  const user = JSON.parse(native);
+  assert.notEqual(user.sightings.length, shipped.sightings.length, 'the catalog matters');
+  const shown1 = await shown();
+  assert.deepEqual(shown1, {
+    count: String(user.sightings.length),
+    maxGap: `${gapText(user.gaps.max_deg)} (${(user.gaps.max_s / 60).toFixed(1)} min)`,
+  });
+  assert.equal((await page.textContent('#catalog-info')).trim(), 'stars, 250 stars');
+  assert.match(await page.textContent('#export-note'), /"catalog": "user"/);
+  assert.equal(JSON.parse(await downloaded('#export-scenario')).catalog, 'user');
+
+  // A season sweep in the worker uses the same catalog (the CLI's numbers).
+  const days = JSON.parse(execFileSync('cargo', ['run', '-q', '-p', 'pads-cli', '--', 'sweep', '--days', '3', '--format', 'json', '--catalog-csv', USER_CSV], {
+    cwd: ROOT, input: JSON.stringify(withUser), encoding: 'utf8',
+  }));
+  await page.fill('#sweep-days', '3');
+  await page.click('#sweep-run');
+  await page.waitForFunction(() => /days:/.test(document.getElementById('sweep-status').textContent), null, { timeout: 60_000 });
+  assert.match(await page.textContent('#sweep-status'), new RegExp(`^3 days: ${Math.min(...days.map((d) => d.count))}–`));
+
+  // Kept across a reload.
+  await open();
+  assert.deepEqual(await shown(), shown1);
+  assert.equal(await page.inputValue('#catalog'), 'user');
+
+  // Back to the shipped catalog: the field goes, the fidelity's default applies.
+  await page.click('#user-catalog-clear');
+  assert.deepEqual(await page.evaluate(() => window.padsState.scenario), doc);
+  assert.equal((await page.textContent('#sighting-count')).trim(), String(shipped.sightings.length));
+  assert.match(await page.textContent('#catalog-active'), /^Active: the catalog of the fidelity/);
+  await open();
+  assert.equal(await page.isDisabled('#catalog-user-option'), true, 'forgotten after a reload');
+  rmSync(bad);
+  assert.deepEqual(consoleErrors.slice(errors), [], 'no console errors, no foreign requests');
+});
+
+test('a Monte-Carlo runs in the worker, matches the CLI, shows progress and can be cancelled', async () => {
+  const errors = consoleErrors.length;
+  await open();
+  const doc = { fidelity: 'seed1974' };
+  const file = path.join(OUT, 'mc-scenario.json');
+  writeFileSync(file, JSON.stringify(doc));
+  await importFile(file);
+  const native = cli(['montecarlo', '--runs', '200', '--seed', '5'], doc);
+  await page.fill('#mc-runs', '200');
+  await page.fill('#mc-seed', '5');
+  await page.click('#mc-run');
+  await page.waitForFunction(() => / in [\d.]+ s \(seed 5\)\.$/.test(document.getElementById('mc-status').textContent), null, { timeout: 60_000 });
+  assert.match(await page.textContent('#mc-status'), new RegExp(`^200 runs × ${native.updates.length} updates in`));
+  assert.equal((await page.textContent('#mc-nees')).trim(), `${native.mean_nees.toFixed(3)} (6)`);
+  assert.equal((await page.textContent('#mc-bound')).trim(),
+    `${native.nees_interval_95[0].toFixed(3)} – ${native.nees_interval_95[1].toFixed(3)}`);
+  const last = native.updates[native.updates.length - 1];
+  const roll = await page.$$eval('#mc-axes tr:first-child td', (tds) => tds.map((t) => t.textContent));
+  assert.deepEqual(roll.slice(0, 2), [last.covariance_post_sigma_arcsec[0].toFixed(3), last.sample_post_rms_arcsec[0].toFixed(3)]);
+  assert.ok(await page.$('#chart-montecarlo img'), 'Monte-Carlo chart drawn');
+  const csv = (await downloaded('#download-mc-csv')).trim().split('\n');
+  assert.equal(csv.length, native.updates.length + 1);
+  assert.ok(csv[0].startsWith('t_s,covariance_pre_sigma_arcsec_roll,'));
+  const json = JSON.parse(await downloaded('#download-mc-json'));
+  assert.equal(json.updates.length, native.updates.length);
+  // The numbers are the CLI's (wasm libm vs the C library: last-bit differences only).
+  for (const [k, u] of json.updates.entries()) {
+    const n = native.updates[k];
+    assert.ok(Math.abs(u.nees_post - n.nees_post) <= 1e-9 * n.nees_post, `update ${k}`);
+  }
+  const svg = await downloaded('[data-download="montecarlo"][data-format="svg"]');
+  assert.ok(svg.startsWith('<svg') && svg.includes('Monte-Carlo, 200 runs (seed 5)'));
+  await page.screenshot({ path: path.join(OUT, '07-montecarlo.png'), fullPage: true });
+
+  // A long one (100 000 runs × the updates, several seconds): progress shows, Cancel stops it
+  // and the terminated worker never reports.
+  await page.fill('#mc-runs', '100000');
+  await page.click('#mc-run');
+  await page.waitForFunction(() => /^Running 100000 runs × \d+ updates \(\d+ steps\): [\d.]+ s…$/.test(document.getElementById('mc-status').textContent));
+  assert.equal(await page.getAttribute('#mc-progress', 'value'), null, 'an indeterminate progress bar');
+  const t1 = await page.textContent('#mc-status');
+  await page.waitForFunction((t) => document.getElementById('mc-status').textContent !== t, t1);
+  assert.equal(await page.isDisabled('#mc-run'), true);
+  await page.click('#mc-cancel');
+  assert.equal((await page.textContent('#mc-status')).trim(), 'Cancelled.');
+  await page.waitForTimeout(3000);
+  assert.equal((await page.textContent('#mc-status')).trim(), 'Cancelled.');
+  assert.equal(await page.isDisabled('#mc-run'), false);
+  assert.equal((await page.textContent('#mc-nees')).trim(), `${native.mean_nees.toFixed(3)} (6)`, 'the last result stays');
+  assert.deepEqual(consoleErrors.slice(errors), [], 'no console errors, no foreign requests');
+});
+
 test('the README\'s embed example works as written', async () => {
   // The example in README.md is www/embed.html, verbatim.
   const example = readFileSync(path.join(ROOT, 'www', 'embed.html'), 'utf8');

@@ -13,6 +13,12 @@
 //! byte-identical: the fixed text metrics make layout independent of the platform, and pixel
 //! coordinates are integers.
 //!
+//! The Monte-Carlo (`montecarlo()`, 50 runs, seed 3, of `tests/montecarlo/scenario.json`) against
+//! `pads montecarlo` with the same runs and seed, to the same tolerance, and its chart against
+//! the same API built natively (byte-identical); a scenario on a user catalog
+//! (`tests/user-catalog/`, loaded with `loadUserCatalog()`) against `pads availability
+//! --catalog-csv`.
+//!
 //! Errors: every invalid input throws a JS `Error` (not a trap) whose `field`, `value` and
 //! `allowed` properties name the offending field.
 #![cfg(target_arch = "wasm32")]
@@ -276,4 +282,88 @@ fn the_default_document_round_trips() {
     let a = to_json(&pads_web::availability(d).unwrap());
     let b = to_json(&pads_web::availability(JsValue::UNDEFINED).unwrap());
     assert_eq!(a, b, "the default document is the default scenario");
+}
+
+#[wasm_bindgen_test]
+fn montecarlo_equals_the_native_core() {
+    let scenario = scenario_object(include_str!("montecarlo/scenario.json"));
+    let native: Value =
+        serde_json::from_str(reference!("montecarlo.json")).expect("native reference parses");
+    assert!(
+        !native["updates"].as_array().unwrap().is_empty(),
+        "a Monte-Carlo without updates would compare nothing"
+    );
+    let calls = std::rc::Rc::new(std::cell::RefCell::new(Vec::new()));
+    let seen = calls.clone();
+    let progress = wasm_bindgen::closure::Closure::<dyn FnMut(f64, f64)>::new(move |d, t| {
+        seen.borrow_mut().push((d, t));
+    });
+    let wasm = pads_web::montecarlo(scenario.clone(), 50.0, 3.0, progress.as_ref().clone())
+        .unwrap_or_else(|e| panic!("{e:?}"));
+    assert_same("montecarlo", &to_json(&wasm), &native);
+    assert_eq!(*calls.borrow(), vec![(0.0, 50.0), (50.0, 50.0)]);
+    let svg = pads_web::montecarlo_chart_svg(scenario.clone(), 50.0, 3.0, WIDTH, HEIGHT).unwrap();
+    assert_same_svg(
+        "montecarlo",
+        "Monte-Carlo chart",
+        &svg,
+        reference!("montecarlo.svg"),
+    );
+    // A progress callback returning false cancels; bad arguments name the rule.
+    let stop = wasm_bindgen::closure::Closure::<dyn FnMut(f64, f64) -> bool>::new(|_, _| false);
+    let e = pads_web::montecarlo(scenario.clone(), 60.0, 3.0, stop.as_ref().clone()).unwrap_err();
+    assert_eq!(error_property(&e, "kind").as_deref(), Some("cancelled"));
+    expect_js_error(
+        pads_web::montecarlo(scenario, 1.0, 3.0, JsValue::UNDEFINED),
+        "montecarlo.runs",
+    );
+}
+
+#[wasm_bindgen_test]
+fn a_user_catalog_gives_the_native_result() {
+    let scenario = scenario_object(include_str!("user-catalog/scenario.json"));
+    let e = pads_web::availability(scenario.clone()).unwrap_err();
+    assert_eq!(
+        error_property(&e, "kind").as_deref(),
+        Some("no_user_catalog")
+    );
+    let info = pads_web::load_user_catalog(include_str!("user-catalog/stars.csv"), "stars")
+        .unwrap_or_else(|e| panic!("{e:?}"));
+    assert_eq!(to_json(&info)["star_count"], 250);
+    let mut native: Value =
+        serde_json::from_str(reference!("user-catalog.availability.json")).expect("parses");
+    let mut wasm = to_json(&pads_web::availability(scenario.clone()).unwrap());
+    assert!(!native["sightings"].as_array().unwrap().is_empty());
+    check_largest_gap("user-catalog", &mut wasm, &mut native);
+    assert_same("user-catalog", &wasm, &native);
+    // A bad cell: line, column and value on the Error.
+    let e =
+        pads_web::load_user_catalog("ra_deg,dec_deg,vmag\n1,2,3\n1,-91,3\n", "bad").unwrap_err();
+    assert_eq!(error_property(&e, "kind").as_deref(), Some("catalog"));
+    assert_eq!(error_property(&e, "column").as_deref(), Some("dec_deg"));
+    assert_eq!(error_property(&e, "value").as_deref(), Some("-91"));
+    let line = js_sys::Reflect::get(&e, &JsValue::from_str("line")).unwrap();
+    assert_eq!(line.as_f64(), Some(3.0));
+    pads_web::clear_user_catalog();
+    assert!(pads_web::user_catalog().unwrap().is_null());
+    let e = pads_web::availability(scenario).unwrap_err();
+    assert_eq!(
+        error_property(&e, "kind").as_deref(),
+        Some("no_user_catalog")
+    );
+}
+
+#[wasm_bindgen_test]
+fn oversized_and_deeply_nested_text_is_refused() {
+    let deep = format!("{{\"name\": {}1{}}}", "[".repeat(40), "]".repeat(40));
+    let e = pads_web::check_scenario_text(&deep).unwrap_err();
+    let message: String = e.unchecked_ref::<js_sys::Error>().message().into();
+    assert!(message.contains("at most 32 nested"), "{message}");
+    let e = pads_web::availability(JsValue::from_str(&deep)).unwrap_err();
+    assert_eq!(
+        error_property(&e, "reason").as_deref(),
+        Some("scenario file nested too deeply")
+    );
+    let limits = to_json(&pads_web::input_limits().unwrap());
+    assert_eq!(limits["json_depth"], 32);
 }
