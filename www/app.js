@@ -296,7 +296,7 @@ function restore() {
       const sameDoc = stored && JSON.stringify(stored.scenario) === JSON.stringify(doc);
       return { scenario: doc, lastValid: sameDoc ? stored.lastValid : null };
     } catch (e) {
-      $('other-errors').textContent = `The scenario in the link cannot be read (${errorText(e)}); showing the saved or default scenario.`;
+      $('import-error').textContent = `The scenario in the link cannot be read (${errorText(e)}); showing the saved or default scenario.`;
     }
   }
   if (stored && stored.scenario && typeof stored.scenario === 'object') return stored;
@@ -461,12 +461,19 @@ function attempt(f) {
 function renderAll(doc) {
   // Read every size before writing anything (no forced layouts in between).
   const sizes = Object.fromEntries(Object.keys(CHARTS).map((n) => [n, chartSize(n)]));
+  const engine = {};
+  const timed = (name, f) => {
+    const t = performance.now();
+    const r = f();
+    engine[name] = performance.now() - t;
+    return r;
+  };
   const t0 = performance.now();
-  const a = pads.availability(doc);
-  const charts = Object.fromEntries(Object.keys(CHARTS).map((n) => [n, attempt(() => CHARTS[n].fn(doc, ...sizes[n]))]));
-  const comparison = attempt(() => pads.fidelityComparison(doc));
-  const cov = attempt(() => pads.covariance(doc));
-  const budget = attempt(() => pads.budget(doc));
+  const a = timed('availabilityMs', () => pads.availability(doc));
+  const charts = Object.fromEntries(Object.keys(CHARTS).map((n) => [n, timed(`${n}SvgMs`, () => attempt(() => CHARTS[n].fn(doc, ...sizes[n])))]));
+  const comparison = timed('comparisonMs', () => attempt(() => pads.fidelityComparison(doc)));
+  const cov = timed('covarianceMs', () => attempt(() => pads.covariance(doc)));
+  const budget = timed('budgetMs', () => attempt(() => pads.budget(doc)));
   const t1 = performance.now();
   renderAvailability(a);
   const t2 = performance.now();
@@ -491,7 +498,7 @@ function renderAll(doc) {
     fillTable($('budget-rows'), []);
     $('budget-note').textContent = errorText(budget.err);
   }
-  state.breakdown = { engineMs: t1 - t0, domMs: performance.now() - t1, tableMs: t2 - t1, ...marks };
+  state.breakdown = { engineMs: t1 - t0, ...engine, domMs: performance.now() - t1, tableMs: t2 - t1, ...marks };
 }
 
 function recompute() {
