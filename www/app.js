@@ -267,14 +267,33 @@ function encodeDoc(doc) {
   return encodeURIComponent(JSON.stringify(doc));
 }
 
+/** Keeps the document: the URL at once (a reload reads it), localStorage when the browser is
+ *  idle after the update has been drawn (at most 1 s later), and in any case before the page is
+ *  hidden or left — `pagehide` and `visibilitychange` flush it. */
+let storeHandle = 0;
 function save() {
   const hash = `#s=${encodeDoc(state.scenario)}`;
   if (location.hash !== hash) history.replaceState(null, '', hash);
+  if (!storeHandle) {
+    storeHandle = window.requestIdleCallback
+      ? requestIdleCallback(store, { timeout: 1000 })
+      : setTimeout(store, 100);
+  }
+}
+
+function store() {
+  if (storeHandle) (window.cancelIdleCallback || clearTimeout)(storeHandle);
+  storeHandle = 0;
   try {
     localStorage.setItem(STORAGE_KEY, JSON.stringify({
       scenario: state.scenario, lastValid: state.lastValid,
     }));
   } catch (_) { /* storage full or disabled: the URL still holds the state */ }
+  document.body.dataset.stored = document.body.dataset.recomputes || '0';
+}
+
+function flushStore() {
+  if (storeHandle) store();
 }
 
 function restore() {
@@ -317,8 +336,10 @@ function chartSize(name) {
  *  path; an inline SVG of a thousand stars costs tens of ms of style and layout). */
 const chartUrls = {};
 function showSvg(name, svg) {
-  state.svgs[name] = svg;
   const box = $(`chart-${name}`);
+  // The same chart as on screen (e.g. the gyro chart when a tracker field changes): nothing to do.
+  if (state.svgs[name] === svg && box.querySelector('img')) return;
+  state.svgs[name] = svg;
   let img = box.querySelector('img');
   if (!img) {
     box.textContent = '';
@@ -901,6 +922,8 @@ function attach() {
   for (const b of document.querySelectorAll('[data-download]')) {
     b.addEventListener('click', () => downloadChart(b.dataset.download, b.dataset.format));
   }
+  window.addEventListener('pagehide', flushStore);
+  document.addEventListener('visibilitychange', () => { if (document.visibilityState === 'hidden') flushStore(); });
   $('sweep-run').addEventListener('click', runSweep);
   $('mc-run').addEventListener('click', runMonteCarlo);
   $('mc-cancel').addEventListener('click', cancelMonteCarlo);

@@ -512,7 +512,12 @@ test('random valid scenarios round-trip exactly through the link, localStorage a
   }
   assert.equal(docs.length, 50, `50 valid scenarios from ${tried} drawn`);
   const dir = mkdtempSync(path.join(OUT, 'roundtrip-'));
-  const stateNow = () => page.evaluate(() => ({
+  const stateNow = async () => {
+    // localStorage is written when the page is idle after drawing (or when it is left).
+    await page.waitForFunction(() => document.body.dataset.stored === document.body.dataset.recomputes);
+    return stateNowRaw();
+  };
+  const stateNowRaw = () => page.evaluate(() => ({
     scenario: window.padsState.scenario,
     link: JSON.parse(decodeURIComponent(location.hash.replace(/^#s=/, ''))),
     stored: JSON.parse(localStorage.getItem('pads.scenario.v1')).scenario,
