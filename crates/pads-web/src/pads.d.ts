@@ -20,6 +20,19 @@ export interface Scenario {
   repeat_period_s?: number;
   /** The error budget (report Table 3-2): goal and rows. */
   budget?: BudgetInput;
+  /** In-flight calibration states (extended 18-state filter) and calibration manoeuvres. */
+  calibration?: CalibrationInput;
+}
+
+export interface CalibrationInput {
+  gyro_scale_factor_sigma_ppm?: number;
+  gyro_misalignment_sigma_arcsec?: number;
+  tracker_misalignment_sigma_arcsec?: number;
+  gyro_scale_factor_stability_ppm_per_sqrt_h?: number;
+  gyro_misalignment_stability_arcsec_per_sqrt_h?: number;
+  tracker_misalignment_stability_arcsec_per_sqrt_h?: number;
+  /** Whole turns about a body axis; sightings during a turn are skipped. */
+  maneuvers?: { start_s: number; axis: "roll" | "pitch" | "yaw"; rate_deg_per_s: number; turns?: number }[];
 }
 
 export interface OrbitInput {
@@ -43,6 +56,42 @@ export interface TrackerInput {
   noise_arcsec?: number;
   noise_cross_scan_arcsec?: number;
   noise_along_scan_arcsec?: number;
+  /** Gimbal encoder configuration whose simulated readout error adds to the along-scan noise. */
+  encoder?: EncoderConfigurationName;
+  /** The tracker the analysis uses (default single_gimbal); all three are compared by `pads compare`. */
+  kind?: TrackerKindName;
+  /** Single gimbal: measurements per star pass through the cross-scan field (needs cross_scan_fov_deg). */
+  measurements_per_pass?: number;
+  pass_interval_s?: number;
+  /** The two-axis tracker's inner gimbal and policy (outer gimbal: the fields above). */
+  two_axis?: TwoAxisInput;
+  /** Fixed heads (1 to 4; default one example head). */
+  heads?: HeadInput[];
+}
+
+export type TrackerKindName = "single_gimbal" | "two_axis" | "fixed_head";
+export type EncoderConfigurationName =
+  "as_built" | "passive_phase_shifter" | "quiet_amplifiers" | "crystal_vco" | "both_fixes";
+
+export interface TwoAxisInput {
+  inner_min_deg?: number;
+  inner_max_deg?: number;
+  update_period_s?: number;
+  selection?: "brightest" | "best_conditioned";
+}
+
+export interface HeadInput {
+  /** Boresight in the body frame (x_r, y_r = orbit normal, z_r = nadir). */
+  boresight_body?: [number, number, number];
+  fov_deg?: number;
+  mag_limit?: number;
+  min_stars?: number;
+  nea_cross_arcsec?: number;
+  nea_roll_arcsec?: number;
+  update_period_s?: number;
+  sun_exclusion_deg?: number;
+  earth_margin_deg?: number;
+  moon_exclusion_deg?: number;
 }
 
 export interface GyroInput {
@@ -80,7 +129,8 @@ export interface GyroPresetInfo {
 }
 
 export type BudgetGroup = "star_tracker" | "gyro_reference" | "computation";
-export type CovarianceTerm = "tracker_noise" | "gyro_angle_random_walk" | "gyro_rate_random_walk" | "initial_uncertainty";
+export type CovarianceTerm = "tracker_noise" | "gyro_angle_random_walk" | "gyro_rate_random_walk" | "initial_uncertainty"
+  | "gyro_scale_factor" | "gyro_misalignment" | "tracker_misalignment";
 
 export interface BudgetRowInput {
   group: BudgetGroup;
@@ -142,9 +192,31 @@ export interface ResolvedScenario {
     boresight_deg: number; gimbal_min_deg: number; gimbal_max_deg: number; mag_limit: number;
     sun_exclusion_deg: number; earth_margin_deg: number; moon_exclusion_deg: number | null;
     cross_scan_fov_deg: number | null; noise_cross_scan_arcsec: number; noise_along_scan_arcsec: number;
+    encoder?: { configuration: EncoderConfigurationName; sigma_arcsec: number };
+  };
+  tracker_kinds: {
+    kind: TrackerKindName;
+    passes: { measurements_per_pass: number; pass_interval_s: number | null };
+    two_axis: {
+      boresight_deg: number; outer_min_deg: number; outer_max_deg: number; inner_min_deg: number;
+      inner_max_deg: number; mag_limit: number; sun_exclusion_deg: number; earth_margin_deg: number;
+      moon_exclusion_deg: number | null; update_period_s: number; selection: "brightest" | "best_conditioned";
+    };
+    heads: {
+      boresight_body: [number, number, number]; fov_deg: number; mag_limit: number; min_stars: number;
+      nea_cross_arcsec: number; nea_roll_arcsec: number; update_period_s: number;
+      sun_exclusion_deg: number; earth_margin_deg: number; moon_exclusion_deg: number | null;
+    }[];
   };
   gyro: GyroModel;
   budget: { goal_arcsec: number; rows: BudgetRowInput[] };
+  /** The resolved calibration section, when given (manoeuvres with their end times). */
+  calibration?: {
+    gyro_scale_factor_sigma_ppm: number; gyro_misalignment_sigma_arcsec: number; tracker_misalignment_sigma_arcsec: number;
+    gyro_scale_factor_stability_ppm_per_sqrt_h: number; gyro_misalignment_stability_arcsec_per_sqrt_h: number;
+    tracker_misalignment_stability_arcsec_per_sqrt_h: number;
+    maneuvers: { start_s: number; end_s: number; axis: "roll" | "pitch" | "yaw"; rate_deg_per_s: number; turns: number }[];
+  };
   filter: { initial_attitude_sigma_arcsec: [number, number, number]; initial_bias_sigma_deg_per_h: number; duration_s: number; settle_s: number };
   fidelity: "corrected" | "seed1974";
   schedule: { sightings: { t_s: number; gimbal_deg: number }[]; repeat_period_s: number } | null;
@@ -266,6 +338,8 @@ export interface BudgetResult {
   covariance: {
     tracker_noise_arcsec: Axes; gyro_angle_random_walk_arcsec: Axes; gyro_rate_random_walk_arcsec: Axes;
     initial_uncertainty_arcsec: Axes; total_rms_arcsec: Axes;
+    /** With a calibration section (from the 18-state calibration filter). */
+    gyro_scale_factor_arcsec?: Axes; gyro_misalignment_arcsec?: Axes; tracker_misalignment_arcsec?: Axes;
   };
   notes: string[];
 }

@@ -2,8 +2,10 @@
 
 pub mod availability;
 pub mod budget;
+pub mod calibration;
 pub mod catalog;
 pub mod chart;
+pub mod compare;
 pub mod covariance;
 pub mod encoder;
 pub mod io_args;
