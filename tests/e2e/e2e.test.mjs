@@ -246,13 +246,19 @@ test('the page loads, matches the CLI, keeps its state and reports invalid input
     const el = document.getElementById('gimbal-freedom');
     const samples = [];
     const engine = [];
+    const page = [];
+    const layout = [];
     for (let i = 0; i < 50; i++) {
       const t0 = performance.now();
       el.value = String(i % 2 === 0 ? 31 : 30);
       el.dispatchEvent(new Event('input', { bubbles: true }));
+      const t1 = performance.now();
       void document.body.offsetHeight; // force style and layout
       samples.push(performance.now() - t0);
-      engine.push(window.padsState.breakdown.engineMs);
+      layout.push(performance.now() - t1);
+      const b = window.padsState.breakdown;
+      engine.push(b.engineMs);
+      page.push(t1 - t0 - b.engineMs); // script time outside the wasm calls (DOM, URL, storage)
     }
     const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
     const api = window.padsApi;
@@ -265,7 +271,8 @@ test('the page loads, matches the CLI, keeps its state and reports invalid input
     const availabilityMs = (performance.now() - t0) / n;
     return {
       medianMs: median(samples), maxMs: Math.max(...samples), minMs: Math.min(...samples),
-      engineMedianMs: median(engine), availabilityMs,
+      engineMedianMs: median(engine), pageScriptMedianMs: median(page), layoutMedianMs: median(layout),
+      availabilityMs,
     };
   });
   const report = { load, recompute: timing, userAgent: await page.evaluate(() => navigator.userAgent) };
