@@ -535,6 +535,9 @@ function recompute() {
       state.lastValid = structuredClone(doc);
       $('stale').hidden = true;
       $('mc-stale').hidden = !state.montecarlo || state.montecarlo.doc === JSON.stringify(doc);
+      if (state.compare && state.compareDoc !== JSON.stringify(doc)) {
+        $('compare-status').textContent = 'Computed for an earlier version of the scenario: compare again to update.';
+      }
     } catch (e) {
       $('other-errors').textContent = errorText(e);
       $('stale').hidden = state.lastValid === null;
@@ -831,6 +834,43 @@ function montecarloCsv(r) {
   return [head.join(','), ...rows].join('\n') + '\n';
 }
 
+// ---------- tracker kinds compared ----------
+
+const KIND_LABEL = { single_gimbal: 'single-axis gimbal', two_axis: 'two-axis gimbal', fixed_head: 'fixed heads' };
+
+function runCompare() {
+  const doc = state.lastValid;
+  if (!doc) return;
+  const t0 = performance.now();
+  let r;
+  try {
+    r = pads.compareTrackers(doc);
+  } catch (e) {
+    state.compare = null;
+    fillTable($('compare-rows'), []);
+    $('compare-status').textContent = errorText(e);
+    return;
+  }
+  state.compare = r;
+  state.compareDoc = JSON.stringify(doc);
+  const axes = (v, d) => `${v.map((x) => fmt(x, d)).join(' / ')} ″`;
+  fillTable($('compare-rows'), r.kinds.map((k) => [{ text: KIND_LABEL[k.kind] || k.kind, th: true },
+    k.sightings_per_orbit, `${fmt(k.max_gap_deg, 2)}° (${fmt(k.max_gap_s / 60, 1)} min)`,
+    axes(k.mean_sigma_arcsec, 2), axes(k.budget_total_arcsec, 2),
+    { text: k.meets_goal.map((ok) => (ok ? 'pass' : 'fail')).join(' / '), cls: k.meets_goal.every(Boolean) ? 'pass' : 'fail' }]));
+  $('compare-notes').textContent = [`goal ${fmt(r.goal_arcsec, 2)}″ per axis.`, ...r.notes, ...r.kinds.flatMap((k) => k.notes.map((n) => `${KIND_LABEL[k.kind]}: ${n}`))].join(' ');
+  $('compare-status').textContent = `Compared in ${(performance.now() - t0).toFixed(0)} ms.`;
+}
+
+function compareCsv(r) {
+  const axes = (p) => ['roll', 'pitch', 'yaw'].map((a) => `${p}_${a}`);
+  const head = ['kind', 'sightings_per_orbit', 'max_gap_deg', 'max_gap_s', ...axes('mean_sigma_arcsec'), ...axes('rms_sigma_arcsec'),
+    ...axes('max_pre_sigma_after_settle_arcsec'), ...axes('final_bias_sigma_deg_per_h'), ...axes('budget_total_arcsec'), ...axes('meets_goal')];
+  const rows = r.kinds.map((k) => [k.kind, k.sightings_per_orbit, k.max_gap_deg, k.max_gap_s, ...k.mean_sigma_arcsec, ...k.rms_sigma_arcsec,
+    ...k.max_pre_sigma_after_settle_arcsec, ...k.final_bias_sigma_deg_per_h, ...k.budget_total_arcsec, ...k.meets_goal].join(','));
+  return [head.join(','), ...rows].join('\n') + '\n';
+}
+
 // ---------- wiring ----------
 
 function loadDocument(doc) {
@@ -925,6 +965,13 @@ function attach() {
   window.addEventListener('pagehide', flushStore);
   document.addEventListener('visibilitychange', () => { if (document.visibilityState === 'hidden') flushStore(); });
   $('sweep-run').addEventListener('click', runSweep);
+  $('compare-run').addEventListener('click', runCompare);
+  $('download-compare-csv').addEventListener('click', () => {
+    if (state.compare) download('pads-compare-trackers.csv', 'text/csv', compareCsv(state.compare));
+  });
+  $('download-compare-json').addEventListener('click', () => {
+    if (state.compare) download('pads-compare-trackers.json', 'application/json', JSON.stringify(state.compare, null, 2));
+  });
   $('mc-run').addEventListener('click', runMonteCarlo);
   $('mc-cancel').addEventListener('click', cancelMonteCarlo);
   $('download-mc-csv').addEventListener('click', () => {

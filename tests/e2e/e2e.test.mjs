@@ -668,6 +668,29 @@ test('a Monte-Carlo runs in the worker, matches the CLI, shows progress and can 
   assert.deepEqual(consoleErrors.slice(errors), [], 'no console errors, no foreign requests');
 });
 
+test('the tracker kinds compared on the scenario are the CLI\'s', async () => {
+  const errors = consoleErrors.length;
+  await open();
+  const doc = { tracker: { gimbal_min_deg: -30, gimbal_max_deg: 30 } };
+  const file = path.join(OUT, 'compare-scenario.json');
+  writeFileSync(file, JSON.stringify(doc));
+  await importFile(file);
+  const native = cli(['compare'], doc);
+  await page.click('#compare-run');
+  await page.waitForFunction(() => /^Compared in/.test(document.getElementById('compare-status').textContent));
+  const rows = await page.$$eval('#compare-rows tr', (trs) => trs.map((tr) => [...tr.cells].map((c) => c.textContent)));
+  assert.deepEqual(rows.map((r) => r.slice(0, 3)), native.kinds.map((k) => [
+    { single_gimbal: 'single-axis gimbal', two_axis: 'two-axis gimbal', fixed_head: 'fixed heads' }[k.kind],
+    String(k.sightings_per_orbit), `${k.max_gap_deg.toFixed(2)}° (${(k.max_gap_s / 60).toFixed(1)} min)`]));
+  assert.deepEqual(rows.map((r) => r[3]), native.kinds.map((k) => `${k.mean_sigma_arcsec.map((x) => x.toFixed(2)).join(' / ')} ″`));
+  const csv = (await downloaded('#download-compare-csv')).trim().split('\n');
+  assert.equal(csv.length, 4);
+  assert.deepEqual(JSON.parse(await downloaded('#download-compare-json')).kinds.map((k) => k.kind), native.kinds.map((k) => k.kind));
+  await change('#gimbal-freedom', '31');
+  assert.match(await page.textContent('#compare-status'), /earlier version/);
+  assert.deepEqual(consoleErrors.slice(errors), [], 'no console errors, no foreign requests');
+});
+
 test('the README\'s embed example works as written', async () => {
   // The example in README.md is www/embed.html, verbatim.
   const example = readFileSync(path.join(ROOT, 'www', 'embed.html'), 'utf8');

@@ -428,6 +428,19 @@ impl Engine {
         self.user.borrow().map(|c| c.info())
     }
 
+    /// The tracker kinds compared on the scenario (`pads_core::compare`, as `pads compare`):
+    /// single gimbal, two-axis gimbal and fixed heads, with the scenario's catalog (the user
+    /// catalog for `"catalog": "user"`), without dense histories.
+    pub fn compare_trackers(
+        &self,
+        text: &str,
+    ) -> Result<pads_core::compare::CompareResult, ApiError> {
+        let r = parse(text)?.resolve()?;
+        let user = *self.user.borrow();
+        let catalog = Catalog::by_name(r.catalog, user)?;
+        Ok(pads_core::compare::compare(&r, catalog, 0)?)
+    }
+
     /// A Monte-Carlo check of the scenario's covariance run (`pads_core::montecarlo`; the
     /// arguments are validated by its rules `montecarlo.runs` and `montecarlo.seed`). Cached:
     /// the same scenario, runs and seed are run once.
@@ -945,6 +958,21 @@ mod tests {
         assert_eq!(err.field_errors()[0].field, "montecarlo.seed");
         let svg = e.montecarlo_chart_svg(s, 50.0, 3.0, 900.0, 500.0).unwrap();
         assert!(svg.contains("Monte-Carlo, 50 runs (seed 3)"));
+    }
+
+    /// The comparison is the core's; a user-catalog scenario without one names the problem.
+    #[test]
+    fn compare_trackers_is_the_cores() {
+        let e = Engine::new();
+        let r = Scenario::from_json(SEED_BASELINE)
+            .unwrap()
+            .resolve()
+            .unwrap();
+        let direct = pads_core::compare::compare(&r, Catalog::seed1974(), 0).unwrap();
+        assert_eq!(e.compare_trackers(SEED_BASELINE).unwrap(), direct);
+        assert_eq!(direct.kinds.len(), 3);
+        let err = e.compare_trackers(r#"{"catalog": "user"}"#).unwrap_err();
+        assert_eq!(err.kind(), "no_user_catalog");
     }
 
     #[test]

@@ -385,3 +385,14 @@ pub fn montecarlo_chart_svg(
     let text = scenario_text(&scenario)?;
     ENGINE.with(|e| Ok(e.montecarlo_chart_svg(&text, runs, seed, width, height)?))
 }
+
+/// The single-axis gimbal, the two-axis gimbal and fixed heads on the scenario (as
+/// `pads compare`): measurements per orbit, largest gap, mean σ, budget total per kind.
+#[wasm_bindgen(js_name = compareTrackers, unchecked_return_type = "CompareResult")]
+pub fn compare_trackers(
+    #[wasm_bindgen(unchecked_param_type = "Scenario | string")] scenario: JsValue,
+) -> Result<JsValue, JsValue> {
+    enter();
+    let text = scenario_text(&scenario)?;
+    ENGINE.with(|e| to_js(&e.compare_trackers(&text)?))
+}

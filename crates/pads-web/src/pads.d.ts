@@ -399,3 +399,26 @@ export interface MonteCarloResult {
   max_variance_ratio_deviation: number;
   notes: string[];
 }
+
+/** One tracker kind of `compareTrackers` (σ in arcsec, roll/pitch/yaw). */
+export interface KindSummary {
+  kind: "single_gimbal" | "two_axis" | "fixed_head";
+  sightings_per_orbit: number;
+  max_gap_deg: number;
+  max_gap_s: number;
+  mean_sigma_arcsec: Axes;
+  rms_sigma_arcsec: Axes;
+  max_pre_sigma_after_settle_arcsec: Axes;
+  final_bias_sigma_deg_per_h: Axes;
+  budget_total_arcsec: Axes;
+  meets_goal: [boolean, boolean, boolean];
+  dense?: { t_s: number[]; sigma_arcsec: Axes[]; min_sigma_arcsec: Axes[]; max_sigma_arcsec: Axes[] };
+  notes: string[];
+}
+
+/** The tracker kinds on one scenario (`compareTrackers`; the CLI's `pads compare`). */
+export interface CompareResult {
+  kinds: KindSummary[];
+  goal_arcsec: number;
+  notes: string[];
+}

@@ -106,6 +106,10 @@ fn typescript_declarations_name_every_field() {
         &serde_json::to_value(api::input_limits()).unwrap(),
         &mut all,
     );
+    keys(
+        &serde_json::to_value(e.compare_trackers("").unwrap()).unwrap(),
+        &mut all,
+    );
     let mc = r#"{"fidelity": "seed1974", "filter": {"duration_s": 3000}}"#;
     keys(
         &serde_json::to_value(&*e.montecarlo(mc, 2.0, 1.0).unwrap()).unwrap(),
