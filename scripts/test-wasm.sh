@@ -29,6 +29,9 @@ done
 mc=crates/pads-web/tests/montecarlo/scenario.json
 "$pads" montecarlo --scenario "$mc" --runs 50 --seed 3 > "$ref/montecarlo.json"
 cargo run -q -p pads-web --example montecarlo_chart -- "$mc" 50 3 800 450 > "$ref/montecarlo.svg"
+cargo run -q -p pads-web --example compare_chart -- crates/pads-web/tests/scenarios/baseline.json 800 450 \
+  > "$ref/compare.svg"
+"$pads" compare --scenario crates/pads-web/tests/scenarios/baseline.json > "$ref/compare.json"
 "$pads" availability --scenario crates/pads-web/tests/user-catalog/scenario.json \
   --catalog-csv crates/pads-web/tests/user-catalog/stars.csv > "$ref/user-catalog.availability.json"
 

@@ -853,6 +853,11 @@ function runCompare() {
   }
   state.compare = r;
   state.compareDoc = JSON.stringify(doc);
+  const box = $('chart-compare');
+  const w = Math.max(320, Math.min(1600, Math.round(box.clientWidth / 10) * 10 || 800));
+  const chart = attempt(() => pads.compareChartSvg(doc, w, Math.round(w * 0.5)));
+  if ('ok' in chart) showSvg('compare', chart.ok);
+  else showNote('compare', errorText(chart.err));
   const axes = (v, d) => `${v.map((x) => fmt(x, d)).join(' / ')} ″`;
   fillTable($('compare-rows'), r.kinds.map((k) => [{ text: KIND_LABEL[k.kind] || k.kind, th: true },
     k.sightings_per_orbit, `${fmt(k.max_gap_deg, 2)}° (${fmt(k.max_gap_s / 60, 1)} min)`,

@@ -683,6 +683,7 @@ test('the tracker kinds compared on the scenario are the CLI\'s', async () => {
     { single_gimbal: 'single-axis gimbal', two_axis: 'two-axis gimbal', fixed_head: 'fixed heads' }[k.kind],
     String(k.sightings_per_orbit), `${k.max_gap_deg.toFixed(2)}° (${(k.max_gap_s / 60).toFixed(1)} min)`]));
   assert.deepEqual(rows.map((r) => r[3]), native.kinds.map((k) => `${k.mean_sigma_arcsec.map((x) => x.toFixed(2)).join(' / ')} ″`));
+  assert.ok((await downloaded('[data-download="compare"][data-format="svg"]')).includes('two-axis gimbal'), 'comparison chart');
   const csv = (await downloaded('#download-compare-csv')).trim().split('\n');
   assert.equal(csv.length, 4);
   assert.deepEqual(JSON.parse(await downloaded('#download-compare-json')).kinds.map((k) => k.kind), native.kinds.map((k) => k.kind));

@@ -11,6 +11,7 @@
 //!   (report Fig. 3-5), and the gyro-bias σ.
 //! - [`gyro`]: the gyro's integrated-angle error σ_θ(t) and Allan deviation (report Fig. 3-3).
 //! - [`sweep`]: a season sweep, sighting count and largest gap per day.
+//! - [`compare`]: tracker kinds compared on one scenario, mean σ per axis as grouped bars.
 //! - [`montecarlo`]: a Monte-Carlo check, sample RMS against covariance σ per axis and the NEES
 //!   against its χ² interval.
 //!
@@ -20,6 +21,7 @@
 
 pub mod attitude;
 pub mod backend;
+pub mod compare;
 pub mod gaps;
 pub mod gyro;
 pub mod montecarlo;

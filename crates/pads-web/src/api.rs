@@ -310,6 +310,7 @@ pub struct Engine {
     last: RefCell<Option<(String, Rc<Analysis>)>>,
     last_sweep: RefCell<Option<(String, u32, Rc<SweepResult>)>>,
     last_montecarlo: RefCell<Option<(String, MonteCarloConfig, Rc<MonteCarloResult>)>>,
+    last_compare: RefCell<Option<(String, Rc<pads_core::compare::CompareResult>)>>,
     /// Most recently used last.
     prepared: RefCell<Vec<(PrepKey, Rc<PreparedCatalog<'static>>)>>,
     user: RefCell<Option<&'static Catalog>>,
@@ -370,6 +371,7 @@ impl Engine {
         *self.last.borrow_mut() = None;
         *self.last_sweep.borrow_mut() = None;
         *self.last_montecarlo.borrow_mut() = None;
+        *self.last_compare.borrow_mut() = None;
         self.prepared
             .borrow_mut()
             .retain(|((name, _), _)| *name != CatalogName::User);
@@ -434,13 +436,33 @@ impl Engine {
     pub fn compare_trackers(
         &self,
         text: &str,
-    ) -> Result<pads_core::compare::CompareResult, ApiError> {
-        let r = parse(text)?.resolve()?;
+    ) -> Result<Rc<pads_core::compare::CompareResult>, ApiError> {
+        let scenario = parse(text)?;
+        let key = serde_json::to_string(&scenario).unwrap_or_default();
+        if let Some((k, r)) = self.last_compare.borrow().as_ref() {
+            if *k == key {
+                return Ok(r.clone());
+            }
+        }
+        let r = scenario.resolve()?;
         let user = *self.user.borrow();
         let catalog = Catalog::by_name(r.catalog, user)?;
-        Ok(pads_core::compare::compare(&r, catalog, 0)?)
+        let result = Rc::new(pads_core::compare::compare(&r, catalog, 0)?);
+        *self.last_compare.borrow_mut() = Some((key, result.clone()));
+        Ok(result)
     }
 
+    /// The tracker comparison's chart (mean σ per axis and kind, the goal).
+    pub fn compare_chart_svg(
+        &self,
+        text: &str,
+        width: f64,
+        height: f64,
+    ) -> Result<String, ApiError> {
+        let size = ChartSize::new(width, height)?;
+        let r = self.compare_trackers(text)?;
+        Ok(pads_charts::compare::compare_chart_svg(&r, size)?)
+    }
     /// A Monte-Carlo check of the scenario's covariance run (`pads_core::montecarlo`; the
     /// arguments are validated by its rules `montecarlo.runs` and `montecarlo.seed`). Cached:
     /// the same scenario, runs and seed are run once.
@@ -969,7 +991,9 @@ mod tests {
             .resolve()
             .unwrap();
         let direct = pads_core::compare::compare(&r, Catalog::seed1974(), 0).unwrap();
-        assert_eq!(e.compare_trackers(SEED_BASELINE).unwrap(), direct);
+        assert_eq!(*e.compare_trackers(SEED_BASELINE).unwrap(), direct);
+        let svg = e.compare_chart_svg(SEED_BASELINE, 900.0, 450.0).unwrap();
+        assert!(svg.contains("two-axis gimbal"));
         assert_eq!(direct.kinds.len(), 3);
         let err = e.compare_trackers(r#"{"catalog": "user"}"#).unwrap_err();
         assert_eq!(err.kind(), "no_user_catalog");

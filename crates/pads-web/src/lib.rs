@@ -394,5 +394,17 @@ pub fn compare_trackers(
 ) -> Result<JsValue, JsValue> {
     enter();
     let text = scenario_text(&scenario)?;
-    ENGINE.with(|e| to_js(&e.compare_trackers(&text)?))
+    ENGINE.with(|e| to_js(&*e.compare_trackers(&text)?))
+}
+
+/// The tracker comparison's chart as SVG: mean σ per axis of each kind, the budget goal.
+#[wasm_bindgen(js_name = compareChartSvg)]
+pub fn compare_chart_svg(
+    #[wasm_bindgen(unchecked_param_type = "Scenario | string")] scenario: JsValue,
+    width: f64,
+    height: f64,
+) -> Result<String, JsValue> {
+    enter();
+    let text = scenario_text(&scenario)?;
+    ENGINE.with(|e| Ok(e.compare_chart_svg(&text, width, height)?))
 }

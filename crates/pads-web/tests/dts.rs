@@ -107,7 +107,7 @@ fn typescript_declarations_name_every_field() {
         &mut all,
     );
     keys(
-        &serde_json::to_value(e.compare_trackers("").unwrap()).unwrap(),
+        &serde_json::to_value(&*e.compare_trackers("").unwrap()).unwrap(),
         &mut all,
     );
     let mc = r#"{"fidelity": "seed1974", "filter": {"duration_s": 3000}}"#;

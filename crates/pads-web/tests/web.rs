@@ -17,7 +17,8 @@
 //! `pads montecarlo` with the same runs and seed, to the same tolerance, and its chart against
 //! the same API built natively (byte-identical); a scenario on a user catalog
 //! (`tests/user-catalog/`, loaded with `loadUserCatalog()`) against `pads availability
-//! --catalog-csv`.
+//! --catalog-csv`; the tracker comparison (`compareTrackers()`) of the baseline against `pads
+//! compare`, and its chart against the API built natively.
 //!
 //! Errors: every invalid input throws a JS `Error` (not a trap) whose `field`, `value` and
 //! `allowed` properties name the offending field.
@@ -366,4 +367,21 @@ fn oversized_and_deeply_nested_text_is_refused() {
     );
     let limits = to_json(&pads_web::input_limits().unwrap());
     assert_eq!(limits["json_depth"], 32);
+}
+
+#[wasm_bindgen_test]
+fn compare_trackers_equals_the_native_core() {
+    let (_, scenario, _, _, _) = SCENARIOS[0];
+    let s = scenario_object(scenario);
+    let native: Value = serde_json::from_str(reference!("compare.json")).expect("parses");
+    assert_eq!(native["kinds"].as_array().unwrap().len(), 3);
+    let wasm = pads_web::compare_trackers(s.clone()).unwrap_or_else(|e| panic!("{e:?}"));
+    assert_same("compare", &to_json(&wasm), &native);
+    let svg = pads_web::compare_chart_svg(s, WIDTH, HEIGHT).unwrap();
+    assert_same_svg(
+        "baseline",
+        "comparison chart",
+        &svg,
+        reference!("compare.svg"),
+    );
 }
