@@ -13,6 +13,9 @@
 //! - [`sweep`]: a season sweep, sighting count and largest gap per day.
 //! - [`encoder`]: the gimbal encoder readout — reading histograms of the five hardware
 //!   configurations (report Fig. 2-4) and the coarse error vs gimbal angle (Figs. 2-2, 2-3).
+//! - [`compare`]: tracker kinds compared on one scenario, mean σ per axis as grouped bars.
+//! - [`montecarlo`]: a Monte-Carlo check, sample RMS against covariance σ per axis and the NEES
+//!   against its χ² interval.
 //!
 //! Text is laid out with fixed metrics ([`backend`]), so the same inputs give byte-identical SVG
 //! natively (CLI, tests) and in WebAssembly (page, Web Worker). Charts draw numbers they are
@@ -20,9 +23,11 @@
 
 pub mod attitude;
 pub mod backend;
+pub mod compare;
 pub mod encoder;
 pub mod gaps;
 pub mod gyro;
+pub mod montecarlo;
 mod plot;
 pub mod sky;
 pub mod sweep;
