@@ -47,7 +47,7 @@ fn set(doc: &mut Value, path: &str, value: Value) {
             Some(k) => (&part[..k], part[k..].matches("[]").count()),
             None => (*part, 0),
         };
-        if !cur.get(name).is_some() {
+        if cur.get(name).is_none() {
             cur[name] = if arrays > 0 { json!([{}]) } else { json!({}) };
         }
         cur = &mut cur[name];
