@@ -97,8 +97,18 @@ pub fn catalog_for(name: CatalogName, user: Option<&Catalog>) -> Result<&Catalog
 pub fn print_json<T: Serialize>(value: &T) -> Result<(), CliError> {
     let text = serde_json::to_string_pretty(value)
         .map_err(|e| CliError::Io(format!("cannot serialise the result: {e}")))?;
-    println!("{text}");
-    Ok(())
+    write_stdout(&format!("{text}\n"))
+}
+
+/// Writes to standard output; a closed pipe (`pads rules | head`) ends the output quietly.
+pub fn write_stdout(text: &str) -> Result<(), CliError> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        Err(e) => Err(CliError::Io(format!("cannot write standard output: {e}"))),
+    }
 }
 
 /// Output formats of tabular commands.
@@ -145,6 +155,5 @@ pub fn write_csv(
             }
         }
     }
-    print!("{out}");
-    Ok(())
+    write_stdout(&out)
 }

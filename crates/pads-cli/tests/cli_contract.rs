@@ -210,3 +210,25 @@ fn budget_has_groups_subtotals_and_the_goal() {
             .contains("Gyro reference")
     );
 }
+
+/// A reader that stops early (`pads rules | head -1`) ends the output quietly: no panic, exit 0.
+#[test]
+fn a_closed_output_pipe_is_not_an_error() {
+    for args in [
+        &["rules", "--markdown"][..],
+        &["catalog", "--name", "hipparcos"][..],
+    ] {
+        let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_pads"))
+            .args(args)
+            .stdin(std::process::Stdio::null())
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .expect("pads runs");
+        drop(child.stdout.take()); // the reader goes away before pads writes
+        let out = child.wait_with_output().expect("pads finishes");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(out.status.success(), "{args:?}: {:?} {err}", out.status);
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+}

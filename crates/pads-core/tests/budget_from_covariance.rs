@@ -76,3 +76,43 @@ fn default_budget_and_user_rows() {
     assert_eq!(b.rows[1].sigma_arcsec, b.covariance.tracker_noise_arcsec);
     assert!(b.meets_goal.iter().all(|&m| m));
 }
+
+/// Regression: the source split of every gyro preset finishes (a source whose variance is zero
+/// up to rounding once made the quadrature bisect without end for σ_u ≳ 1e-4″/s^{3/2}: LN-200S,
+/// STIM300, Astrix 120) and its rows RSS to the covariance's total RMS (1e-9 relative: the
+/// split is exact up to the rounding of the replays).
+#[test]
+fn every_gyro_preset_budget_finishes_and_adds_up() {
+    use pads_core::gyro::GyroPreset;
+    let cat = pads_core::catalog::Catalog::hipparcos();
+    for preset in GyroPreset::ALL {
+        let text = format!(
+            r#"{{"gyro": {{"preset": {}}}}}"#,
+            serde_json::to_string(&preset).unwrap()
+        );
+        let s = pads_core::Scenario::from_json(&text)
+            .unwrap()
+            .resolve()
+            .unwrap();
+        let schedule = pads_core::covariance::Schedule::for_scenario(&s, cat);
+        let b = pads_core::budget::compute(&s, &s.budget, &schedule).unwrap();
+        let c = &b.covariance;
+        for i in 0..3 {
+            let rss = [
+                c.tracker_noise_arcsec[i],
+                c.gyro_angle_random_walk_arcsec[i],
+                c.gyro_rate_random_walk_arcsec[i],
+                c.initial_uncertainty_arcsec[i],
+            ]
+            .iter()
+            .map(|x| x * x)
+            .sum::<f64>()
+            .sqrt();
+            assert!(
+                (rss - c.total_rms_arcsec[i]).abs() <= 1e-9 * c.total_rms_arcsec[i],
+                "{preset:?} axis {i}: {rss} vs {}",
+                c.total_rms_arcsec[i]
+            );
+        }
+    }
+}

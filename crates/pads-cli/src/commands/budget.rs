@@ -23,8 +23,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let schedule = Schedule::for_scenario_by_name(&scenario, user.as_ref())?;
     let result = budget::compute(&scenario, &scenario.budget, &schedule)?;
     if args.markdown {
-        print!("{}", result.markdown());
-        Ok(())
+        crate::io::write_stdout(&result.markdown())
     } else {
         print_json(&result)
     }

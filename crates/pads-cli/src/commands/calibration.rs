@@ -49,10 +49,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let result = calibration::run(&scenario, &config, &schedule, &options)?;
     match args.format {
         Format::Json => print_json(&result),
-        Format::Table => {
-            print!("{}", table(&result));
-            Ok(())
-        }
+        Format::Table => crate::io::write_stdout(&table(&result)),
     }
 }
 

@@ -11,7 +11,6 @@ use pads_core::ScenarioError;
 use pads_core::catalog::{Catalog, MagnitudeSystem, Star};
 use serde::Serialize;
 use std::fmt::Write as _;
-use std::io::Write as _;
 use std::path::PathBuf;
 
 /// The shipped catalogs.
@@ -160,23 +159,13 @@ pub fn run(args: Args) -> Result<(), CliError> {
             stars,
         })?,
     };
-    write_stdout(&text)
+    crate::io::write_stdout(&text)
 }
 
 fn json_document(doc: &CatalogDocument<'_>) -> Result<String, CliError> {
     serde_json::to_string_pretty(doc)
         .map(|t| t + "\n")
         .map_err(|e| CliError::Io(format!("cannot serialise the catalog: {e}")))
-}
-
-/// Writes to standard output; a closed pipe (`pads catalog | head`) ends the output quietly.
-fn write_stdout(text: &str) -> Result<(), CliError> {
-    let mut out = std::io::stdout().lock();
-    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
-        Ok(()) => Ok(()),
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-        Err(e) => Err(CliError::Io(format!("cannot write standard output: {e}"))),
-    }
 }
 
 #[cfg(test)]

@@ -17,7 +17,6 @@ use pads_core::covariance::{self, Schedule};
 use pads_core::encoder::{self, EncoderInput};
 use pads_core::error::PadsError;
 use pads_core::{availability, sweep};
-use std::io::Write;
 
 /// Which chart.
 #[derive(clap::ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
@@ -126,6 +125,5 @@ pub fn run(args: Args) -> Result<(), CliError> {
 }
 
 fn write_svg(svg: &str) -> Result<(), CliError> {
-    let mut out = std::io::stdout().lock();
-    writeln!(out, "{svg}").map_err(|e| CliError::Io(format!("cannot write the chart: {e}")))
+    crate::io::write_stdout(&format!("{svg}\n"))
 }

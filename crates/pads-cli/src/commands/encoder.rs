@@ -30,8 +30,7 @@ pub struct Args {
 /// Runs the command.
 pub fn run(args: Args) -> Result<(), CliError> {
     if args.rules {
-        print!("{}", markdown_table(encoder::RULES));
-        return Ok(());
+        return crate::io::write_stdout(&markdown_table(encoder::RULES));
     }
     let text = read_text(args.config.as_deref())?;
     let config = EncoderInput::from_json(&text)

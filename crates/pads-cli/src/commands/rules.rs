@@ -14,8 +14,7 @@ pub struct Args {
 /// Runs the command.
 pub fn run(args: Args) -> Result<(), CliError> {
     if args.markdown {
-        print!("{}", rules_reference_markdown());
-        Ok(())
+        crate::io::write_stdout(&rules_reference_markdown())
     } else {
         print_json(&rule_sections())
     }

@@ -33,6 +33,5 @@ pub fn run(args: Args) -> Result<(), CliError> {
             .collect::<Result<Vec<_>, _>>()?;
         out.push_str(&b2::markdown(&comparisons));
     }
-    print!("{out}");
-    Ok(())
+    crate::io::write_stdout(&out)
 }

@@ -16,9 +16,6 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let rows = table_3_1::compare();
     match args.format {
         OutputFormat::Json => print_json(&rows),
-        _ => {
-            print!("{}", table_3_1::markdown(&rows));
-            Ok(())
-        }
+        _ => crate::io::write_stdout(&table_3_1::markdown(&rows)),
     }
 }

@@ -34,6 +34,11 @@ const MAX_PANEL_RAD: f64 = 1.0;
 const MAX_PANEL_RATIO: f64 = 2.0;
 /// Deepest bisection.
 const MAX_DEPTH: u32 = 48;
+/// Variances below this (σ < 1e-8″) are resolved well enough by any panel: a variance that is
+/// zero up to rounding (a source that contributes nothing to an axis, as in the budget's source
+/// split) would otherwise make the ratio test bisect every panel to [`MAX_DEPTH`] (2⁴⁸ panels).
+/// The error this admits in ∫σ is below 1e-8″ times the window, far under every printed figure.
+const NEGLIGIBLE_VARIANCE_ARCSEC2: f64 = 1e-16;
 
 /// Gauss–Legendre 16-point abscissae on [−1, 1] (positive half).
 const GL16_X: [f64; 8] = [
@@ -340,6 +345,9 @@ fn panel(
         for n in &nodes {
             lo = lo.min(n[i]);
             hi = hi.max(n[i]);
+        }
+        if hi <= NEGLIGIBLE_VARIANCE_ARCSEC2 {
+            continue;
         }
         // A dip below both ends means structure between the nodes: refine.
         if hi > MAX_PANEL_RATIO * lo.max(0.0) || lo < lo_end * (1.0 - 1e-9) {
