@@ -8,6 +8,7 @@
 
 import init, * as pads from './pkg/pads_web.js';
 import { initEncoder } from './encoder.js';
+import { chartView, csvCell, download, downloadChart } from './charts-io.js';
 
 const $ = (id) => document.getElementById(id);
 const STORAGE_KEY = 'pads.scenario.v1';
@@ -32,6 +33,7 @@ const state = {
   userCatalog: null, // {name, text, info, stored} of the loaded user catalog
   montecarlo: null,  // the last Monte-Carlo result on screen
 };
+const { showSvg, showNote } = chartView(state.svgs);
 let limits = null;
 let rules = new Map();
 let presets = [];
@@ -333,48 +335,7 @@ function chartSize(name) {
   return [w, Math.round(w * CHARTS[name].aspect)];
 }
 
-/** Shows a chart as an image of its SVG (decoded and painted by the browser off the script's
- *  path; an inline SVG of a thousand stars costs tens of ms of style and layout). */
-const chartUrls = {};
-function showSvg(name, svg) {
-  const box = $(`chart-${name}`);
-  // The same chart as on screen (e.g. the gyro chart when a tracker field changes): nothing to do.
-  if (state.svgs[name] === svg && box.querySelector('img')) return;
-  state.svgs[name] = svg;
-  let img = box.querySelector('img');
-  if (!img) {
-    box.textContent = '';
-    img = document.createElement('img');
-    img.alt = box.getAttribute('aria-label');
-    box.appendChild(img);
-  }
-  // The previous image's URL is released once the new one has loaded (or failed).
-  const previous = chartUrls[name];
-  chartUrls[name] = URL.createObjectURL(new Blob([svg], { type: 'image/svg+xml' }));
-  if (previous) {
-    const release = () => URL.revokeObjectURL(previous);
-    img.addEventListener('load', release, { once: true });
-    img.addEventListener('error', release, { once: true });
-  }
-  const [w, h] = [svg.match(/width="(\d+)"/), svg.match(/height="(\d+)"/)];
-  if (w && h) {
-    img.width = Number(w[1]);
-    img.height = Number(h[1]);
-  }
-  img.src = chartUrls[name];
-}
 
-function showNote(name, text) {
-  delete state.svgs[name];
-  if (chartUrls[name]) URL.revokeObjectURL(chartUrls[name]);
-  delete chartUrls[name];
-  const box = $(`chart-${name}`);
-  box.textContent = '';
-  const p = document.createElement('p');
-  p.className = 'note';
-  p.textContent = text;
-  box.appendChild(p);
-}
 
 /** Fills a tbody with rows, reusing the row and cell elements already there (a recompute
  *  changes texts, rarely the table's shape). A row is an array of cells or {cls, cells}; a cell
@@ -560,21 +521,7 @@ function recompute() {
 
 // ---------- downloads ----------
 
-function download(name, type, data) {
-  const url = URL.createObjectURL(data instanceof Blob ? data : new Blob([data], { type }));
-  const a = document.createElement('a');
-  a.href = url;
-  a.download = name;
-  document.body.appendChild(a);
-  a.click();
-  a.remove();
-  setTimeout(() => URL.revokeObjectURL(url), 1000);
-}
 
-function csvCell(v) {
-  const s = v === null || v === undefined ? '' : String(v);
-  return /[",\n]/.test(s) ? `"${s.replace(/"/g, '""')}"` : s;
-}
 
 function sightingsCsv(a) {
   const head = ['index', 't_s', 'orbit_angle_deg', 'gimbal_deg', 'gimbal_relative_deg', 'crossing', 'star_id', 'star_name', 'mag', 'gap_after_deg', 'margin_gimbal_deg', 'margin_sun_deg', 'margin_earth_deg', 'margin_moon_deg', 'pass_duration_s'];
@@ -588,28 +535,6 @@ function covarianceCsv(c) {
   return [head.join(','), ...rows].join('\n') + '\n';
 }
 
-function downloadChart(name, format) {
-  const svg = state.svgs[name];
-  if (!svg) return;
-  if (format === 'svg') {
-    download(`pads-${name}.svg`, 'image/svg+xml', svg);
-    return;
-  }
-  const [w, h] = [Number(svg.match(/width="(\d+)"/)[1]), Number(svg.match(/height="(\d+)"/)[1])];
-  const img = new Image();
-  const url = URL.createObjectURL(new Blob([svg], { type: 'image/svg+xml' }));
-  img.onload = () => {
-    const canvas = document.createElement('canvas');
-    canvas.width = w * 2;
-    canvas.height = h * 2;
-    const ctx = canvas.getContext('2d');
-    ctx.scale(2, 2);
-    ctx.drawImage(img, 0, 0);
-    URL.revokeObjectURL(url);
-    canvas.toBlob((b) => download(`pads-${name}.png`, 'image/png', b), 'image/png');
-  };
-  img.src = url;
-}
 
 // ---------- the season sweep, in a worker ----------
 
@@ -966,7 +891,7 @@ function attach() {
     if (state.covariance) download('pads-covariance.json', 'application/json', JSON.stringify(state.covariance, null, 2));
   });
   for (const b of document.querySelectorAll('[data-download]')) {
-    b.addEventListener('click', () => downloadChart(b.dataset.download, b.dataset.format));
+    b.addEventListener('click', () => downloadChart(state.svgs[b.dataset.download], b.dataset.download, b.dataset.format));
   }
   window.addEventListener('pagehide', flushStore);
   document.addEventListener('visibilitychange', () => { if (document.visibilityState === 'hidden') flushStore(); });

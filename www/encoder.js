@@ -11,6 +11,8 @@
 // Hook: app.js calls `initEncoder(pads)` once the engine is loaded. The first simulation runs
 // when the section is first scrolled into view, so the page's first paint does not wait for it.
 
+import { chartView, csvCell, download, downloadChart } from './charts-io.js';
+
 const $ = (id) => document.getElementById(id);
 const STORAGE_KEY = 'pads.encoder.v1';
 const DEBOUNCE_MS = 250;
@@ -43,6 +45,7 @@ const state = {
   runs: 0,          // updates done (valid or not): the browser tests wait on it
   timings: [],      // engine time of each valid update, ms: { simulateMs, chartsMs }
 };
+const { showSvg, showNote } = chartView(state.svgs);
 let pads = null;
 let started = false;
 let timer = 0;
@@ -160,41 +163,7 @@ function chartSize(name) {
   return [w, Math.round(w * CHARTS[name].aspect)];
 }
 
-const chartUrls = {};
-function showSvg(name, svg) {
-  state.svgs[name] = svg;
-  const box = $(`chart-${name}`);
-  let img = box.querySelector('img');
-  if (!img) {
-    box.textContent = '';
-    img = document.createElement('img');
-    img.alt = box.getAttribute('aria-label');
-    box.appendChild(img);
-  }
-  const previous = chartUrls[name];
-  chartUrls[name] = URL.createObjectURL(new Blob([svg], { type: 'image/svg+xml' }));
-  if (previous) {
-    const release = () => URL.revokeObjectURL(previous);
-    img.addEventListener('load', release, { once: true });
-    img.addEventListener('error', release, { once: true });
-  }
-  const [w, h] = [svg.match(/width="(\d+)"/), svg.match(/height="(\d+)"/)];
-  if (w && h) {
-    img.width = Number(w[1]);
-    img.height = Number(h[1]);
-  }
-  img.src = chartUrls[name];
-}
 
-function showNote(name, text) {
-  delete state.svgs[name];
-  const box = $(`chart-${name}`);
-  box.textContent = '';
-  const p = document.createElement('p');
-  p.className = 'note';
-  p.textContent = text;
-  box.appendChild(p);
-}
 
 function cell(row, text, tag = 'td') {
   const c = document.createElement(tag);
@@ -338,21 +307,7 @@ function redraw() {
 
 // ---------- downloads ----------
 
-function download(name, type, data) {
-  const url = URL.createObjectURL(data instanceof Blob ? data : new Blob([data], { type }));
-  const a = document.createElement('a');
-  a.href = url;
-  a.download = name;
-  document.body.appendChild(a);
-  a.click();
-  a.remove();
-  setTimeout(() => URL.revokeObjectURL(url), 1000);
-}
 
-function csvCell(v) {
-  const s = v === null || v === undefined ? '' : String(v);
-  return /[",\n]/.test(s) ? `"${s.replace(/"/g, '""')}"` : s;
-}
 
 function tableCsv(r) {
   const rows = tableRows(r);
@@ -360,28 +315,6 @@ function tableCsv(r) {
   return [head.join(','), ...rows.map((row) => head.map((k) => csvCell(row[k])).join(','))].join('\n') + '\n';
 }
 
-function downloadChart(name, format) {
-  const svg = state.svgs[name];
-  if (!svg) return;
-  if (format === 'svg') {
-    download(`pads-${name}.svg`, 'image/svg+xml', svg);
-    return;
-  }
-  const [w, h] = [Number(svg.match(/width="(\d+)"/)[1]), Number(svg.match(/height="(\d+)"/)[1])];
-  const img = new Image();
-  const url = URL.createObjectURL(new Blob([svg], { type: 'image/svg+xml' }));
-  img.onload = () => {
-    const canvas = document.createElement('canvas');
-    canvas.width = w * 2;
-    canvas.height = h * 2;
-    const ctx = canvas.getContext('2d');
-    ctx.scale(2, 2);
-    ctx.drawImage(img, 0, 0);
-    URL.revokeObjectURL(url);
-    canvas.toBlob((b) => download(`pads-${name}.png`, 'image/png', b), 'image/png');
-  };
-  img.src = url;
-}
 
 // ---------- wiring ----------
 
@@ -414,7 +347,7 @@ export function initEncoder(engine) {
     update();
   });
   for (const b of document.querySelectorAll('[data-enc-download]')) {
-    b.addEventListener('click', () => downloadChart(b.dataset.encDownload, b.dataset.format));
+    b.addEventListener('click', () => downloadChart(state.svgs[b.dataset.encDownload], b.dataset.encDownload, b.dataset.format));
   }
   $('encoder-csv').addEventListener('click', () => {
     if (state.result) download('pads-encoder-configurations.csv', 'text/csv', tableCsv(state.result));

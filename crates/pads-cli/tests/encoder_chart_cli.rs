@@ -5,25 +5,8 @@
 
 use pads_charts::ChartSize;
 use pads_core::encoder::{self, EncoderInput};
-use std::io::Write;
-use std::process::{Command, Output, Stdio};
-
-fn pads(args: &[&str], stdin: &str) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_pads"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("pads runs");
-    child
-        .stdin
-        .take()
-        .expect("stdin")
-        .write_all(stdin.as_bytes())
-        .expect("write stdin");
-    child.wait_with_output().expect("pads finishes")
-}
+mod common;
+use common::pads;
 
 const SMALL: &str = r#"{"readings": 1000, "phase_sweep_points": 3, "readings_per_phase": 200,
                         "angle_deg": 7.5, "static_errors": {"curve_points": 201}}"#;
