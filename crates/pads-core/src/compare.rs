@@ -8,7 +8,7 @@
 //! availability's largest gap.
 
 use crate::budget;
-use crate::catalog::Catalog;
+use crate::catalog::{Catalog, PreparedCatalog};
 use crate::covariance::{self, RunOptions, Schedule};
 use crate::error::PadsError;
 use crate::scenario::kinds::TrackerKind;
@@ -69,19 +69,19 @@ pub fn max_gap_s(schedule: &Schedule) -> f64 {
     gap
 }
 
-/// One kind on `scenario` (its `tracker.kind` is ignored) with `catalog`; `dense_points`
-/// samples of σ(t) (0: none).
+/// One kind on `scenario` (its `tracker.kind` is ignored) with `catalog` prepared for the
+/// scenario's epoch; `dense_points` samples of σ(t) (0: none).
 pub fn summarise(
     scenario: &ResolvedScenario,
     kind: TrackerKind,
-    catalog: &Catalog,
+    catalog: &PreparedCatalog<'_>,
     dense_points: usize,
 ) -> Result<KindSummary, PadsError> {
     let mut s = scenario.clone();
     s.fidelity = Fidelity::Corrected;
     s.tracker_kinds.kind = kind;
     s.schedule = None;
-    let schedule = Schedule::for_kind(&s, kind, catalog);
+    let schedule = Schedule::for_kind_prepared(&s, kind, catalog, None);
     let gap = max_gap_s(&schedule);
     let mut notes = Vec::new();
     if schedule.sightings.is_empty() {
@@ -122,9 +122,11 @@ pub fn compare(
     catalog: &Catalog,
     dense_points: usize,
 ) -> Result<CompareResult, PadsError> {
+    // The catalog is prepared for the epoch once, for every kind.
+    let prepared = catalog.prepare(scenario.epoch.as_ref());
     let kinds = TrackerKind::ALL
         .iter()
-        .map(|&k| summarise(scenario, k, catalog, dense_points))
+        .map(|&k| summarise(scenario, k, &prepared, dense_points))
         .collect::<Result<Vec<_>, _>>()?;
     let mut notes = vec![
         "corrected analysis for every kind; the same orbit, epoch, gyros, filter and budget"
