@@ -9,6 +9,7 @@
 import init, * as pads from './pkg/pads_web.js';
 import { initEncoder } from './encoder.js';
 import { chartView, csvCell, download, downloadChart } from './charts-io.js';
+import { deletePath, getPath, setPath } from './doc-paths.js';
 
 const $ = (id) => document.getElementById(id);
 const STORAGE_KEY = 'pads.scenario.v1';
@@ -40,34 +41,8 @@ let presets = [];
 
 // ---------- document paths ----------
 
-function getPath(obj, path) {
-  return path.split('.').reduce((o, k) => (o == null ? undefined : o[k]), obj);
-}
 
-function setPath(obj, path, value) {
-  const keys = path.split('.');
-  let o = obj;
-  for (const k of keys.slice(0, -1)) {
-    if (o[k] == null || typeof o[k] !== 'object') o[k] = {};
-    o = o[k];
-  }
-  o[keys[keys.length - 1]] = value;
-}
 
-function deletePath(obj, path) {
-  const keys = path.split('.');
-  const stack = [obj];
-  for (const k of keys.slice(0, -1)) {
-    const next = stack[stack.length - 1][k];
-    if (next == null || typeof next !== 'object') return;
-    stack.push(next);
-  }
-  delete stack[stack.length - 1][keys[keys.length - 1]];
-  // Prune sections left empty, so that "no input" is "no field".
-  for (let i = keys.length - 2; i >= 0; i--) {
-    if (Object.keys(stack[i + 1]).length === 0) delete stack[i][keys[i]];
-  }
-}
 
 // ---------- controls ----------
 

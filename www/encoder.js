@@ -12,6 +12,7 @@
 // when the section is first scrolled into view, so the page's first paint does not wait for it.
 
 import { chartView, csvCell, download, downloadChart } from './charts-io.js';
+import { getPath, setPath } from './doc-paths.js';
 
 const $ = (id) => document.getElementById(id);
 const STORAGE_KEY = 'pads.encoder.v1';
@@ -57,19 +58,7 @@ const controls = () => [...document.querySelectorAll('[data-enc-path]')];
 const fmt = (v, d) => (typeof v === 'number' && Number.isFinite(v) ? v.toFixed(d) : '—');
 const errorText = (e) => (e && e.message ? e.message : String(e));
 
-function setPath(obj, path, value) {
-  const keys = path.split('.');
-  let o = obj;
-  for (const k of keys.slice(0, -1)) {
-    if (o[k] == null || typeof o[k] !== 'object') o[k] = {};
-    o = o[k];
-  }
-  o[keys[keys.length - 1]] = value;
-}
 
-function getPath(obj, path) {
-  return path.split('.').reduce((o, k) => (o == null ? undefined : o[k]), obj);
-}
 
 /** The document of the controls: a number where the text parses, else the text (the engine
  *  then names the field and its type); an empty control leaves its field out. */
