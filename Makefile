@@ -6,7 +6,7 @@
 SHELL := /bin/bash
 .DEFAULT_GOAL := help
 
-.PHONY: help serve wasm test fmt-check clippy test-native test-wasm test-e2e fuzz-smoke fuzz-long catalog-check
+.PHONY: help serve wasm test fmt-check clippy doc-check test-native test-wasm test-e2e fuzz-smoke fuzz-long catalog-check
 
 help:
 	@echo "make serve   build the wasm and serve the page on http://127.0.0.1:8080"
@@ -20,13 +20,17 @@ serve: wasm
 wasm:
 	bash scripts/build-wasm.sh
 
-test: fmt-check clippy test-native catalog-check fuzz-smoke test-wasm test-e2e
+test: fmt-check clippy doc-check test-native catalog-check fuzz-smoke test-wasm test-e2e
 
 fmt-check:
 	cargo fmt --all -- --check
 
 clippy:
 	cargo clippy --workspace --all-targets -- -D warnings
+
+# The API documentation builds without a warning (broken links, private items in public docs).
+doc-check:
+	RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --quiet
 
 test-native:
 	cargo test --workspace

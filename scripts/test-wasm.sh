@@ -31,12 +31,12 @@ for doc in default:/dev/null small:crates/pads-web/tests/encoder/small.json; do
   "$pads" chart encoder-histogram --config "$f" --width 800 --height 450 > "$ref/encoder-$name.histogram.svg"
   "$pads" chart encoder-error --config "$f" --width 800 --height 450 > "$ref/encoder-$name.error.svg"
 done
-# The Monte-Carlo (the CLI's numbers; its chart from the API built natively) and a scenario on a
+# The Monte-Carlo (the CLI's numbers; its chart from the API built natively, examples/native_chart.rs) and a scenario on a
 # user catalog.
 mc=crates/pads-web/tests/montecarlo/scenario.json
 "$pads" montecarlo --scenario "$mc" --runs 50 --seed 3 > "$ref/montecarlo.json"
-cargo run -q -p pads-web --example montecarlo_chart -- "$mc" 50 3 800 450 > "$ref/montecarlo.svg"
-cargo run -q -p pads-web --example compare_chart -- crates/pads-web/tests/scenarios/baseline.json 800 450 \
+cargo run -q -p pads-web --example native_chart -- montecarlo "$mc" 800 450 50 3 > "$ref/montecarlo.svg"
+cargo run -q -p pads-web --example native_chart -- compare crates/pads-web/tests/scenarios/baseline.json 800 450 \
   > "$ref/compare.svg"
 "$pads" compare --scenario crates/pads-web/tests/scenarios/baseline.json > "$ref/compare.json"
 "$pads" availability --scenario crates/pads-web/tests/user-catalog/scenario.json \

@@ -19,10 +19,10 @@ const STORAGE_KEY = 'pads.scenario.v1';
 const CATALOG_KEY = 'pads.userCatalog.v1';
 const CATALOG_STORE_MAX_CHARS = 4 * 1024 * 1024;
 const CHARTS = {
-  sky: { fn: (s, w, h) => pads.skyMapSvg(s, w, h), aspect: 0.52 },
-  gaps: { fn: (s, w, h) => pads.gapChartSvg(s, w, h), aspect: 0.55 },
-  attitude: { fn: (s, w, h) => pads.attitudeHistorySvg(s, w, h), aspect: 0.55 },
-  gyro: { fn: (s, w, h) => pads.gyroCurveSvg(s, w, h), aspect: 0.42 },
+  sky: { fn: (s, w, h) => engine.skyMapSvg(s, w, h), aspect: 0.52 },
+  gaps: { fn: (s, w, h) => engine.gapChartSvg(s, w, h), aspect: 0.55 },
+  attitude: { fn: (s, w, h) => engine.attitudeHistorySvg(s, w, h), aspect: 0.55 },
+  gyro: { fn: (s, w, h) => engine.gyroCurveSvg(s, w, h), aspect: 0.42 },
 };
 
 const state = {
@@ -36,6 +36,8 @@ const state = {
 };
 const { showSvg, showNote } = chartView(state.svgs);
 let limits = null;
+/** The engine (a `Pads` instance: its catalogs, user catalog and result cache). */
+let engine = null;
 let rules = new Map();
 let presets = [];
 
@@ -419,19 +421,19 @@ function attempt(f) {
 function renderAll(doc) {
   // Read every size before writing anything (no forced layouts in between).
   const sizes = Object.fromEntries(Object.keys(CHARTS).map((n) => [n, chartSize(n)]));
-  const engine = {};
+  const times = {};
   const timed = (name, f) => {
     const t = performance.now();
     const r = f();
-    engine[name] = performance.now() - t;
+    times[name] = performance.now() - t;
     return r;
   };
   const t0 = performance.now();
-  const a = timed('availabilityMs', () => pads.availability(doc));
+  const a = timed('availabilityMs', () => engine.availability(doc));
   const charts = Object.fromEntries(Object.keys(CHARTS).map((n) => [n, timed(`${n}SvgMs`, () => attempt(() => CHARTS[n].fn(doc, ...sizes[n])))]));
-  const comparison = timed('comparisonMs', () => attempt(() => pads.fidelityComparison(doc)));
-  const cov = timed('covarianceMs', () => attempt(() => pads.covariance(doc)));
-  const budget = timed('budgetMs', () => attempt(() => pads.budget(doc)));
+  const comparison = timed('comparisonMs', () => attempt(() => engine.fidelityComparison(doc)));
+  const cov = timed('covarianceMs', () => attempt(() => engine.covariance(doc)));
+  const budget = timed('budgetMs', () => attempt(() => engine.budget(doc)));
   const t1 = performance.now();
   renderAvailability(a);
   const t2 = performance.now();
@@ -456,7 +458,7 @@ function renderAll(doc) {
     fillTable($('budget-rows'), []);
     $('budget-note').textContent = errorText(budget.err);
   }
-  state.breakdown = { engineMs: t1 - t0, ...engine, domMs: performance.now() - t1, tableMs: t2 - t1, ...marks };
+  state.breakdown = { engineMs: t1 - t0, ...times, domMs: performance.now() - t1, tableMs: t2 - t1, ...marks };
 }
 
 function recompute() {
@@ -576,7 +578,7 @@ function catalogErrorText(e) {
 /** Makes a catalog the engine's user catalog; keeps it in localStorage when `persist` and it is
  *  small enough. Throws the engine's error (nothing changes then). */
 function useUserCatalog(name, text, persist) {
-  const info = pads.loadUserCatalog(text, name);
+  const info = engine.loadUserCatalog(text, name);
   let stored = !persist;
   if (persist) {
     try {
@@ -613,7 +615,7 @@ async function loadCatalogFile(file) {
 }
 
 function clearUserCatalog() {
-  pads.clearUserCatalog();
+  engine.clearUserCatalog();
   try { localStorage.removeItem(CATALOG_KEY); } catch (_) { /* storage disabled */ }
   state.userCatalog = null;
   $('user-catalog-error').textContent = '';
@@ -653,7 +655,7 @@ function runMonteCarlo() {
   const seed = Number($('mc-seed').value);
   let size;
   try {
-    size = pads.montecarloSize(doc);
+    size = engine.montecarloSize(doc);
   } catch (e) {
     $('mc-status').textContent = errorText(e);
     return;
@@ -745,7 +747,7 @@ function runCompare() {
   const t0 = performance.now();
   let r;
   try {
-    r = pads.compareTrackers(doc);
+    r = engine.compareTrackers(doc);
   } catch (e) {
     state.compare = null;
     fillTable($('compare-rows'), []);
@@ -756,7 +758,7 @@ function runCompare() {
   state.compareDoc = JSON.stringify(doc);
   const box = $('chart-compare');
   const w = Math.max(320, Math.min(1600, Math.round(box.clientWidth / 10) * 10 || 800));
-  const chart = attempt(() => pads.compareChartSvg(doc, w, Math.round(w * 0.5)));
+  const chart = attempt(() => engine.compareChartSvg(doc, w, Math.round(w * 0.5)));
   if ('ok' in chart) showSvg('compare', chart.ok);
   else showNote('compare', errorText(chart.err));
   const axes = (v, d) => `${v.map((x) => fmt(x, d)).join(' / ')} ″`;
@@ -903,6 +905,8 @@ function attach() {
 async function main() {
   const t0 = performance.now();
   await init();
+  engine = new pads.Pads();
+  window.padsEngine = engine; // the page's engine, for the console and the browser tests
   rules = new Map(pads.rules().map((r) => [r.field, r]));
   limits = pads.inputLimits();
   restoreUserCatalog();
@@ -948,7 +952,7 @@ async function main() {
 }
 
 window.padsState = state;
-window.padsApi = pads; // for the console and the browser tests
+window.padsApi = pads; // for the console and the browser tests (stateless functions)
 main().catch((e) => {
   $('status').textContent = `The analysis engine failed to start: ${errorText(e)}`;
 });

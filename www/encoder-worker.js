@@ -7,20 +7,22 @@
 
 import init, * as pads from './pkg/pads_web.js';
 
-const ready = init();
+// One engine per worker (its own result cache).
+const ready = init().then(() => new pads.Pads());
+let engine = null;
 const CHARTS = {
-  'encoder-histogram': (d, w, h) => pads.encoderHistogramSvg(d, w, h),
-  'encoder-error': (d, w, h) => pads.encoderErrorCurveSvg(d, w, h),
+  'encoder-histogram': (d, w, h) => engine.encoderHistogramSvg(d, w, h),
+  'encoder-error': (d, w, h) => engine.encoderErrorCurveSvg(d, w, h),
 };
 
 self.onmessage = async (ev) => {
   const { id, doc, sizes, charts: wantResult } = ev.data;
-  await ready;
+  engine = await ready;
   const t0 = performance.now();
   let result = null;
   if (wantResult !== false) {
     try {
-      result = pads.encoder(doc);
+      result = engine.encoder(doc);
     } catch (e) {
       const errors = e && Array.isArray(e.errors) ? e.errors.map((x) => ({ ...x })) : [];
       self.postMessage({ id, error: { message: e && e.message ? e.message : String(e), errors } });

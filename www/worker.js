@@ -9,24 +9,25 @@
 
 import init, * as pads from './pkg/pads_web.js';
 
-const ready = init();
+// One engine per worker (its own catalogs and cache).
+const ready = init().then(() => new pads.Pads());
 
 self.onmessage = async (ev) => {
   const m = ev.data;
   try {
-    await ready;
-    if (m.userCatalog) pads.loadUserCatalog(m.userCatalog.text, m.userCatalog.name);
+    const engine = await ready;
+    if (m.userCatalog) engine.loadUserCatalog(m.userCatalog.text, m.userCatalog.name);
     if (m.job === 'montecarlo') {
-      const result = pads.montecarlo(m.scenario, m.runs, m.seed, (done, total) => {
+      const result = engine.montecarlo(m.scenario, m.runs, m.seed, (done, total) => {
         self.postMessage({ type: 'progress', done, total });
       });
-      const svg = pads.montecarloChartSvg(m.scenario, m.runs, m.seed, m.width, m.height);
+      const svg = engine.montecarloChartSvg(m.scenario, m.runs, m.seed, m.width, m.height);
       self.postMessage({ type: 'done', result, svg });
       return;
     }
     if (m.job !== 'sweep') throw new Error(`unknown job ${m.job}`);
     let last = 0;
-    const result = pads.sweep(m.scenario, m.days, (done, total) => {
+    const result = engine.sweep(m.scenario, m.days, (done, total) => {
       const now = performance.now();
       if (done === total || now - last > 50) {
         last = now;
@@ -34,7 +35,7 @@ self.onmessage = async (ev) => {
       }
     });
     // The chart of the sweep just computed (the engine keeps it).
-    const svg = pads.sweepChartSvg(m.scenario, m.days, m.width, m.height);
+    const svg = engine.sweepChartSvg(m.scenario, m.days, m.width, m.height);
     self.postMessage({ type: 'done', result, svg });
   } catch (e) {
     self.postMessage({ type: 'error', message: e && e.message ? e.message : String(e), kind: e && e.kind, field: e && e.field });

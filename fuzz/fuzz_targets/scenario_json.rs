@@ -6,7 +6,7 @@ use libfuzzer_sys::fuzz_target;
 use pads_core::Scenario;
 use pads_core::availability;
 use pads_core::catalog::Catalog;
-use pads_core::covariance::{self, RunOptions, Schedule};
+use pads_core::covariance::RunOptions;
 
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else {
@@ -23,12 +23,12 @@ fuzz_target!(|data: &[u8]| {
     let prepared = catalog.prepare(resolved.epoch.as_ref());
     let result = availability::compute(&resolved.availability_input(), &prepared);
     assert!(result.sightings.windows(2).all(|w| w[0].t_s <= w[1].t_s));
-    let schedule = Schedule::for_scenario(&resolved, catalog);
+    let schedule = pads_core::analysis::schedule(&resolved, &catalog);
     let options = RunOptions {
         dense_points: 0,
         ..RunOptions::default()
     };
-    if let Ok(r) = covariance::run_with(&resolved, &schedule, &options) {
+    if let Ok(r) = pads_core::analysis::covariance(&resolved, &schedule, &options) {
         for s in r.mean_sigma_arcsec.iter().chain(&r.final_bias_sigma_deg_per_h) {
             assert!(s.is_finite() && *s >= 0.0, "{s}");
         }

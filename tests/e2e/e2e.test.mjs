@@ -261,7 +261,7 @@ test('the page loads, matches the CLI, keeps its state and reports invalid input
       page.push(t1 - t0 - b.engineMs); // script time outside the wasm calls (DOM, URL, storage)
     }
     const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
-    const api = window.padsApi;
+    const api = window.padsEngine;
     const doc = structuredClone(window.padsState.scenario);
     const other = structuredClone(doc);
     other.tracker.gimbal_max_deg = 29;

@@ -227,11 +227,11 @@ test('the Encoder section shows the CLI numbers, follows a change and reports in
     const ms = [];
     for (let seed = 1; seed <= 5; seed++) {
       const t0 = performance.now();
-      window.padsApi.encoder({ seed });
+      window.padsEngine.encoder({ seed });
       ms.push(performance.now() - t0);
     }
     const t0 = performance.now();
-    window.padsApi.encoder({ seed: 5 });
+    window.padsEngine.encoder({ seed: 5 });
     const cachedMs = performance.now() - t0;
     return { simulateMs: ms, cachedMs, page: window.padsEncoderState.timings };
   });

@@ -14,7 +14,7 @@ use crate::{ChartError, ChartSize};
 use pads_core::ResolvedScenario;
 use pads_core::covariance::CovarianceResult;
 use pads_core::error::ScenarioError;
-use pads_core::scenario::Fidelity;
+use pads_core::fidelity::Fidelity;
 use plotters::prelude::*;
 
 /// A σ history to chart. All slices indexed like `t_s`.

@@ -7,9 +7,9 @@ use crate::plot::{
     fmt_num, legend, render,
 };
 use crate::{ChartError, ChartSize};
-use pads_core::compare::CompareResult;
+use pads_core::analysis::compare::CompareResult;
 use pads_core::error::ScenarioError;
-use pads_core::scenario::kinds::TrackerKind;
+use pads_core::tracker::kinds::TrackerKind;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
@@ -126,7 +126,7 @@ fn draw(root: &Area<'_>, r: &CompareResult) -> DrawResult {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use pads_core::compare::KindSummary;
+    use pads_core::analysis::compare::KindSummary;
 
     fn kind(kind: TrackerKind, sigma: [f64; 3]) -> KindSummary {
         KindSummary {

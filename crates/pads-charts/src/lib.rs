@@ -33,7 +33,7 @@ pub mod sky;
 pub mod sweep;
 
 use pads_core::error::ScenarioError;
-use pads_core::scenario::rules::FieldRule;
+use pads_core::rules::FieldRule;
 
 /// `width_px` of a chart.
 pub const WIDTH_RULE: FieldRule = FieldRule::range(

@@ -185,8 +185,8 @@ fn draw(root: &Area<'_>, r: &MonteCarloResult) -> DrawResult {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use pads_core::fidelity::Fidelity;
     use pads_core::montecarlo::McUpdate;
-    use pads_core::scenario::Fidelity;
 
     fn result(updates: Vec<McUpdate>) -> MonteCarloResult {
         MonteCarloResult {

@@ -154,7 +154,7 @@ fn star_radius_px(mag: f64) -> u32 {
 /// `catalog` must be the prepared catalog `result` was computed from.
 pub fn sky_map_svg(
     scenario: &ResolvedScenario,
-    catalog: &PreparedCatalog<'_>,
+    catalog: &PreparedCatalog,
     result: &AvailabilityResult,
     size: ChartSize,
 ) -> Result<String, ChartError> {
@@ -164,7 +164,7 @@ pub fn sky_map_svg(
 fn draw(
     root: &Area<'_>,
     scenario: &ResolvedScenario,
-    catalog: &PreparedCatalog<'_>,
+    catalog: &PreparedCatalog,
     result: &AvailabilityResult,
 ) -> DrawResult {
     let frame = OrbitFrame::new(scenario);

@@ -1,12 +1,14 @@
 //! Reading scenarios and catalogs, writing results, and reporting errors.
 
 use pads_core::catalog::Catalog;
+use pads_core::catalog::CatalogName;
 use pads_core::error::PadsError;
-use pads_core::scenario::{CatalogName, ResolvedScenario, Scenario};
+use pads_core::scenario::{ResolvedScenario, Scenario};
 use serde::Serialize;
 use std::io::Read;
 use std::path::Path;
 use std::process::ExitCode;
+use std::sync::Arc;
 
 /// A failed command: bad input (exit 2, JSON errors on stderr) or an internal/IO failure (1).
 #[derive(Debug)]
@@ -72,7 +74,7 @@ pub fn read_resolved(path: Option<&Path>) -> Result<ResolvedScenario, CliError> 
 }
 
 /// Reads a user catalog CSV, if a path is given.
-pub fn read_user_catalog(path: Option<&Path>) -> Result<Option<Catalog>, CliError> {
+pub fn read_user_catalog(path: Option<&Path>) -> Result<Option<Arc<Catalog>>, CliError> {
     match path {
         None => Ok(None),
         Some(p) => {
@@ -89,7 +91,10 @@ pub fn read_user_catalog(path: Option<&Path>) -> Result<Option<Catalog>, CliErro
 }
 
 /// The catalog a scenario names.
-pub fn catalog_for(name: CatalogName, user: Option<&Catalog>) -> Result<&Catalog, CliError> {
+pub fn catalog_for(
+    name: CatalogName,
+    user: Option<&Arc<Catalog>>,
+) -> Result<Arc<Catalog>, CliError> {
     Catalog::by_name(name, user).map_err(CliError::Input)
 }
 

@@ -13,6 +13,7 @@ use pads_core::sweep::season_sweep;
 use rand::{Rng, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 use std::hint::black_box;
+use std::sync::Arc;
 
 /// Uniformly distributed stars on the sphere, magnitudes uniform in [−1, 12].
 fn synthetic_catalog(n: usize) -> Catalog {
@@ -45,7 +46,7 @@ fn synthetic_catalog(n: usize) -> Catalog {
     }
 }
 
-fn bench_full_scan(c: &mut Criterion, name: &str, catalog: &Catalog) {
+fn bench_full_scan(c: &mut Criterion, name: &str, catalog: &Arc<Catalog>) {
     let scenario = Scenario::from_json(r#"{"tracker": {"mag_limit": 20}}"#)
         .unwrap()
         .resolve()
@@ -63,10 +64,10 @@ fn bench_full_scan(c: &mut Criterion, name: &str, catalog: &Catalog) {
 
 fn scans(c: &mut Criterion) {
     let seed = Catalog::seed1974();
-    bench_full_scan(c, "seed1974_250", seed);
-    let syn41k = synthetic_catalog(41_411);
+    bench_full_scan(c, "seed1974_250", &seed);
+    let syn41k = Arc::new(synthetic_catalog(41_411));
     bench_full_scan(c, "synthetic_41k", &syn41k);
-    let syn = synthetic_catalog(2_500_000);
+    let syn = Arc::new(synthetic_catalog(2_500_000));
     bench_full_scan(c, "synthetic_2.5M", &syn);
 }
 
@@ -78,7 +79,7 @@ fn default_scenario(c: &mut Criterion) {
         b.iter(|| black_box(availability::compute(&s.availability_input(), &prepared)))
     });
     c.bench_function("sweep_default_365_days", |b| {
-        b.iter(|| black_box(season_sweep(&s, &prepared, 365)))
+        b.iter(|| black_box(season_sweep(&s.sweep_input(), &prepared, 365)))
     });
     c.bench_function("prepare_default_catalog", |b| {
         b.iter(|| black_box(catalog.prepare(s.epoch.as_ref()).len()))

@@ -6,8 +6,8 @@
 //! `cargo bench -p pads-core --bench calibration`
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use pads_core::calibration::{self, CalibrationOptions};
 use pads_core::covariance::Schedule;
-use pads_core::covariance::calibration::{self, CalibrationOptions};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -18,7 +18,7 @@ fn scenario(calibration: &str) -> (pads_core::scenario::ResolvedScenario, Schedu
     .unwrap()
     .resolve()
     .unwrap();
-    let schedule = Schedule::for_scenario(&s, pads_core::catalog::Catalog::seed1974());
+    let schedule = pads_core::analysis::schedule(&s, &pads_core::catalog::Catalog::seed1974());
     (s, schedule)
 }
 
@@ -38,12 +38,20 @@ fn bench(c: &mut Criterion) {
         let (s, schedule) = scenario(cal);
         let config = s.calibration.clone().unwrap();
         let options = CalibrationOptions::default();
-        let updates = calibration::run(&s, &config, &schedule, &options)
+        let updates = calibration::run(&s.covariance_config(), &config, &schedule, &options)
             .unwrap()
             .updates;
         g.throughput(Throughput::Elements(updates as u64));
         g.bench_function(name, |b| {
-            b.iter(|| calibration::run(black_box(&s), &config, &schedule, &options).unwrap())
+            b.iter(|| {
+                calibration::run(
+                    black_box(&s.covariance_config()),
+                    &config,
+                    &schedule,
+                    &options,
+                )
+                .unwrap()
+            })
         });
     }
     g.finish();

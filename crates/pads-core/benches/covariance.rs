@@ -6,8 +6,9 @@
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use pads_core::covariance::{self, RunOptions, Schedule};
+use pads_core::fidelity::Fidelity;
 use pads_core::montecarlo::{self, MonteCarloConfig};
-use pads_core::scenario::{Fidelity, ResolvedScenario};
+use pads_core::scenario::ResolvedScenario;
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -20,7 +21,7 @@ fn baseline(duration_s: f64, fidelity: Fidelity) -> (ResolvedScenario, Schedule)
     .unwrap();
     s.filter.duration_s = duration_s;
     s.fidelity = fidelity;
-    let schedule = Schedule::for_scenario(&s, pads_core::catalog::Catalog::seed1974());
+    let schedule = pads_core::analysis::schedule(&s, &pads_core::catalog::Catalog::seed1974());
     (s, schedule)
 }
 
@@ -85,7 +86,14 @@ fn bench(c: &mut Criterion) {
         let updates = schedule.updates_until(duration) as u64;
         g.throughput(Throughput::Elements(updates));
         g.bench_function(name, |b| {
-            b.iter(|| covariance::run_with(black_box(&s), black_box(&schedule), &options).unwrap())
+            b.iter(|| {
+                covariance::run_with(
+                    black_box(&s.covariance_config()),
+                    black_box(&schedule),
+                    &options,
+                )
+                .unwrap()
+            })
         });
     }
     g.finish();
@@ -97,7 +105,7 @@ fn bench(c: &mut Criterion) {
     g.bench_function("1000_runs_24h", |b| {
         b.iter(|| {
             montecarlo::run(
-                black_box(&s),
+                black_box(&s.covariance_config()),
                 black_box(&schedule),
                 &MonteCarloConfig {
                     runs: 1000,

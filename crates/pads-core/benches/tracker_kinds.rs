@@ -5,9 +5,9 @@
 //! `cargo bench -p pads-core --bench tracker_kinds`
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use pads_core::analysis::compare;
 use pads_core::catalog::Catalog;
-use pads_core::compare;
-use pads_core::covariance::{self, RunOptions, Schedule};
+use pads_core::covariance::RunOptions;
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -42,10 +42,10 @@ fn bench(c: &mut Criterion) {
     for (name, json) in cases {
         let s = scenario(json);
         g.bench_function(format!("schedule_{name}"), |b| {
-            b.iter(|| black_box(Schedule::for_scenario(&s, cat)))
+            b.iter(|| black_box(pads_core::analysis::schedule(&s, &cat)))
         });
-        let schedule = Schedule::for_scenario(&s, cat);
-        let updates = covariance::run_with(&s, &schedule, &options)
+        let schedule = pads_core::analysis::schedule(&s, &cat);
+        let updates = pads_core::analysis::covariance(&s, &schedule, &options)
             .unwrap()
             .updates;
         eprintln!(
@@ -53,12 +53,12 @@ fn bench(c: &mut Criterion) {
             schedule.sightings.len()
         );
         g.bench_function(format!("covariance_24h_{name}"), |b| {
-            b.iter(|| black_box(covariance::run_with(&s, &schedule, &options).unwrap()))
+            b.iter(|| black_box(pads_core::analysis::covariance(&s, &schedule, &options).unwrap()))
         });
     }
     let s = scenario("{}");
     g.bench_function("compare_all_kinds", |b| {
-        b.iter(|| black_box(compare::compare(&s, cat, 0).unwrap()))
+        b.iter(|| black_box(compare::compare(&s, &cat, 0).unwrap()))
     });
     g.finish();
 }

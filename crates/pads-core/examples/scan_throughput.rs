@@ -46,7 +46,7 @@ fn main() {
         .resolve()
         .expect("valid");
     for n in [250usize, 41_411, 2_500_000] {
-        let catalog = synthetic(n);
+        let catalog = std::sync::Arc::new(synthetic(n));
         let prepared = catalog.prepare(None);
         let input = s.availability_input();
         let mut raw = Vec::new();

@@ -186,7 +186,7 @@ pub struct RawSighting {
 
 impl RawSighting {
     /// (sin γ, cos γ) of the crossing's gimbal angle: (s·n, ±√(1 − (s·n)²)).
-    pub fn gimbal_sin_cos(&self, catalog: &PreparedCatalog<'_>, orbit: &Orbit) -> (f64, f64) {
+    pub fn gimbal_sin_cos(&self, catalog: &PreparedCatalog, orbit: &Orbit) -> (f64, f64) {
         let d = catalog.unit(self.entry as usize).dot(&orbit.normal());
         let c = (1.0 - d * d).max(0.0).sqrt();
         match self.crossing {
@@ -245,7 +245,7 @@ impl Kernel {
 /// except the moon's, appending them (unsorted) to `out`, and counts rejections.
 fn scan(
     kernel: &Kernel,
-    catalog: &PreparedCatalog<'_>,
+    catalog: &PreparedCatalog,
     count: usize,
     out: &mut Vec<RawSighting>,
     rejections: &mut Rejections,
@@ -391,7 +391,7 @@ fn los_inertial(orbit: &Orbit, raw: &RawSighting, (sin_g, cos_g): (f64, f64)) ->
 /// Applies the moon test (when enabled) and sorts by orbit angle.
 fn finish_raw(
     input: &AvailabilityInput<'_>,
-    catalog: &PreparedCatalog<'_>,
+    catalog: &PreparedCatalog,
     raw: &mut Vec<RawSighting>,
     rejections: &mut Rejections,
 ) {
@@ -470,7 +470,7 @@ fn sort_by_orbit_angle(raw: &mut Vec<RawSighting>) {
 /// The kernel alone: sorted raw sightings and rejection counts (used by sweeps and trades).
 pub fn raw_sightings(
     input: &AvailabilityInput<'_>,
-    catalog: &PreparedCatalog<'_>,
+    catalog: &PreparedCatalog,
     out: &mut Vec<RawSighting>,
 ) -> Rejections {
     out.clear();
@@ -499,7 +499,7 @@ pub fn count_and_max_gap_deg(sorted: &[RawSighting]) -> (usize, f64) {
 }
 
 /// All sightings over one orbit, with gaps and rejection counts.
-pub fn compute(input: &AvailabilityInput<'_>, catalog: &PreparedCatalog<'_>) -> AvailabilityResult {
+pub fn compute(input: &AvailabilityInput<'_>, catalog: &PreparedCatalog) -> AvailabilityResult {
     let mut raw = Vec::new();
     let rejections = raw_sightings(input, catalog, &mut raw);
     let w0 = input.orbit.rate_rad_s();

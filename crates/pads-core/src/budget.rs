@@ -21,43 +21,17 @@
 //! (which replaces the default list).
 #![allow(clippy::needless_range_loop)] // index loops mirror the matrix formulas
 
+use crate::calibration::{self, CalibrationConfig};
 use crate::covariance::dynamics::{Dynamics, Mat6};
 use crate::covariance::engine::{UpdateGains, from_mat, to_mat};
 use crate::covariance::integrate::{Integrals, integrate};
 use crate::covariance::measurement::ScalarRow;
-use crate::covariance::{self, RunOptions, Schedule};
+use crate::covariance::{self, CovarianceConfig, RunOptions, Schedule};
 use crate::error::{PadsError, ScenarioError};
-use crate::scenario::rules::{FieldRule, check_or_default, json_number};
-use crate::scenario::{Fidelity, ResolvedScenario};
+use crate::fidelity::Fidelity;
+use crate::rules::json_number;
+use crate::tracker::EncoderReadout;
 use serde::{Deserialize, Serialize};
-
-/// `budget.goal_arcsec`.
-pub const GOAL: FieldRule = FieldRule::range(
-    "budget.goal_arcsec",
-    "arcsec",
-    0.0,
-    36_000.0,
-    "3.6",
-    "1σ per-axis attitude goal (report: 0.001° = 3.6″)",
-)
-.exclusive_min();
-/// `budget.rows[].sigma_arcsec`.
-pub const ROW_SIGMA: FieldRule = FieldRule::range(
-    "budget.rows[].sigma_arcsec",
-    "arcsec",
-    0.0,
-    36_000.0,
-    "—",
-    "1σ contribution, one value for every axis or [roll, pitch, yaw]; or from_covariance",
-);
-
-/// The rules of the budget section.
-pub const RULES: &[&FieldRule] = &[&GOAL, &ROW_SIGMA];
-
-/// Largest number of budget rows.
-pub const MAX_ROWS: usize = 200;
-/// Longest row name or note, characters.
-pub const MAX_TEXT_CHARS: usize = 200;
 
 /// A group of error sources.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -127,7 +101,8 @@ pub enum AxisValues {
 }
 
 impl AxisValues {
-    fn values(&self) -> [f64; 3] {
+    /// The value of each axis (roll, pitch, yaw), arcsec.
+    pub fn values(&self) -> [f64; 3] {
         match self {
             Self::All(v) => [*v; 3],
             Self::PerAxis(v) => *v,
@@ -155,18 +130,6 @@ pub struct BudgetRowInput {
     /// A remark.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub note: Option<String>,
-}
-
-/// The budget section of a scenario.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct BudgetInput {
-    /// 1σ per-axis goal, arcsec.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub goal_arcsec: Option<f64>,
-    /// The rows; replaces the default (report Table 3-2) list.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub rows: Option<Vec<BudgetRowInput>>,
 }
 
 /// A validated budget.
@@ -306,78 +269,6 @@ pub fn default_rows_calibrated() -> Vec<BudgetRowInput> {
     rows
 }
 
-impl BudgetInput {
-    /// Validates the section and applies defaults; errors are pushed to `errors`.
-    pub fn resolve(&self, errors: &mut Vec<ScenarioError>) -> BudgetConfig {
-        self.resolve_with(false, errors)
-    }
-
-    /// [`Self::resolve`] for a scenario with (`calibrated`) or without a `calibration`
-    /// section: the default rows are then [`default_rows_calibrated`], and rows with a
-    /// calibration term need the section.
-    pub fn resolve_with(&self, calibrated: bool, errors: &mut Vec<ScenarioError>) -> BudgetConfig {
-        let goal_arcsec = check_or_default(&GOAL, self.goal_arcsec, 3.6, errors);
-        let rows = match &self.rows {
-            None if calibrated => default_rows_calibrated(),
-            None => default_rows(),
-            Some(rows) => {
-                if rows.len() > MAX_ROWS {
-                    errors.push(ScenarioError::new(
-                        "budget.rows",
-                        format!("{} rows", rows.len()),
-                        format!("at most {MAX_ROWS} rows"),
-                        "too many rows",
-                    ));
-                }
-                for (i, r) in rows.iter().enumerate() {
-                    let path = format!("budget.rows[{i}]");
-                    match (&r.sigma_arcsec, r.from_covariance) {
-                        (Some(v), None) => {
-                            for (a, x) in v.values().iter().enumerate() {
-                                let p = match v {
-                                    AxisValues::All(_) => format!("{path}.sigma_arcsec"),
-                                    AxisValues::PerAxis(_) => format!("{path}.sigma_arcsec[{a}]"),
-                                };
-                                if let Err(e) = ROW_SIGMA.check_at(&p, *x) {
-                                    errors.push(e);
-                                }
-                            }
-                        }
-                        (None, Some(t)) => {
-                            if t.needs_calibration() && !calibrated {
-                                errors.push(ScenarioError::new(
-                                    format!("{path}.from_covariance"),
-                                    serde_json::to_string(&t).unwrap_or_default(),
-                                    "a calibration term only with a calibration section",
-                                    "needs the calibration section",
-                                ));
-                            }
-                        }
-                        _ => errors.push(ScenarioError::new(
-                            path.clone(),
-                            r.name.clone(),
-                            "exactly one of sigma_arcsec and from_covariance",
-                            "a row needs one value",
-                        )),
-                    }
-                    for (field, text) in [("name", Some(&r.name)), ("note", r.note.as_ref())] {
-                        if text.is_some_and(|t| t.chars().count() > MAX_TEXT_CHARS) {
-                            errors.push(ScenarioError::new(
-                                format!("{path}.{field}"),
-                                "(long text)",
-                                format!("at most {MAX_TEXT_CHARS} characters"),
-                                "too long",
-                            ));
-                        }
-                    }
-                }
-                rows.clone()
-            }
-        };
-        BudgetConfig { goal_arcsec, rows }
-    }
-}
-
 /// One row of a computed budget.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct BudgetRow {
@@ -474,24 +365,24 @@ enum Source {
     Rrw,
 }
 
-/// Splits the corrected covariance of `scenario` over `schedule` into its sources.
+/// Splits the corrected covariance of `covariance` over `schedule` into its sources.
 pub fn contributions(
-    scenario: &ResolvedScenario,
+    covariance: &CovarianceConfig,
     schedule: &Schedule,
 ) -> Result<CovarianceContributions, PadsError> {
-    let mut s = scenario.clone();
+    let mut s = covariance.clone();
     s.fidelity = Fidelity::Corrected;
     let options = RunOptions {
         dense_points: 0,
         ..RunOptions::default()
     };
-    let raw = covariance::run_raw(&s, schedule, &options, true)?;
+    let raw = covariance::engine::run_raw(&s, schedule, &options, true)?;
     let trace = raw
         .trace
         .ok_or_else(|| ScenarioError::new("budget", "", "", "no trace"))?;
     let (w0, w1) = (s.filter.settle_s, s.filter.duration_s);
     let g = &s.gyro;
-    let w = s.orbit.rate_rad_s();
+    let w = s.orbit_rate_rad_s;
     let dyn_for = |src: Source| Dynamics {
         sigma_v: if src == Source::Arw {
             g.sigma_v_arcsec_per_sqrt_s
@@ -558,15 +449,15 @@ pub fn contributions(
 /// The contributions of the 18-state calibration filter (all seven sources, each propagated
 /// alone through that filter's gains).
 pub fn calibration_contributions(
-    scenario: &ResolvedScenario,
-    config: &covariance::calibration::CalibrationConfig,
+    covariance: &CovarianceConfig,
+    config: &CalibrationConfig,
     schedule: &Schedule,
 ) -> Result<CovarianceContributions, PadsError> {
-    let options = covariance::calibration::CalibrationOptions {
+    let options = calibration::CalibrationOptions {
         history_points: 0,
         ..Default::default()
     };
-    let c = covariance::calibration::run_raw(scenario, config, schedule, &options)?.contributions;
+    let c = calibration::run::run_raw(covariance, config, schedule, &options)?.contributions;
     Ok(CovarianceContributions {
         tracker_noise_arcsec: c.tracker_noise_arcsec,
         gyro_angle_random_walk_arcsec: c.gyro_angle_random_walk_arcsec,
@@ -602,15 +493,30 @@ fn joseph_with_gain(p: &mut [[f64; 6]; 6], row: &ScalarRow, k: &[f64; 6], with_n
     }
 }
 
-/// Computes the budget of `scenario` (its `budget` section or the default) over `schedule`.
+/// What a budget is computed from besides its rows: the covariance run's configuration (the
+/// budget always uses the corrected arithmetic; a 1974 request is noted), the calibration
+/// filter's when there is one (it then supplies every covariance row), and the gimbal encoder
+/// whose readout is in the along-scan noise (noted).
+#[derive(Debug, Clone, Copy)]
+pub struct BudgetSources<'a> {
+    /// The covariance run's configuration.
+    pub covariance: &'a CovarianceConfig,
+    /// The calibration filter's configuration, when the budget takes its rows from it.
+    pub calibration: Option<&'a CalibrationConfig>,
+    /// The encoder readout included in the along-scan noise, if any.
+    pub encoder: Option<EncoderReadout>,
+}
+
+/// Computes the budget with rows `config` over `schedule`.
 pub fn compute(
-    scenario: &ResolvedScenario,
+    sources: &BudgetSources<'_>,
     config: &BudgetConfig,
     schedule: &Schedule,
 ) -> Result<BudgetResult, PadsError> {
-    let cov = match &scenario.calibration {
-        Some(c) => calibration_contributions(scenario, c, schedule)?,
-        None => contributions(scenario, schedule)?,
+    let covariance = sources.covariance;
+    let cov = match sources.calibration {
+        Some(c) => calibration_contributions(covariance, c, schedule)?,
+        None => contributions(covariance, schedule)?,
     };
     let rows: Vec<BudgetRow> = config
         .rows
@@ -654,26 +560,26 @@ pub fn compute(
     let goal = config.goal_arcsec;
     let mut notes = vec![format!(
         "covariance rows: RMS over {}–{} s of the corrected analysis, split by source through the run's gains",
-        json_number(scenario.filter.settle_s),
-        json_number(scenario.filter.duration_s)
+        json_number(covariance.filter.settle_s),
+        json_number(covariance.filter.duration_s)
     )];
-    if let Some(e) = scenario.tracker.encoder {
+    if let Some(e) = sources.encoder {
         notes.push(format!(
             "star tracker noise: the along-scan noise includes the simulated gimbal encoder \
              readout ({}: {:.2}″ 1σ noise and quantisation, report §2.2 and Table 3-3 \
              \"Noise-Quantization\") in quadrature: {:.2}″",
             e.configuration.name(),
             e.sigma_arcsec,
-            scenario.tracker.along_scan_sigma_arcsec()
+            covariance.tracker.gimbal.noise_along_scan_arcsec
         ));
     }
-    if scenario.fidelity == Fidelity::Seed1974 {
+    if covariance.fidelity == Fidelity::Seed1974 {
         notes.push(
             "the scenario asks for the 1974 arithmetic; the budget uses the corrected analysis"
                 .into(),
         );
     }
-    if scenario.calibration.is_some() {
+    if sources.calibration.is_some() {
         notes.push(
             "calibration section: every covariance row comes from the 18-state calibration \
              filter (attitude, bias, gyro scale factors and misalignments, tracker misalignment)"
@@ -752,25 +658,5 @@ mod tests {
         assert!((total - 3.29).abs() < 0.005);
         // The bias row is the RSS of Table 3-3's three bias items.
         assert!(((0.14f64.powi(2) + 0.4f64.powi(2) + 0.13f64.powi(2)).sqrt() - 0.44).abs() < 0.005);
-    }
-
-    #[test]
-    fn rows_are_validated() {
-        let input: BudgetInput = serde_json::from_str(
-            r#"{"goal_arcsec": 0, "rows": [{"group": "computation", "name": "x"},
-                {"group": "star_tracker", "name": "y", "sigma_arcsec": [1, -2, 3]}]}"#,
-        )
-        .unwrap();
-        let mut errors = vec![];
-        input.resolve(&mut errors);
-        let fields: Vec<&str> = errors.iter().map(|e| e.field.as_str()).collect();
-        assert_eq!(
-            fields,
-            [
-                "budget.goal_arcsec",
-                "budget.rows[0]",
-                "budget.rows[1].sigma_arcsec[1]"
-            ]
-        );
     }
 }

@@ -21,10 +21,10 @@
 
 use crate::covariance::dynamics::{Mat6, Vec6};
 use crate::covariance::engine::UpdateGains;
-use crate::covariance::{self, RunOptions, Schedule};
+use crate::covariance::{self, CovarianceConfig, RunOptions, Schedule};
 use crate::error::{PadsError, ScenarioError};
-use crate::scenario::rules::{FieldRule, json_number};
-use crate::scenario::{Fidelity, ResolvedScenario};
+use crate::fidelity::Fidelity;
+use crate::rules::{FieldRule, json_number};
 use rand::{Rng, SeedableRng};
 use rand_distr::StandardNormal;
 use rand_xoshiro::Xoshiro256PlusPlus;
@@ -221,15 +221,15 @@ fn normal6(rng: &mut Xoshiro256PlusPlus) -> Vec6 {
 
 const THETA: [usize; 3] = [0, 2, 4];
 
-/// Runs the Monte-Carlo of `scenario` over `schedule`.
+/// Runs the Monte-Carlo of the covariance run `covariance` over `schedule`.
 pub fn run(
-    scenario: &ResolvedScenario,
+    covariance: &CovarianceConfig,
     schedule: &Schedule,
     config: &MonteCarloConfig,
 ) -> Result<MonteCarloResult, PadsError> {
     RUNS.check(config.runs as f64)?;
     SEED.check(config.seed as f64)?;
-    let updates = schedule.updates_until(scenario.filter.duration_s);
+    let updates = schedule.updates_until(covariance.filter.duration_s);
     if updates > MAX_UPDATES || updates.saturating_mul(config.runs) > MAX_STEPS {
         return Err(ScenarioError::new(
             "montecarlo.runs",
@@ -243,7 +243,7 @@ pub fn run(
         dense_points: 0,
         ..RunOptions::default()
     };
-    let raw = covariance::run_raw(scenario, schedule, &options, true)?;
+    let raw = covariance::engine::run_raw(covariance, schedule, &options, true)?;
     let trace = raw
         .trace
         .ok_or_else(|| ScenarioError::new("montecarlo", "", "", "no trace"))?;
@@ -386,7 +386,7 @@ pub fn run(
     }
     let kf = k.max(1) as f64;
     Ok(MonteCarloResult {
-        fidelity: scenario.fidelity,
+        fidelity: covariance.fidelity,
         runs: config.runs,
         seed: config.seed,
         updates: out,

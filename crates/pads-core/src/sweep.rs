@@ -1,4 +1,4 @@
-//! Season sweeps and trade tables over star availability (report Table 3-1 generalised).
+//! Season sweeps: star availability day by day over a year.
 //!
 //! A **season sweep** repeats the one-orbit availability analysis for every day of a year: with
 //! an epoch, day d starts at epoch + d days (sun and moon from the date; the catalog is
@@ -6,20 +6,20 @@
 //! availability effect); with a sun longitude, the sun advances at the mean rate
 //! 360°/365.2422 days per day.
 //!
-//! A **trade table** evaluates every combination of boresights × symmetric gimbal freedoms ×
-//! magnitude limits × seasons (sun longitudes), like report Table 3-1.
-//!
-//! Both use the availability kernel only (counts and gaps), so a 365-day sweep costs about 365
+//! It uses the availability kernel only (counts and gaps), so a 365-day sweep costs about 365
 //! kernel passes over the stars brighter than the limit.
 
-use crate::astro::sun::sun_direction_from_ecliptic_longitude;
-use crate::astro::sun::{sun_direction, sun_ecliptic_longitude_deg};
+use crate::astro::sun::{
+    sun_direction, sun_direction_from_ecliptic_longitude, sun_ecliptic_longitude_deg,
+};
+use crate::astro::time::Epoch;
 use crate::availability::{AvailabilityInput, RawSighting, count_and_max_gap_deg, raw_sightings};
 use crate::catalog::PreparedCatalog;
 use crate::error::ScenarioError;
-use crate::scenario::ResolvedScenario;
-use crate::scenario::rules::FieldRule;
+use crate::orbit::Orbit;
+use crate::rules::FieldRule;
 use crate::tracker::TrackerConfig;
+use crate::units::SECONDS_PER_DAY;
 use serde::{Deserialize, Serialize};
 
 /// Mean length of the tropical year, days (the sun's mean motion is 360° per this).
@@ -35,9 +35,6 @@ pub const SWEEP_DAYS: FieldRule = FieldRule::range(
     "number of days of a season sweep (argument, not a scenario field)",
 )
 .whole();
-
-/// Largest number of combinations in one trade table.
-pub const MAX_TRADE_CASES: usize = 10_000;
 
 /// One day of a season sweep.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -79,6 +76,22 @@ pub struct Cancelled {
     pub total: u32,
 }
 
+/// What a season sweep runs: the orbit and tracker, and day 0's time — an epoch (sun and moon
+/// from the date), or the report's sun ecliptic longitude with its obliquity.
+#[derive(Debug, Clone, Copy)]
+pub struct SweepInput<'a> {
+    /// The orbit.
+    pub orbit: &'a Orbit,
+    /// The tracker.
+    pub tracker: &'a TrackerConfig,
+    /// Epoch of day 0's orbit start, when dated.
+    pub epoch: Option<Epoch>,
+    /// Sun ecliptic longitude of day 0, degrees (used without an epoch).
+    pub sun_longitude_deg: f64,
+    /// Obliquity of the ecliptic used with a sun longitude, radians.
+    pub obliquity_rad: f64,
+}
+
 /// Checks the day count of a sweep.
 pub fn check_days(days: u32) -> Result<u32, ScenarioError> {
     SWEEP_DAYS.check(days as f64).map(|d| d as u32)
@@ -87,35 +100,35 @@ pub fn check_days(days: u32) -> Result<u32, ScenarioError> {
 /// Runs a season sweep of `days` days (validate `days` with [`check_days`] first). `progress`
 /// is called after each day with (done, total) and may return `false` to cancel.
 pub fn season_sweep_with_progress(
-    scenario: &ResolvedScenario,
-    catalog: &PreparedCatalog<'_>,
+    input: &SweepInput<'_>,
+    catalog: &PreparedCatalog,
     days: u32,
     progress: &mut dyn FnMut(u32, u32) -> bool,
 ) -> Result<SweepResult, Cancelled> {
     let mut out = Vec::with_capacity(days as usize);
     let mut raw: Vec<RawSighting> = Vec::new();
     for day in 0..days {
-        let epoch = scenario
+        let epoch = input
             .epoch
-            .map(|e| e.plus_seconds(day as f64 * 86_400.0));
+            .map(|e| e.plus_seconds(day as f64 * SECONDS_PER_DAY));
         let (sun, sun_longitude_deg) = match &epoch {
             Some(e) => (sun_direction(e), sun_ecliptic_longitude_deg(e)),
             None => {
-                let l = (scenario.sun_longitude_deg + day as f64 * 360.0 / TROPICAL_YEAR_DAYS)
+                let l = (input.sun_longitude_deg + day as f64 * 360.0 / TROPICAL_YEAR_DAYS)
                     .rem_euclid(360.0);
                 (
-                    sun_direction_from_ecliptic_longitude(l, scenario.obliquity_rad),
+                    sun_direction_from_ecliptic_longitude(l, input.obliquity_rad),
                     l,
                 )
             }
         };
-        let input = AvailabilityInput {
-            orbit: &scenario.orbit,
-            tracker: &scenario.tracker,
+        let day_input = AvailabilityInput {
+            orbit: input.orbit,
+            tracker: input.tracker,
             sun,
             epoch,
         };
-        raw_sightings(&input, catalog, &mut raw);
+        raw_sightings(&day_input, catalog, &mut raw);
         let (count, max_gap_deg) = count_and_max_gap_deg(&raw);
         out.push(SweepDay {
             day,
@@ -135,12 +148,8 @@ pub fn season_sweep_with_progress(
 }
 
 /// Runs a season sweep of `days` days without progress reporting.
-pub fn season_sweep(
-    scenario: &ResolvedScenario,
-    catalog: &PreparedCatalog<'_>,
-    days: u32,
-) -> SweepResult {
-    season_sweep_with_progress(scenario, catalog, days, &mut |_, _| true)
+pub fn season_sweep(input: &SweepInput<'_>, catalog: &PreparedCatalog, days: u32) -> SweepResult {
+    season_sweep_with_progress(input, catalog, days, &mut |_, _| true)
         .unwrap_or_else(|_| unreachable!("the callback never cancels"))
 }
 
@@ -161,138 +170,4 @@ fn summarise(days: Vec<SweepDay>) -> SweepResult {
         worst_max_gap_deg: worst_max_gap_deg.max(0.0),
         worst_day,
     }
-}
-
-/// The axes of a trade table.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct TradeSpec {
-    /// Boresights β, degrees.
-    pub boresights_deg: Vec<f64>,
-    /// Symmetric gimbal freedoms ±G, degrees.
-    pub gimbal_freedoms_deg: Vec<f64>,
-    /// Magnitude limits.
-    pub mag_limits: Vec<f64>,
-    /// Seasons as sun ecliptic longitudes, degrees.
-    pub sun_longitudes_deg: Vec<f64>,
-}
-
-/// One row of a trade table.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct TradeRow {
-    /// Boresight β, degrees.
-    pub boresight_deg: f64,
-    /// Gimbal freedom ±G, degrees.
-    pub gimbal_freedom_deg: f64,
-    /// Magnitude limit.
-    pub mag_limit: f64,
-    /// Sun ecliptic longitude, degrees.
-    pub sun_longitude_deg: f64,
-    /// Sightings per orbit.
-    pub count: usize,
-    /// Largest gap, degrees.
-    pub max_gap_deg: f64,
-}
-
-/// Rules of the trade-table axes (each value is checked like the scenario field it replaces).
-fn trade_rules() -> [(&'static str, &'static FieldRule); 4] {
-    use crate::scenario::field_rules as fr;
-    [
-        ("boresights_deg", &fr::BORESIGHT_DEG),
-        ("gimbal_freedoms_deg", &fr::GIMBAL_MAX_DEG),
-        ("mag_limits", &fr::MAG_LIMIT),
-        ("sun_longitudes_deg", &fr::SUN_LONGITUDE_DEG),
-    ]
-}
-
-impl TradeSpec {
-    /// Checks every value of every axis and the number of combinations.
-    pub fn validate(&self) -> Result<(), Vec<ScenarioError>> {
-        let mut errors = Vec::new();
-        let axes: [&Vec<f64>; 4] = [
-            &self.boresights_deg,
-            &self.gimbal_freedoms_deg,
-            &self.mag_limits,
-            &self.sun_longitudes_deg,
-        ];
-        for ((name, rule), values) in trade_rules().into_iter().zip(axes) {
-            if values.is_empty() {
-                errors.push(ScenarioError::new(
-                    name,
-                    "[]",
-                    "at least one value",
-                    "empty list",
-                ));
-            }
-            for (i, v) in values.iter().enumerate() {
-                if let Err(e) = rule.check_at(&format!("{name}[{i}]"), *v) {
-                    errors.push(e);
-                } else if name == "gimbal_freedoms_deg" && *v <= 0.0 {
-                    errors.push(ScenarioError::new(
-                        format!("{name}[{i}]"),
-                        crate::scenario::rules::json_number(*v),
-                        "0 < x ≤ 180 deg",
-                        "out of range",
-                    ));
-                }
-            }
-        }
-        let cases = axes.iter().map(|a| a.len()).product::<usize>();
-        if cases > MAX_TRADE_CASES {
-            errors.push(ScenarioError::new(
-                "(trade)",
-                format!("{cases} combinations"),
-                format!("at most {MAX_TRADE_CASES}"),
-                "too many combinations",
-            ));
-        }
-        if errors.is_empty() {
-            Ok(())
-        } else {
-            Err(errors)
-        }
-    }
-}
-
-/// Evaluates a trade table (validate the spec first). Orbit, other tracker settings and the
-/// obliquity come from `scenario`; the epoch is not used (seasons are sun longitudes).
-pub fn trade(
-    scenario: &ResolvedScenario,
-    catalog: &PreparedCatalog<'_>,
-    spec: &TradeSpec,
-) -> Vec<TradeRow> {
-    let mut rows = Vec::new();
-    let mut raw = Vec::new();
-    for &b in &spec.boresights_deg {
-        for &g in &spec.gimbal_freedoms_deg {
-            for &m in &spec.mag_limits {
-                for &l in &spec.sun_longitudes_deg {
-                    let tracker = TrackerConfig {
-                        boresight_deg: b,
-                        gimbal_min_deg: -g,
-                        gimbal_max_deg: g,
-                        mag_limit: m,
-                        moon_exclusion_deg: None,
-                        ..scenario.tracker.clone()
-                    };
-                    let input = AvailabilityInput {
-                        orbit: &scenario.orbit,
-                        tracker: &tracker,
-                        sun: sun_direction_from_ecliptic_longitude(l, scenario.obliquity_rad),
-                        epoch: None,
-                    };
-                    raw_sightings(&input, catalog, &mut raw);
-                    let (count, max_gap_deg) = count_and_max_gap_deg(&raw);
-                    rows.push(TradeRow {
-                        boresight_deg: b,
-                        gimbal_freedom_deg: g,
-                        mag_limit: m,
-                        sun_longitude_deg: l,
-                        count,
-                        max_gap_deg,
-                    });
-                }
-            }
-        }
-    }
-    rows
 }

@@ -14,6 +14,7 @@ use pads_core::availability::{self, AvailabilityInput, Crossing};
 use pads_core::catalog::{Catalog, ra_dec_deg};
 use pads_core::orbit::Orbit;
 use pads_core::tracker::TrackerConfig;
+use std::sync::Arc;
 
 /// x_r component of star `s` at orbit angle α (zero on the scan plane).
 fn x_r(orbit: &Orbit, s: &Vector3<f64>, alpha: f64) -> f64 {
@@ -50,7 +51,7 @@ fn brute_force_crossings(orbit: &Orbit, s: &Vector3<f64>) -> Vec<(f64, f64)> {
     out
 }
 
-fn one_star_catalog(ra_deg: f64, dec_deg: f64) -> Catalog {
+fn one_star_catalog(ra_deg: f64, dec_deg: f64) -> Arc<Catalog> {
     Catalog::from_csv(
         &format!("id,ra_deg,dec_deg,vmag\n1,{ra_deg},{dec_deg},1.0\n"),
         "test",
@@ -161,7 +162,7 @@ fn run(
     orbit: &Orbit,
     tracker: &TrackerConfig,
     sun: Vector3<f64>,
-    cat: &Catalog,
+    cat: &Arc<Catalog>,
 ) -> availability::AvailabilityResult {
     let prepared = cat.prepare(None);
     availability::compute(

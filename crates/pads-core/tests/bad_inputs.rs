@@ -7,8 +7,8 @@
 
 use pads_core::Scenario;
 use pads_core::encoder::config::EncoderInput;
+use pads_core::rules::{Bound, FieldRule};
 use pads_core::scenario::rule_sections;
-use pads_core::scenario::rules::{Bound, FieldRule};
 use serde_json::{Value, json};
 
 /// The bad values of a rule, as JSON.

@@ -7,19 +7,19 @@
 //! off in the scenario must contribute nothing.
 
 use pads_core::budget;
-use pads_core::covariance::{self, RunOptions};
-use pads_core::scenario::Fidelity;
+use pads_core::covariance::RunOptions;
+use pads_core::fidelity::Fidelity;
 
 #[test]
 fn source_contributions_add_up_to_the_covariance() {
-    let schedule = pads_core::report1974::b2::seed_schedule().unwrap();
+    let schedule = pads_core::analysis::report1974::b2::seed_schedule().unwrap();
     let mut s = pads_core::Scenario::from_json(r#"{"fidelity": "seed1974"}"#)
         .unwrap()
         .resolve()
         .unwrap();
     s.fidelity = Fidelity::Corrected;
-    let c = budget::contributions(&s, &schedule).unwrap();
-    let r = covariance::run_with(
+    let c = budget::contributions(&s.covariance_config(), &schedule).unwrap();
+    let r = pads_core::analysis::covariance(
         &s,
         &schedule,
         &RunOptions {
@@ -44,18 +44,18 @@ fn source_contributions_add_up_to_the_covariance() {
     }
     // σ_u = 0: no rate-random-walk contribution.
     s.gyro.sigma_u_arcsec_per_s3_2 = 0.0;
-    let c = budget::contributions(&s, &schedule).unwrap();
+    let c = budget::contributions(&s.covariance_config(), &schedule).unwrap();
     assert_eq!(c.gyro_rate_random_walk_arcsec, [0.0; 3]);
 }
 
 #[test]
 fn default_budget_and_user_rows() {
-    let schedule = pads_core::report1974::b2::seed_schedule().unwrap();
+    let schedule = pads_core::analysis::report1974::b2::seed_schedule().unwrap();
     let s = pads_core::Scenario::from_json(r#"{"fidelity": "seed1974"}"#)
         .unwrap()
         .resolve()
         .unwrap();
-    let b = budget::compute(&s, &s.budget, &schedule).unwrap();
+    let b = pads_core::analysis::budget(&s, &schedule).unwrap();
     assert_eq!(b.rows.len(), budget::default_rows().len());
     assert_eq!(b.goal_arcsec, 3.6);
     let total2: f64 = b.rows.iter().map(|r| r.sigma_arcsec[1].powi(2)).sum();
@@ -70,7 +70,7 @@ fn default_budget_and_user_rows() {
     .unwrap()
     .resolve()
     .unwrap();
-    let b = budget::compute(&s, &s.budget, &schedule).unwrap();
+    let b = pads_core::analysis::budget(&s, &schedule).unwrap();
     assert_eq!(b.rows.len(), 2);
     assert_eq!(b.rows[0].sigma_arcsec, [1.0, 2.0, 3.0]);
     assert_eq!(b.rows[1].sigma_arcsec, b.covariance.tracker_noise_arcsec);
@@ -94,8 +94,8 @@ fn every_gyro_preset_budget_finishes_and_adds_up() {
             .unwrap()
             .resolve()
             .unwrap();
-        let schedule = pads_core::covariance::Schedule::for_scenario(&s, cat);
-        let b = pads_core::budget::compute(&s, &s.budget, &schedule).unwrap();
+        let schedule = pads_core::analysis::schedule(&s, &cat);
+        let b = pads_core::analysis::budget(&s, &schedule).unwrap();
         let c = &b.covariance;
         for i in 0..3 {
             let rss = [

@@ -4,14 +4,13 @@
 
 use nalgebra::SymmetricEigen;
 use pads_core::Scenario;
-use pads_core::catalog::Catalog;
-use pads_core::covariance::calibration::model::{
+use pads_core::calibration::model::{
     ARCSEC_PER_S_PER_PPM_RAD_S, ExtendedDynamics, IDX_MISALIGNMENT, IDX_SCALE_FACTOR, IDX_TRACKER,
     ManeuverSegment, Mat18, N, Vec18,
 };
-use pads_core::covariance::calibration::{
-    self, CalibrationConfig, CalibrationOptions, extended_dynamics, null_vectors, prior_sigmas,
-};
+use pads_core::calibration::run::{extended_dynamics, null_vectors, prior_sigmas};
+use pads_core::calibration::{self, CalibrationConfig, CalibrationOptions};
+use pads_core::catalog::Catalog;
 use pads_core::covariance::dynamics::{Dynamics, IDX_BIAS, IDX_THETA};
 use pads_core::covariance::{self, Schedule};
 use pads_core::scenario::ResolvedScenario;
@@ -30,7 +29,7 @@ fn baseline(hours: f64, extra: &str) -> (ResolvedScenario, Schedule) {
     .unwrap()
     .resolve()
     .unwrap();
-    let schedule = Schedule::for_scenario(&s, Catalog::seed1974());
+    let schedule = pads_core::analysis::schedule(&s, &Catalog::seed1974());
     (s, schedule)
 }
 
@@ -59,10 +58,22 @@ fn rel(a: f64, b: f64) -> f64 {
 #[test]
 fn zero_calibration_is_the_six_state_run() {
     let (s, schedule) = baseline(12.0, "");
-    let six = covariance::run(&s, &schedule).unwrap();
-    let six_raw = covariance::run_raw(&s, &schedule, &Default::default(), false).unwrap();
+    let six = pads_core::covariance::run(&s.covariance_config(), &schedule).unwrap();
+    let six_raw = covariance::engine::run_raw(
+        &s.covariance_config(),
+        &schedule,
+        &Default::default(),
+        false,
+    )
+    .unwrap();
     let cal = zero_calibration();
-    let raw = calibration::run_raw(&s, &cal, &schedule, &CalibrationOptions::default()).unwrap();
+    let raw = calibration::run::run_raw(
+        &s.covariance_config(),
+        &cal,
+        &schedule,
+        &CalibrationOptions::default(),
+    )
+    .unwrap();
     assert_eq!(raw.updates, six.history.len());
     assert!(raw.updates > 40);
     for (r, (pre, post)) in six.history.iter().zip(&raw.sigma_records) {
@@ -106,7 +117,7 @@ fn zero_calibration_is_the_six_state_run() {
         );
     }
     // The source split of the 18-state filter equals the budget's split of the 6-state one.
-    let b = pads_core::budget::contributions(&s, &schedule).unwrap();
+    let b = pads_core::budget::contributions(&s.covariance_config(), &schedule).unwrap();
     for i in 0..3 {
         assert!(
             rel(
@@ -250,7 +261,13 @@ fn numerical_transition_matches_the_closed_form() {
 fn constant_rate_null_directions() {
     let (s, schedule) = baseline(24.0, "");
     let cal = CalibrationConfig::default();
-    let r = calibration::run(&s, &cal, &schedule, &CalibrationOptions::default()).unwrap();
+    let r = calibration::run(
+        &s.covariance_config(),
+        &cal,
+        &schedule,
+        &CalibrationOptions::default(),
+    )
+    .unwrap();
     assert_eq!(r.information.null_checks.len(), 12);
     for c in &r.information.null_checks {
         assert!(
@@ -275,7 +292,13 @@ fn constant_rate_null_directions() {
         gyro_misalignment_stability_arcsec_per_sqrt_h: 0.0,
         ..Default::default()
     };
-    let r = calibration::run(&s, &priors_only, &schedule, &CalibrationOptions::default()).unwrap();
+    let r = calibration::run(
+        &s.covariance_config(),
+        &priors_only,
+        &schedule,
+        &CalibrationOptions::default(),
+    )
+    .unwrap();
     for st in &r.states {
         assert!(
             st.best_sigma_ratio > 0.99,
@@ -294,10 +317,16 @@ fn constant_rate_null_directions() {
         gyro_misalignment_stability_arcsec_per_sqrt_h: 0.0,
         ..Default::default()
     };
-    let raw = calibration::run_raw(&s0, &cal0, &schedule, &CalibrationOptions::default()).unwrap();
-    let d = extended_dynamics(&s0, &cal0, 1.0);
+    let raw = calibration::run::run_raw(
+        &s0.covariance_config(),
+        &cal0,
+        &schedule,
+        &CalibrationOptions::default(),
+    )
+    .unwrap();
+    let d = extended_dynamics(&s0.covariance_config(), &cal0, 1.0);
     let phi = d.interval(0.0, s0.filter.duration_s, &[]).phi;
-    let prior = prior_sigmas(&s0, &cal0);
+    let prior = prior_sigmas(&s0.covariance_config(), &cal0);
     let dm = Mat18::from_diagonal(&Vec18::from_column_slice(&prior));
     let dinv = dm.try_inverse().unwrap();
     let p_open = dinv * phi * dm * dm * phi.transpose() * dinv; // scaled
@@ -328,7 +357,13 @@ fn maneuvers_make_scale_factor_and_misalignment_observable() {
             {"start_s": 14400, "axis": "roll", "rate_deg_per_s": 0.5, "turns": 1}]}"#,
     );
     let cal = s.calibration.clone().unwrap();
-    let r = calibration::run(&s, &cal, &schedule, &CalibrationOptions::default()).unwrap();
+    let r = calibration::run(
+        &s.covariance_config(),
+        &cal,
+        &schedule,
+        &CalibrationOptions::default(),
+    )
+    .unwrap();
     let ratio = |k: usize| r.states.iter().find(|x| x.index == k).unwrap().sigma_ratio;
     // Pitch manoeuvre: δS₂; roll manoeuvre: δS₁.
     for k in [7, 6] {
@@ -365,7 +400,13 @@ fn maneuvers_make_scale_factor_and_misalignment_observable() {
     let mut cal = cal;
     cal.gyro_scale_factor_stability_ppm_per_sqrt_h = calibration::DEFAULT_SCALE_FACTOR_STABILITY;
     cal.gyro_misalignment_stability_arcsec_per_sqrt_h = calibration::DEFAULT_MISALIGNMENT_STABILITY;
-    let r = calibration::run(&s, &cal, &schedule, &CalibrationOptions::default()).unwrap();
+    let r = calibration::run(
+        &s.covariance_config(),
+        &cal,
+        &schedule,
+        &CalibrationOptions::default(),
+    )
+    .unwrap();
     let st = |k: usize| r.states.iter().find(|x| x.index == k).unwrap().clone();
     for k in [7, 6] {
         assert!(
@@ -413,7 +454,7 @@ fn montecarlo_estimates_converge_to_truth() {
         trace: true,
         ..Default::default()
     };
-    let raw = calibration::run_raw(&s, &cal, &schedule, &options).unwrap();
+    let raw = calibration::run::run_raw(&s.covariance_config(), &cal, &schedule, &options).unwrap();
     let trace = raw.trace.unwrap();
     let p0_sqrt = psd_sqrt(&trace.p0);
     let q_sqrt: Vec<Mat18> = trace.steps.iter().map(|st| psd_sqrt(&st.q)).collect();
@@ -461,7 +502,7 @@ fn montecarlo_estimates_converge_to_truth() {
         nees_sum > lo && nees_sum < hi,
         "NEES sum {nees_sum} outside [{lo}, {hi}]"
     );
-    let prior = prior_sigmas(&s, &cal);
+    let prior = prior_sigmas(&s.covariance_config(), &cal);
     let r = runs as f64;
     for (j, &k) in observable.iter().enumerate() {
         let ratio = sq[j] / p[(k, k)];
@@ -487,9 +528,15 @@ fn montecarlo_estimates_converge_to_truth() {
 #[test]
 fn budget_takes_the_calibration_rows() {
     let (s, schedule) = baseline(6.0, r#", "calibration": {}"#);
-    let b = pads_core::budget::compute(&s, &s.budget, &schedule).unwrap();
+    let b = pads_core::analysis::budget(&s, &schedule).unwrap();
     let cal = s.calibration.clone().unwrap();
-    let raw = calibration::run_raw(&s, &cal, &schedule, &CalibrationOptions::default()).unwrap();
+    let raw = calibration::run::run_raw(
+        &s.covariance_config(),
+        &cal,
+        &schedule,
+        &CalibrationOptions::default(),
+    )
+    .unwrap();
     let find = |n: &str| b.rows.iter().find(|r| r.name == n).unwrap();
     assert_eq!(
         find("alignment stability").sigma_arcsec,

@@ -26,13 +26,13 @@ fn manifest() -> serde_json::Value {
     serde_json::from_str(MANIFEST).expect("manifest is JSON")
 }
 
-fn star(hip: u32) -> &'static Star {
+fn star(hip: u32) -> Star {
     let c = Catalog::hipparcos();
     let i = c
         .stars
         .binary_search_by_key(&hip, |s| s.id)
         .unwrap_or_else(|_| panic!("HIP {hip} is in the catalog"));
-    &c.stars[i]
+    c.stars[i].clone()
 }
 
 /// Right ascension h m s and declination ° ′ ″ to degrees.
@@ -155,7 +155,7 @@ fn positions_match_simbad() {
     ];
     for (hip, name, (h, m, s), (sg, d, dm, ds)) in cases {
         let st = star(hip);
-        let sep = separation_mas(st, ra_hms(h, m, s), dec_dms(sg, d, dm, ds));
+        let sep = separation_mas(&st, ra_hms(h, m, s), dec_dms(sg, d, dm, ds));
         assert!(sep < 1.0, "{name}: {sep} mas from SIMBAD");
     }
 }

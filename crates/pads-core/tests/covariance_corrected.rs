@@ -37,7 +37,7 @@ fn pitch_channel_converges_to_the_farrenkopf_steady_state() {
                 "filter": {{"duration_s": 864000}}}}"#,
             0.5 * t
         ));
-        let r = covariance::run_with(
+        let r = pads_core::analysis::covariance(
             &s,
             &user_schedule(&s),
             &RunOptions {
@@ -128,8 +128,8 @@ fn covariance_stays_symmetric_psd_over_extreme_parameters() {
                             "filter": {{"duration_s": {duration}, "settle_s": 0, "initial_attitude_sigma_arcsec": [3600, 3600, 3600],
                                         "initial_bias_sigma_deg_per_h": 10}}}}"#
                     ));
-                    let raw = covariance::run_raw(
-                        &s,
+                    let raw = covariance::engine::run_raw(
+                        &s.covariance_config(),
                         &user_schedule(&s),
                         &RunOptions {
                             dense_points: 0,
@@ -156,11 +156,11 @@ fn covariance_stays_symmetric_psd_over_extreme_parameters() {
 /// `covariance::dynamics`). Relative 1e-12: the two runs differ only by rounding.
 #[test]
 fn per_axis_sigma_is_invariant_under_the_coupling_sign() {
-    let schedule = pads_core::report1974::b2::seed_schedule().unwrap();
+    let schedule = pads_core::analysis::report1974::b2::seed_schedule().unwrap();
     let s = scenario(r#"{"fidelity": "seed1974"}"#);
     let mut s = s.clone();
-    s.fidelity = pads_core::scenario::Fidelity::Corrected;
-    let plus = covariance::run_with(
+    s.fidelity = pads_core::fidelity::Fidelity::Corrected;
+    let plus = pads_core::analysis::covariance(
         &s,
         &schedule,
         &RunOptions {
@@ -169,7 +169,7 @@ fn per_axis_sigma_is_invariant_under_the_coupling_sign() {
         },
     )
     .unwrap();
-    let minus = covariance::run_with(
+    let minus = pads_core::analysis::covariance(
         &s,
         &schedule,
         &RunOptions {
@@ -206,17 +206,17 @@ fn per_axis_sigma_is_invariant_under_the_coupling_sign() {
 /// integrand is smooth between updates, Simpson's error there is below 1e-9 relative).
 #[test]
 fn sparse_recursion_and_performance_integrals_match_dense_computation() {
-    let schedule = pads_core::report1974::b2::seed_schedule().unwrap();
+    let schedule = pads_core::analysis::report1974::b2::seed_schedule().unwrap();
     let mut s = scenario(
         r#"{"fidelity": "seed1974", "filter": {"duration_s": 172800, "settle_s": 30000}}"#,
     );
-    s.fidelity = pads_core::scenario::Fidelity::Corrected;
+    s.fidelity = pads_core::fidelity::Fidelity::Corrected;
     let opts = RunOptions {
         dense_points: 0,
         ..Default::default()
     };
-    let raw = covariance::run_raw(&s, &schedule, &opts, true).unwrap();
-    let res = covariance::run_with(&s, &schedule, &opts).unwrap();
+    let raw = covariance::engine::run_raw(&s.covariance_config(), &schedule, &opts, true).unwrap();
+    let res = pads_core::analysis::covariance(&s, &schedule, &opts).unwrap();
     let trace = raw.trace.unwrap();
     let d = Dynamics {
         sigma_v: s.gyro.sigma_v_arcsec_per_sqrt_s,
@@ -294,10 +294,10 @@ fn sparse_recursion_and_performance_integrals_match_dense_computation() {
 /// grid sample just after an update equals the post-update σ to first order).
 #[test]
 fn history_and_dense_history_are_consistent() {
-    let schedule = pads_core::report1974::b2::seed_schedule().unwrap();
+    let schedule = pads_core::analysis::report1974::b2::seed_schedule().unwrap();
     let mut s = scenario(r#"{"fidelity": "seed1974", "filter": {"duration_s": 259200}}"#);
-    s.fidelity = pads_core::scenario::Fidelity::Corrected;
-    let r = covariance::run_with(
+    s.fidelity = pads_core::fidelity::Fidelity::Corrected;
+    let r = pads_core::analysis::covariance(
         &s,
         &schedule,
         &RunOptions {
@@ -346,11 +346,11 @@ fn resource_bounds_are_validation_errors() {
     let s = scenario(
         r#"{"sightings": [{"t_s": 0, "gimbal_deg": 0}], "repeat_period_s": 1, "filter": {"duration_s": 864000}}"#,
     );
-    let e = covariance::run(&s, &user_schedule(&s)).unwrap_err();
+    let e = pads_core::covariance::run(&s.covariance_config(), &user_schedule(&s)).unwrap_err();
     let text = e.to_string();
     assert!(text.contains("filter.duration_s"), "{text}");
     let s = scenario(r#"{"sightings": [{"t_s": 0, "gimbal_deg": 0}], "repeat_period_s": 100}"#);
-    let e = covariance::run_with(
+    let e = pads_core::analysis::covariance(
         &s,
         &user_schedule(&s),
         &RunOptions {
@@ -364,7 +364,7 @@ fn resource_bounds_are_validation_errors() {
     let mut bad = user_schedule(&s);
     bad.sightings
         .push(pads_core::covariance::ScheduledSighting::at(-1.0, 0.0));
-    let e = covariance::run(&s, &bad).unwrap_err();
+    let e = pads_core::covariance::run(&s.covariance_config(), &bad).unwrap_err();
     assert!(e.to_string().contains("sightings[1].t_s"), "{e}");
 }
 
@@ -373,7 +373,7 @@ fn no_sightings_propagates_the_whole_run() {
     let s = scenario(
         r#"{"sightings": [], "repeat_period_s": 1000, "filter": {"duration_s": 10000, "settle_s": 0}}"#,
     );
-    let r = covariance::run(&s, &user_schedule(&s)).unwrap();
+    let r = pads_core::covariance::run(&s.covariance_config(), &user_schedule(&s)).unwrap();
     assert!(r.history.is_empty());
     let g = s.gyro;
     let t = 10_000.0;

@@ -4,9 +4,7 @@
 //! noise by hand would.
 
 use pads_core::Scenario;
-use pads_core::budget;
 use pads_core::catalog::Catalog;
-use pads_core::covariance::{self, Schedule};
 use pads_core::encoder::{self, EncoderConfig, Variant};
 
 fn resolve(json: &str) -> pads_core::ResolvedScenario {
@@ -32,15 +30,27 @@ fn encoder_readout_adds_in_quadrature_to_the_along_scan_noise() {
             r#"{{"tracker": {{"noise_cross_scan_arcsec": 3, "noise_along_scan_arcsec": {combined}}}}}"#
         ));
         let cat = Catalog::hipparcos();
-        let a = covariance::run(&with, &Schedule::for_scenario(&with, cat)).unwrap();
-        let b = covariance::run(&by_hand, &Schedule::for_scenario(&by_hand, cat)).unwrap();
+        let a = pads_core::covariance::run(
+            &with.covariance_config(),
+            &pads_core::analysis::schedule(&with, &cat),
+        )
+        .unwrap();
+        let b = pads_core::covariance::run(
+            &by_hand.covariance_config(),
+            &pads_core::analysis::schedule(&by_hand, &cat),
+        )
+        .unwrap();
         assert_eq!(a.mean_sigma_arcsec, b.mean_sigma_arcsec);
         let base = resolve("{}");
-        let c = covariance::run(&base, &Schedule::for_scenario(&base, cat)).unwrap();
+        let c = pads_core::covariance::run(
+            &base.covariance_config(),
+            &pads_core::analysis::schedule(&base, &cat),
+        )
+        .unwrap();
         // More along-scan noise: roll (the along-scan axis) is worse.
         assert!(a.mean_sigma_arcsec[0] > c.mean_sigma_arcsec[0]);
-        let bud =
-            budget::compute(&with, &with.budget, &Schedule::for_scenario(&with, cat)).unwrap();
+        let bud = pads_core::analysis::budget(&with, &pads_core::analysis::schedule(&with, &cat))
+            .unwrap();
         assert!(
             bud.notes
                 .iter()

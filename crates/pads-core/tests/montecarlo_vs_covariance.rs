@@ -10,11 +10,12 @@
 //! interval of a single update (conservative: averaging correlated updates only narrows it).
 
 use pads_core::covariance::Schedule;
-use pads_core::montecarlo::{self, MonteCarloConfig, chi_square_quantile};
-use pads_core::scenario::{Fidelity, ResolvedScenario};
+use pads_core::fidelity::Fidelity;
+use pads_core::montecarlo::{MonteCarloConfig, chi_square_quantile};
+use pads_core::scenario::ResolvedScenario;
 
 fn baseline(fidelity: Fidelity) -> (ResolvedScenario, Schedule) {
-    let schedule = pads_core::report1974::b2::seed_schedule().unwrap();
+    let schedule = pads_core::analysis::report1974::b2::seed_schedule().unwrap();
     let mut s = pads_core::Scenario::from_json(r#"{"fidelity": "seed1974"}"#)
         .unwrap()
         .resolve()
@@ -26,7 +27,8 @@ fn baseline(fidelity: Fidelity) -> (ResolvedScenario, Schedule) {
 fn check(fidelity: Fidelity, seed: u64) {
     let (s, schedule) = baseline(fidelity);
     let runs = 2000;
-    let r = montecarlo::run(&s, &schedule, &MonteCarloConfig { runs, seed }).unwrap();
+    let r =
+        pads_core::analysis::montecarlo(&s, &schedule, &MonteCarloConfig { runs, seed }).unwrap();
     let k = r.updates.len();
     assert!(k >= 100, "{k} updates");
     let [lo, hi] = r.variance_ratio_bounds_99_family;
@@ -100,17 +102,21 @@ fn seed1974_mode_is_self_consistent_over_2000_runs() {
 #[test]
 fn same_seed_same_result_and_limits_are_errors() {
     let (s, schedule) = baseline(Fidelity::Corrected);
-    let a = montecarlo::run(&s, &schedule, &MonteCarloConfig { runs: 10, seed: 3 }).unwrap();
-    let b = montecarlo::run(&s, &schedule, &MonteCarloConfig { runs: 10, seed: 3 }).unwrap();
+    let a = pads_core::analysis::montecarlo(&s, &schedule, &MonteCarloConfig { runs: 10, seed: 3 })
+        .unwrap();
+    let b = pads_core::analysis::montecarlo(&s, &schedule, &MonteCarloConfig { runs: 10, seed: 3 })
+        .unwrap();
     assert_eq!(a, b);
-    let c = montecarlo::run(&s, &schedule, &MonteCarloConfig { runs: 10, seed: 4 }).unwrap();
+    let c = pads_core::analysis::montecarlo(&s, &schedule, &MonteCarloConfig { runs: 10, seed: 4 })
+        .unwrap();
     assert_ne!(
         a.updates[5].sample_post_rms_arcsec,
         c.updates[5].sample_post_rms_arcsec
     );
-    let e = montecarlo::run(&s, &schedule, &MonteCarloConfig { runs: 1, seed: 3 }).unwrap_err();
+    let e = pads_core::analysis::montecarlo(&s, &schedule, &MonteCarloConfig { runs: 1, seed: 3 })
+        .unwrap_err();
     assert!(e.to_string().contains("montecarlo.runs"), "{e}");
-    let e = montecarlo::run(
+    let e = pads_core::analysis::montecarlo(
         &s,
         &schedule,
         &MonteCarloConfig {
@@ -123,7 +129,7 @@ fn same_seed_same_result_and_limits_are_errors() {
     // runs × updates beyond the bound: 10 days of 104 sightings × 100 000 runs.
     let mut long = s.clone();
     long.filter.duration_s = 864_000.0;
-    let e = montecarlo::run(
+    let e = pads_core::analysis::montecarlo(
         &long,
         &schedule,
         &MonteCarloConfig {

@@ -66,7 +66,7 @@ fn scenario() -> impl Strategy<Value = Scenario> {
         orbit: Some(orbit),
         tracker: Some(tracker),
         sun_longitude_deg: sun,
-        catalog: Some(pads_core::scenario::CatalogName::Seed1974),
+        catalog: Some(pads_core::catalog::CatalogName::Seed1974),
         ..Scenario::default()
     })
 }

@@ -12,7 +12,7 @@
 //! the extremes drawn here reach factors of 1e8.
 
 use pads_core::Scenario;
-use pads_core::covariance::{self, RunOptions, Schedule};
+use pads_core::covariance::RunOptions;
 use proptest::prelude::*;
 
 #[derive(Debug, Clone)]
@@ -90,12 +90,12 @@ fn scenario(c: &Case, noise_scale: f64, sv_scale: f64, su_scale: f64) -> String 
 
 fn run(text: &str) -> Vec<([f64; 3], [f64; 3])> {
     let s = Scenario::from_json(text).unwrap().resolve().unwrap();
-    let schedule = Schedule::for_scenario_by_name(&s, None).unwrap();
+    let schedule = pads_core::analysis::schedule_by_name(&s, None).unwrap();
     let opts = RunOptions {
         dense_points: 0,
         ..RunOptions::default()
     };
-    let r = covariance::run_with(&s, &schedule, &opts).unwrap();
+    let r = pads_core::analysis::covariance(&s, &schedule, &opts).unwrap();
     for v in r
         .mean_sigma_arcsec
         .iter()

@@ -8,7 +8,7 @@
 
 use pads_core::Scenario;
 use pads_core::catalog::Catalog;
-use pads_core::covariance::{self, RunOptions, Schedule};
+use pads_core::covariance::RunOptions;
 use proptest::prelude::*;
 
 fn head() -> impl Strategy<Value = String> {
@@ -75,11 +75,11 @@ proptest! {
         );
         let s = Scenario::from_json(&text).and_then(|s| s.resolve());
         let Ok(s) = s else { return Ok(()) };
-        let schedule = Schedule::for_scenario(&s, Catalog::seed1974());
+        let schedule = pads_core::analysis::schedule(&s, &Catalog::seed1974());
         prop_assert!(schedule.sightings.windows(2).all(|w| w[0].t_s <= w[1].t_s));
         prop_assert!(schedule.sightings.iter().all(|x| x.t_s >= 0.0 && x.t_s < schedule.period_s));
         let options = RunOptions { dense_points: 0, ..Default::default() };
-        match covariance::run_with(&s, &schedule, &options) {
+        match pads_core::analysis::covariance(&s, &schedule, &options) {
             Err(e) => prop_assert!(!e.to_string().is_empty()),
             Ok(r) => {
                 for x in r.mean_sigma_arcsec.iter().chain(&r.final_bias_sigma_deg_per_h) {

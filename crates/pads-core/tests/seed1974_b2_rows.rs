@@ -13,7 +13,7 @@
 //! for its reference re-implementation. Per case, at least 98 % of the values must be within
 //! 0.05″ (spec §6: 98–100 %), which a wrong model cannot meet.
 
-use pads_core::report1974::b2::{self, B2Comparison};
+use pads_core::analysis::report1974::b2::{self, B2Comparison};
 
 fn check(case: &str) -> B2Comparison {
     let schedule = b2::seed_schedule().expect("the report's sighting sequence");

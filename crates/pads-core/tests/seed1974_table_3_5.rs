@@ -14,7 +14,7 @@
 //! (the B.2 history of row 4's parameters, case 1, is itself reproduced), so they are checked
 //! to 0.3″ and 0.0005 °/h, the bound the spec gives.
 
-use pads_core::report1974::table_3_5::{self, Table35Comparison, parse_printed};
+use pads_core::analysis::report1974::table_3_5::{self, Table35Comparison, parse_printed};
 
 fn program_digit_attitude() -> f64 {
     0.005
@@ -26,7 +26,7 @@ fn program_digit_bias(value: f64) -> f64 {
 }
 
 fn compare(row: usize) -> Table35Comparison {
-    let schedule = pads_core::report1974::b2::seed_schedule().unwrap();
+    let schedule = pads_core::analysis::report1974::b2::seed_schedule().unwrap();
     let printed = &table_3_5::ROWS[row - 1];
     table_3_5::compare_row(printed, &schedule).unwrap()
 }

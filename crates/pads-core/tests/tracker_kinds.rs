@@ -4,8 +4,8 @@
 //! a fixed head, and the pass geometry against the orbit frame.
 
 use nalgebra::{DMatrix, DVector, Rotation3, Vector3};
+use pads_core::analysis::compare;
 use pads_core::catalog::Catalog;
-use pads_core::compare;
 use pads_core::covariance::engine::{self, CorrectedInputs};
 use pads_core::covariance::farrenkopf::steady_state;
 use pads_core::covariance::measurement::{
@@ -15,7 +15,7 @@ use pads_core::covariance::schedule::pass_angles_deg;
 use pads_core::covariance::{self, RunOptions, Schedule, ScheduleSource, ScheduledSighting};
 use pads_core::orbit::Orbit;
 use pads_core::scenario::ResolvedScenario;
-use pads_core::scenario::kinds::TrackerKind;
+use pads_core::tracker::kinds::TrackerKind;
 use pads_core::{Scenario, availability};
 
 fn scenario(json: &str) -> ResolvedScenario {
@@ -201,8 +201,8 @@ fn two_axis_with_locked_inner_gimbal_is_the_single_gimbal() {
         dense_points: 0,
         ..Default::default()
     };
-    let a = covariance::run_with(&s, &single, &opts).unwrap();
-    let b = covariance::run_with(&s, &two_axis, &opts).unwrap();
+    let a = pads_core::analysis::covariance(&s, &single, &opts).unwrap();
+    let b = pads_core::analysis::covariance(&s, &two_axis, &opts).unwrap();
     assert_eq!(a.updates, b.updates);
     for (x, y) in a.history.iter().zip(&b.history) {
         for i in 0..3 {
@@ -365,8 +365,8 @@ fn passes_multiply_measurements_and_lower_sigma() {
     let base = scenario(r#"{"tracker": {"cross_scan_fov_deg": 2}}"#);
     let passes = scenario(r#"{"tracker": {"cross_scan_fov_deg": 2, "measurements_per_pass": 5}}"#);
     let cat = Catalog::hipparcos();
-    let s1 = Schedule::for_scenario(&base, cat);
-    let s5 = Schedule::for_scenario(&passes, cat);
+    let s1 = pads_core::analysis::schedule(&base, &cat);
+    let s5 = pads_core::analysis::schedule(&passes, &cat);
     assert_eq!(s5.sightings.len(), 5 * s1.sightings.len());
     assert!(s5.sightings.windows(2).all(|w| w[0].t_s <= w[1].t_s));
     // Every measurement within half the field of the scan plane (|ε| ≤ 1° + rounding).
@@ -377,8 +377,8 @@ fn passes_multiply_measurements_and_lower_sigma() {
         dense_points: 0,
         ..Default::default()
     };
-    let r1 = covariance::run_with(&base, &s1, &opts).unwrap();
-    let r5 = covariance::run_with(&passes, &s5, &opts).unwrap();
+    let r1 = pads_core::analysis::covariance(&base, &s1, &opts).unwrap();
+    let r5 = pads_core::analysis::covariance(&passes, &s5, &opts).unwrap();
     for i in 0..3 {
         assert!(
             r5.mean_sigma_arcsec[i] < r1.mean_sigma_arcsec[i],
@@ -391,10 +391,10 @@ fn passes_multiply_measurements_and_lower_sigma() {
     let wide = scenario(
         r#"{"tracker": {"cross_scan_fov_deg": 0.5, "measurements_per_pass": 3, "pass_interval_s": 3600}}"#,
     );
-    let sw = Schedule::for_scenario(&wide, cat);
-    let sb = Schedule::for_scenario(
+    let sw = pads_core::analysis::schedule(&wide, &cat);
+    let sb = pads_core::analysis::schedule(
         &scenario(r#"{"tracker": {"cross_scan_fov_deg": 0.5}}"#),
-        cat,
+        &cat,
     );
     assert!(sw.sightings.len() >= sb.sightings.len());
     assert!(sw.sightings.len() < 3 * sb.sightings.len());
@@ -407,7 +407,7 @@ fn passes_multiply_measurements_and_lower_sigma() {
 fn compare_summarises_each_kind_with_the_ordinary_pipeline() {
     let s = scenario("{}");
     let cat = Catalog::hipparcos();
-    let c = compare::compare(&s, cat, 0).unwrap();
+    let c = compare::compare(&s, &cat, 0).unwrap();
     let kinds: Vec<_> = c.kinds.iter().map(|k| k.kind).collect();
     assert_eq!(kinds, TrackerKind::ALL.to_vec());
     let prepared = cat.prepare(None);
@@ -415,7 +415,11 @@ fn compare_summarises_each_kind_with_the_ordinary_pipeline() {
     let single = &c.kinds[0];
     assert_eq!(single.sightings_per_orbit, avail.sightings.len());
     assert!((single.max_gap_deg - avail.gaps.max_deg).abs() < 1e-9);
-    let cov = covariance::run(&s, &Schedule::for_scenario(&s, cat)).unwrap();
+    let cov = pads_core::covariance::run(
+        &s.covariance_config(),
+        &pads_core::analysis::schedule(&s, &cat),
+    )
+    .unwrap();
     assert_eq!(single.mean_sigma_arcsec, cov.mean_sigma_arcsec);
     let fh = pads_core::tracker::fixed_head::availability(
         &s.orbit,
@@ -458,8 +462,8 @@ fn best_conditioned_policy_beats_brightest() {
     let cat = Catalog::hipparcos();
     let rss = |json: &str| {
         let s = scenario(json);
-        let sch = Schedule::for_scenario(&s, cat);
-        let r = covariance::run(&s, &sch).unwrap();
+        let sch = pads_core::analysis::schedule(&s, &cat);
+        let r = pads_core::covariance::run(&s.covariance_config(), &sch).unwrap();
         r.mean_sigma_arcsec
             .iter()
             .map(|x| x * x)

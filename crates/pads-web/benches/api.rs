@@ -5,14 +5,14 @@
 //! the engine's cache never answers, as when a control changes.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use pads_web::api::{self, Engine};
+use pads_web::api::{self, Pads};
 use std::hint::black_box;
 
 const A: &str = "{}";
 const B: &str = r#"{"tracker": {"gimbal_min_deg": -44, "gimbal_max_deg": 44}}"#;
 
 fn bench(c: &mut Criterion) {
-    let e = Engine::new();
+    let e = Pads::new();
     // Decode the catalog once, as the page does at start.
     e.analysis(A).expect("baseline");
     let mut flip = false;
@@ -46,10 +46,12 @@ fn bench(c: &mut Criterion) {
     let a = e.analysis(A).expect("valid");
     let schedule = a.schedule();
     c.bench_function("covariance::run, 24 h, 1000-point dense history", |b| {
-        b.iter(|| black_box(pads_core::covariance::run(&r, &schedule).expect("run")))
+        b.iter(|| {
+            black_box(pads_core::covariance::run(&r.covariance_config(), &schedule).expect("run"))
+        })
     });
     c.bench_function("budget::compute", |b| {
-        b.iter(|| black_box(pads_core::budget::compute(&r, &r.budget, &schedule).expect("budget")))
+        b.iter(|| black_box(pads_core::analysis::budget(&r, &schedule).expect("budget")))
     });
     c.bench_function(
         "fidelity comparison (two availability + covariance runs)",

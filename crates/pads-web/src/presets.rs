@@ -1,6 +1,6 @@
 //! One-click scenarios that reproduce the report's cases: the rows of report Table 3-1 (star
 //! availability, geosynchronous orbit; the printed rows come from
-//! `pads_core::report1974::table_3_1`) and the eight App. B.2 covariance cases.
+//! `pads_core::analysis::report1974::table_3_1`) and the eight App. B.2 covariance cases.
 //!
 //! Each preset is a scenario document in the 1974 fidelity (the report's orbit constants, its star
 //! list with S-20 magnitudes, LOOK1's obliquity), with the report's printed result beside it; the
@@ -8,7 +8,7 @@
 //! LOOK1 input: sun ecliptic longitude 0° (spring), 90° (summer), 270° (winter).
 
 use pads_core::Scenario;
-use pads_core::report1974::table_3_1::{PrintedCase, Season, printed_cases};
+use pads_core::analysis::report1974::table_3_1::{PrintedCase, Season, printed_cases};
 use serde::Serialize;
 
 /// A named scenario with what the report printed for it.

@@ -7,7 +7,7 @@
 
 #![cfg(not(target_arch = "wasm32"))]
 
-use pads_web::api::{self, Engine};
+use pads_web::api::{self, Pads};
 use serde_json::Value;
 use std::collections::BTreeSet;
 
@@ -38,7 +38,7 @@ fn typescript_declarations_name_every_field() {
         &serde_json::to_value(pads_web::presets::presets()).unwrap(),
         &mut all,
     );
-    let e = Engine::new();
+    let e = Pads::new();
     let scenario = r#"{"catalog": "seed1974", "epoch_utc": "2026-03-20T00:00:00Z",
         "tracker": {"cross_scan_fov_deg": 1}}"#;
     let a = e.analysis(scenario).unwrap();
@@ -56,14 +56,14 @@ fn typescript_declarations_name_every_field() {
         &mut all,
     );
     // The encoder simulator's result and rules (a small run: every key is there at any size).
-    let enc = pads_web::encoder_api::EncoderEngine::new();
+    let enc = Pads::new();
     let r = enc
-        .result(r#"{"readings": 200, "phase_sweep_points": 2, "readings_per_phase": 20}"#)
+        .encoder(r#"{"readings": 200, "phase_sweep_points": 2, "readings_per_phase": 20}"#)
         .unwrap();
     assert!(!r.configurations[0].phase_sweep.is_empty());
     keys(&serde_json::to_value(&*r).unwrap(), &mut all);
     keys(
-        &serde_json::to_value(pads_web::encoder_api::encoder_rules()).unwrap(),
+        &serde_json::to_value(api::encoder_rules()).unwrap(),
         &mut all,
     );
     let doc = pads_core::encoder::EncoderInput::from_json(
@@ -107,8 +107,8 @@ fn typescript_declarations_name_every_field() {
     );
     let swept = e.sweep(scenario, 2.0, &mut |_, _| true).unwrap();
     keys(&serde_json::to_value(&*swept).unwrap(), &mut all);
-    let summary = api::FidelitySummary {
-        fidelity: pads_core::scenario::Fidelity::Seed1974,
+    let summary = pads_core::analysis::FidelitySummary {
+        fidelity: pads_core::fidelity::Fidelity::Seed1974,
         scenario: api::default_scenario(),
         catalog: "seed1974".into(),
         count: 0,

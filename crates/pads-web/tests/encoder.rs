@@ -91,12 +91,15 @@ fn assert_same_svg(name: &str, wasm: &str, native: &str) {
 
 #[wasm_bindgen_test]
 fn encoder_result_equals_the_native_core() {
+    let pads = pads_web::Pads::new();
     let cases = [
         ("{}", "{}", reference!("encoder-default.json")),
         ("small", SMALL, reference!("encoder-small.json")),
     ];
     for (name, doc, native) in cases {
-        let wasm = pads_web::encoder(object(doc)).unwrap_or_else(|e| panic!("{name}: {e:?}"));
+        let wasm = pads
+            .encoder(object(doc))
+            .unwrap_or_else(|e| panic!("{name}: {e:?}"));
         let native: Value = serde_json::from_str(native).expect("native reference parses");
         let configs = native["configurations"].as_array().unwrap();
         assert_eq!(configs.len(), 5, "{name}: five configurations");
@@ -109,12 +112,13 @@ fn encoder_result_equals_the_native_core() {
         assert_same(name, &to_json(&wasm), &native);
     }
     // The custom document is not the default one.
-    let small = to_json(&pads_web::encoder(object(SMALL)).unwrap());
+    let small = to_json(&pads.encoder(object(SMALL)).unwrap());
     assert_ne!(small["config"]["readings"], 20000);
 }
 
 #[wasm_bindgen_test]
 fn encoder_charts_are_byte_identical_to_the_native_ones() {
+    let pads = pads_web::Pads::new();
     let cases = [
         (
             "{}",
@@ -130,9 +134,13 @@ fn encoder_charts_are_byte_identical_to_the_native_ones() {
         ),
     ];
     for (name, doc, histogram, error) in cases {
-        let h = pads_web::encoder_histogram_svg(object(doc), WIDTH, HEIGHT).unwrap();
+        let h = pads
+            .encoder_histogram_svg(object(doc), WIDTH, HEIGHT)
+            .unwrap();
         assert_same_svg(&format!("{name}: histogram"), &h, histogram);
-        let e = pads_web::encoder_error_curve_svg(JsValue::from_str(doc), WIDTH, HEIGHT).unwrap();
+        let e = pads
+            .encoder_error_curve_svg(JsValue::from_str(doc), WIDTH, HEIGHT)
+            .unwrap();
         assert_same_svg(&format!("{name}: error curve"), &e, error);
     }
 }
@@ -145,7 +153,9 @@ fn error_property(e: &JsValue, key: &str) -> Option<String> {
 
 #[wasm_bindgen_test]
 fn encoder_errors_are_js_errors_naming_the_field() {
-    let e = pads_web::encoder(object(r#"{"noise": {"vco_period_correlation": 1.5}}"#))
+    let pads = pads_web::Pads::new();
+    let e = pads
+        .encoder(object(r#"{"noise": {"vco_period_correlation": 1.5}}"#))
         .expect_err("out of range");
     assert!(e.is_instance_of::<js_sys::Error>());
     assert_eq!(
@@ -165,9 +175,13 @@ fn encoder_errors_are_js_errors_naming_the_field() {
         error_property(&e, "allowed").as_deref(),
         rule["allowed"].as_str()
     );
-    let e = pads_web::encoder(object(r#"{"nois": {}}"#)).expect_err("unknown field");
+    let e = pads
+        .encoder(object(r#"{"nois": {}}"#))
+        .expect_err("unknown field");
     assert_eq!(error_property(&e, "field").as_deref(), Some("nois"));
-    let e = pads_web::encoder_histogram_svg(object("{}"), 10.0, HEIGHT).expect_err("too narrow");
+    let e = pads
+        .encoder_histogram_svg(object("{}"), 10.0, HEIGHT)
+        .expect_err("too narrow");
     assert_eq!(
         error_property(&e, "field").as_deref(),
         Some("chart.width_px")

@@ -133,8 +133,10 @@ fn check_largest_gap(name: &str, wasm: &mut Value, native: &mut Value) {
 
 #[wasm_bindgen_test]
 fn availability_equals_the_native_core() {
+    let pads = pads_web::Pads::new();
     for (name, scenario, native, _, _) in SCENARIOS {
-        let wasm = pads_web::availability(scenario_object(scenario))
+        let wasm = pads
+            .availability(scenario_object(scenario))
             .unwrap_or_else(|e| panic!("{name}: {e:?}"));
         let mut native: Value = serde_json::from_str(native).expect("native reference parses");
         let mut wasm = to_json(&wasm);
@@ -150,13 +152,15 @@ fn availability_equals_the_native_core() {
 /// The 24 h covariance run (per-update σ, dense history, performance measures, final bias σ).
 #[wasm_bindgen_test]
 fn covariance_equals_the_native_core() {
+    let pads = pads_web::Pads::new();
     let references = [
         reference!("baseline.covariance.json"),
         reference!("report-b2.covariance.json"),
         reference!("leo-dated.covariance.json"),
     ];
     for ((name, scenario, _, _, _), native) in SCENARIOS.iter().zip(references) {
-        let wasm = pads_web::covariance(scenario_object(scenario))
+        let wasm = pads
+            .covariance(scenario_object(scenario))
             .unwrap_or_else(|e| panic!("{name}: {e:?}"));
         let native: Value = serde_json::from_str(native).expect("native reference parses");
         assert!(
@@ -169,19 +173,21 @@ fn covariance_equals_the_native_core() {
 
 #[wasm_bindgen_test]
 fn scenario_text_and_object_give_the_same_result() {
+    let pads = pads_web::Pads::new();
     let (_, scenario, _, _, _) = SCENARIOS[1];
-    let a = pads_web::availability(JsValue::from_str(scenario)).unwrap();
-    let b = pads_web::availability(scenario_object(scenario)).unwrap();
+    let a = pads.availability(JsValue::from_str(scenario)).unwrap();
+    let b = pads.availability(scenario_object(scenario)).unwrap();
     assert_eq!(to_json(&a), to_json(&b));
 }
 
 #[wasm_bindgen_test]
 fn charts_are_byte_identical_to_the_native_ones() {
+    let pads = pads_web::Pads::new();
     for (name, scenario, _, sky, gaps) in SCENARIOS {
         let s = scenario_object(scenario);
-        let wasm_sky = pads_web::sky_map_svg(s.clone(), WIDTH, HEIGHT).unwrap();
+        let wasm_sky = pads.sky_map_svg(s.clone(), WIDTH, HEIGHT).unwrap();
         assert_same_svg(name, "sky map", &wasm_sky, sky);
-        let wasm_gaps = pads_web::gap_chart_svg(s, WIDTH, HEIGHT).unwrap();
+        let wasm_gaps = pads.gap_chart_svg(s, WIDTH, HEIGHT).unwrap();
         assert_same_svg(name, "gap chart", &wasm_gaps, gaps);
     }
     // The covariance and gyro charts draw many more floats (log axes, σ(t) samples).
@@ -205,9 +211,9 @@ fn charts_are_byte_identical_to_the_native_ones() {
     for (i, attitude, gyro) in more {
         let (name, scenario, _, _, _) = SCENARIOS[i];
         let s = scenario_object(scenario);
-        let wasm = pads_web::attitude_history_svg(s.clone(), WIDTH, HEIGHT).unwrap();
+        let wasm = pads.attitude_history_svg(s.clone(), WIDTH, HEIGHT).unwrap();
         assert_same_svg(name, "attitude chart", &wasm, attitude);
-        let wasm = pads_web::gyro_curve_svg(s, WIDTH, HEIGHT).unwrap();
+        let wasm = pads.gyro_curve_svg(s, WIDTH, HEIGHT).unwrap();
         assert_same_svg(name, "gyro chart", &wasm, gyro);
     }
 }
@@ -248,8 +254,9 @@ fn expect_js_error(result: Result<JsValue, JsValue>, field: &str) -> JsValue {
 
 #[wasm_bindgen_test]
 fn errors_are_js_errors_naming_the_field() {
+    let pads = pads_web::Pads::new();
     let bad_range = scenario_object(r#"{"tracker": {"gimbal_max_deg": 500}}"#);
-    let e = expect_js_error(pads_web::availability(bad_range), "tracker.gimbal_max_deg");
+    let e = expect_js_error(pads.availability(bad_range), "tracker.gimbal_max_deg");
     assert_eq!(error_property(&e, "value").as_deref(), Some("500.0"));
     assert_eq!(
         error_property(&e, "allowed").as_deref(),
@@ -258,15 +265,14 @@ fn errors_are_js_errors_naming_the_field() {
     assert_eq!(error_property(&e, "kind").as_deref(), Some("validation"));
 
     let unknown = scenario_object(r#"{"tracker": {"gimbal_maximum_deg": 30}}"#);
-    expect_js_error(
-        pads_web::availability(unknown),
-        "tracker.gimbal_maximum_deg",
-    );
+    expect_js_error(pads.availability(unknown), "tracker.gimbal_maximum_deg");
 
     let wrong_type = scenario_object(r#"{"orbit": {"inclination_deg": "steep"}}"#);
-    expect_js_error(pads_web::availability(wrong_type), "orbit.inclination_deg");
+    expect_js_error(pads.availability(wrong_type), "orbit.inclination_deg");
 
-    let size = pads_web::sky_map_svg(scenario_object("{}"), 10.0, 400.0).map(JsValue::from);
+    let size = pads
+        .sky_map_svg(scenario_object("{}"), 10.0, 400.0)
+        .map(JsValue::from);
     expect_js_error(size, "chart.width_px");
 
     let v = pads_web::validate(scenario_object(r#"{"tracker": {"mag_limit": 99}}"#)).unwrap();
@@ -277,16 +283,18 @@ fn errors_are_js_errors_naming_the_field() {
 
 #[wasm_bindgen_test]
 fn the_default_document_round_trips() {
+    let pads = pads_web::Pads::new();
     let d = pads_web::default_scenario().unwrap();
     let v = to_json(&pads_web::validate(d.clone()).unwrap());
     assert_eq!(v["valid"], Value::Bool(true));
-    let a = to_json(&pads_web::availability(d).unwrap());
-    let b = to_json(&pads_web::availability(JsValue::UNDEFINED).unwrap());
+    let a = to_json(&pads.availability(d).unwrap());
+    let b = to_json(&pads.availability(JsValue::UNDEFINED).unwrap());
     assert_eq!(a, b, "the default document is the default scenario");
 }
 
 #[wasm_bindgen_test]
 fn montecarlo_equals_the_native_core() {
+    let pads = pads_web::Pads::new();
     let scenario = scenario_object(include_str!("montecarlo/scenario.json"));
     let native: Value =
         serde_json::from_str(reference!("montecarlo.json")).expect("native reference parses");
@@ -299,11 +307,14 @@ fn montecarlo_equals_the_native_core() {
     let progress = wasm_bindgen::closure::Closure::<dyn FnMut(f64, f64)>::new(move |d, t| {
         seen.borrow_mut().push((d, t));
     });
-    let wasm = pads_web::montecarlo(scenario.clone(), 50.0, 3.0, progress.as_ref().clone())
+    let wasm = pads
+        .montecarlo(scenario.clone(), 50.0, 3.0, progress.as_ref().clone())
         .unwrap_or_else(|e| panic!("{e:?}"));
     assert_same("montecarlo", &to_json(&wasm), &native);
     assert_eq!(*calls.borrow(), vec![(0.0, 50.0), (50.0, 50.0)]);
-    let svg = pads_web::montecarlo_chart_svg(scenario.clone(), 50.0, 3.0, WIDTH, HEIGHT).unwrap();
+    let svg = pads
+        .montecarlo_chart_svg(scenario.clone(), 50.0, 3.0, WIDTH, HEIGHT)
+        .unwrap();
     assert_same_svg(
         "montecarlo",
         "Monte-Carlo chart",
@@ -312,42 +323,47 @@ fn montecarlo_equals_the_native_core() {
     );
     // A progress callback returning false cancels; bad arguments name the rule.
     let stop = wasm_bindgen::closure::Closure::<dyn FnMut(f64, f64) -> bool>::new(|_, _| false);
-    let e = pads_web::montecarlo(scenario.clone(), 60.0, 3.0, stop.as_ref().clone()).unwrap_err();
+    let e = pads
+        .montecarlo(scenario.clone(), 60.0, 3.0, stop.as_ref().clone())
+        .unwrap_err();
     assert_eq!(error_property(&e, "kind").as_deref(), Some("cancelled"));
     expect_js_error(
-        pads_web::montecarlo(scenario, 1.0, 3.0, JsValue::UNDEFINED),
+        pads.montecarlo(scenario, 1.0, 3.0, JsValue::UNDEFINED),
         "montecarlo.runs",
     );
 }
 
 #[wasm_bindgen_test]
 fn a_user_catalog_gives_the_native_result() {
+    let pads = pads_web::Pads::new();
     let scenario = scenario_object(include_str!("user-catalog/scenario.json"));
-    let e = pads_web::availability(scenario.clone()).unwrap_err();
+    let e = pads.availability(scenario.clone()).unwrap_err();
     assert_eq!(
         error_property(&e, "kind").as_deref(),
         Some("no_user_catalog")
     );
-    let info = pads_web::load_user_catalog(include_str!("user-catalog/stars.csv"), "stars")
+    let info = pads
+        .load_user_catalog(include_str!("user-catalog/stars.csv"), "stars")
         .unwrap_or_else(|e| panic!("{e:?}"));
     assert_eq!(to_json(&info)["star_count"], 250);
     let mut native: Value =
         serde_json::from_str(reference!("user-catalog.availability.json")).expect("parses");
-    let mut wasm = to_json(&pads_web::availability(scenario.clone()).unwrap());
+    let mut wasm = to_json(&pads.availability(scenario.clone()).unwrap());
     assert!(!native["sightings"].as_array().unwrap().is_empty());
     check_largest_gap("user-catalog", &mut wasm, &mut native);
     assert_same("user-catalog", &wasm, &native);
     // A bad cell: line, column and value on the Error.
-    let e =
-        pads_web::load_user_catalog("ra_deg,dec_deg,vmag\n1,2,3\n1,-91,3\n", "bad").unwrap_err();
+    let e = pads
+        .load_user_catalog("ra_deg,dec_deg,vmag\n1,2,3\n1,-91,3\n", "bad")
+        .unwrap_err();
     assert_eq!(error_property(&e, "kind").as_deref(), Some("catalog"));
     assert_eq!(error_property(&e, "column").as_deref(), Some("dec_deg"));
     assert_eq!(error_property(&e, "value").as_deref(), Some("-91"));
     let line = js_sys::Reflect::get(&e, &JsValue::from_str("line")).unwrap();
     assert_eq!(line.as_f64(), Some(3.0));
-    pads_web::clear_user_catalog();
-    assert!(pads_web::user_catalog().unwrap().is_null());
-    let e = pads_web::availability(scenario).unwrap_err();
+    pads.clear_user_catalog();
+    assert!(pads.user_catalog().unwrap().is_null());
+    let e = pads.availability(scenario).unwrap_err();
     assert_eq!(
         error_property(&e, "kind").as_deref(),
         Some("no_user_catalog")
@@ -356,11 +372,12 @@ fn a_user_catalog_gives_the_native_result() {
 
 #[wasm_bindgen_test]
 fn oversized_and_deeply_nested_text_is_refused() {
+    let pads = pads_web::Pads::new();
     let deep = format!("{{\"name\": {}1{}}}", "[".repeat(40), "]".repeat(40));
     let e = pads_web::check_scenario_text(&deep).unwrap_err();
     let message: String = e.unchecked_ref::<js_sys::Error>().message().into();
     assert!(message.contains("at most 32 nested"), "{message}");
-    let e = pads_web::availability(JsValue::from_str(&deep)).unwrap_err();
+    let e = pads.availability(JsValue::from_str(&deep)).unwrap_err();
     assert_eq!(
         error_property(&e, "reason").as_deref(),
         Some("scenario file nested too deeply")
@@ -371,13 +388,16 @@ fn oversized_and_deeply_nested_text_is_refused() {
 
 #[wasm_bindgen_test]
 fn compare_trackers_equals_the_native_core() {
+    let pads = pads_web::Pads::new();
     let (_, scenario, _, _, _) = SCENARIOS[0];
     let s = scenario_object(scenario);
     let native: Value = serde_json::from_str(reference!("compare.json")).expect("parses");
     assert_eq!(native["kinds"].as_array().unwrap().len(), 3);
-    let wasm = pads_web::compare_trackers(s.clone()).unwrap_or_else(|e| panic!("{e:?}"));
+    let wasm = pads
+        .compare_trackers(s.clone())
+        .unwrap_or_else(|e| panic!("{e:?}"));
     assert_same("compare", &to_json(&wasm), &native);
-    let svg = pads_web::compare_chart_svg(s, WIDTH, HEIGHT).unwrap();
+    let svg = pads.compare_chart_svg(s, WIDTH, HEIGHT).unwrap();
     assert_same_svg(
         "baseline",
         "comparison chart",

@@ -12,13 +12,14 @@ wasm_bindgen_test_configure!(run_in_dedicated_worker);
 
 #[wasm_bindgen_test]
 fn charts_draw_in_a_worker() {
+    let pads = pads_web::Pads::new();
     let s = JsValue::from_str(r#"{"fidelity": "seed1974"}"#);
-    let sky = pads_web::sky_map_svg(s.clone(), 640.0, 360.0).expect("sky map");
+    let sky = pads.sky_map_svg(s.clone(), 640.0, 360.0).expect("sky map");
     assert!(
         sky.starts_with(r#"<svg width="640" height="360""#),
         "{}",
         &sky[..60]
     );
-    let gaps = pads_web::gap_chart_svg(s, 640.0, 360.0).expect("gap chart");
+    let gaps = pads.gap_chart_svg(s, 640.0, 360.0).expect("gap chart");
     assert!(gaps.contains("104 sightings per orbit"));
 }

@@ -5,7 +5,7 @@
 use crate::commands::io_args::ScenarioArgs;
 use crate::io::{CliError, catalog_for, print_json, read_resolved, read_user_catalog};
 use pads_core::availability;
-use pads_core::scenario::kinds::TrackerKind;
+use pads_core::tracker::kinds::TrackerKind;
 use pads_core::tracker::{fixed_head, two_axis};
 
 /// Arguments.

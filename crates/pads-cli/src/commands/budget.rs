@@ -3,8 +3,6 @@
 
 use crate::commands::io_args::ScenarioArgs;
 use crate::io::{CliError, print_json, read_resolved, read_user_catalog};
-use pads_core::budget;
-use pads_core::covariance::Schedule;
 
 /// Arguments.
 #[derive(clap::Args, Debug)]
@@ -20,8 +18,8 @@ pub struct Args {
 pub fn run(args: Args) -> Result<(), CliError> {
     let scenario = read_resolved(args.input.scenario.as_deref())?;
     let user = read_user_catalog(args.input.catalog_csv.as_deref())?;
-    let schedule = Schedule::for_scenario_by_name(&scenario, user.as_ref())?;
-    let result = budget::compute(&scenario, &scenario.budget, &schedule)?;
+    let schedule = pads_core::analysis::schedule_by_name(&scenario, user.as_ref())?;
+    let result = pads_core::analysis::budget(&scenario, &schedule)?;
     if args.markdown {
         crate::io::write_stdout(&result.markdown())
     } else {

@@ -5,10 +5,8 @@
 
 use crate::commands::io_args::ScenarioArgs;
 use crate::io::{CliError, print_json, read_scenario, read_user_catalog};
-use pads_core::covariance::Schedule;
-use pads_core::covariance::calibration::{
-    self, CalibrationInput, CalibrationOptions, CalibrationResult,
-};
+use pads_core::calibration::{self, CalibrationOptions, CalibrationResult};
+use pads_core::scenario::calibration::CalibrationInput;
 
 /// Output format.
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -41,12 +39,12 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let scenario = doc.resolve().map_err(|e| CliError::Input(e.into()))?;
     let config = scenario.calibration.clone().unwrap_or_default();
     let user = read_user_catalog(args.input.catalog_csv.as_deref())?;
-    let schedule = Schedule::for_scenario_by_name(&scenario, user.as_ref())?;
+    let schedule = pads_core::analysis::schedule_by_name(&scenario, user.as_ref())?;
     let options = CalibrationOptions {
         history_points: args.history_points,
         ..Default::default()
     };
-    let result = calibration::run(&scenario, &config, &schedule, &options)?;
+    let result = pads_core::analysis::calibration(&scenario, &config, &schedule, &options)?;
     match args.format {
         Format::Json => print_json(&result),
         Format::Table => crate::io::write_stdout(&table(&result)),

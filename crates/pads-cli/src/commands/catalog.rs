@@ -135,7 +135,7 @@ pub fn to_csv(catalog: &Catalog, stars: &[&Star]) -> String {
 pub fn run(args: Args) -> Result<(), CliError> {
     let mag_limit = check_mag_limit(args.mag_limit)?;
     let user = read_user_catalog(args.csv.as_deref())?;
-    let catalog = match (&user, args.name) {
+    let catalog = match (user, args.name) {
         (Some(c), _) => c,
         (None, ShippedCatalog::Hipparcos) => Catalog::hipparcos(),
         (None, ShippedCatalog::Seed1974) => Catalog::seed1974(),
@@ -146,7 +146,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
         .filter(|s| mag_limit.is_none_or(|m| s.mag <= m))
         .collect();
     let text = match args.format {
-        Format::Csv => to_csv(catalog, &stars),
+        Format::Csv => to_csv(&catalog, &stars),
         Format::Json => json_document(&CatalogDocument {
             name: &catalog.name,
             description: &catalog.description,
@@ -178,7 +178,7 @@ mod tests {
     fn csv_output_round_trips_through_the_reader() {
         for catalog in [Catalog::seed1974(), Catalog::hipparcos()] {
             let stars: Vec<&Star> = catalog.stars.iter().collect();
-            let back = Catalog::from_csv(&to_csv(catalog, &stars), "back").unwrap();
+            let back = Catalog::from_csv(&to_csv(&catalog, &stars), "back").unwrap();
             assert_eq!(back.magnitude_system, catalog.magnitude_system);
             assert_eq!(back.stars.len(), catalog.stars.len());
             for (a, b) in catalog.stars.iter().zip(&back.stars) {

@@ -13,7 +13,7 @@ use crate::commands::io_args::ScenarioArgs;
 use crate::io::{CliError, catalog_for, read_resolved, read_text, read_user_catalog};
 use pads_charts::sweep::SweepDay;
 use pads_charts::{ChartError, ChartSize};
-use pads_core::covariance::{self, Schedule};
+use pads_core::covariance::Schedule;
 use pads_core::encoder::{self, EncoderInput};
 use pads_core::error::PadsError;
 use pads_core::{availability, sweep};
@@ -93,7 +93,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
         Kind::Gaps => pads_charts::gaps::gap_chart_svg(&result, &scenario.tracker, size),
         Kind::Sweep => {
             let days = sweep::check_days(args.days).map_err(|e| CliError::Input(e.into()))?;
-            let r = sweep::season_sweep(&scenario, &prepared, days);
+            let r = pads_core::sweep::season_sweep(&scenario.sweep_input(), &prepared, days);
             let points: Vec<SweepDay> = r
                 .days
                 .iter()
@@ -111,7 +111,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
                 Some(user) => Schedule::from_user(user),
                 None => Schedule::from_availability(&result),
             };
-            let c = covariance::run(&scenario, &schedule)?;
+            let c = pads_core::covariance::run(&scenario.covariance_config(), &schedule)?;
             pads_charts::attitude::covariance_history_svg(&scenario, &c, size)
         }
         Kind::Gyro => pads_charts::gyro::gyro_model_svg(&scenario.gyro, size),

@@ -2,7 +2,7 @@
 
 use crate::commands::io_args::ScenarioArgs;
 use crate::io::{CliError, catalog_for, print_json, read_resolved, read_user_catalog};
-use pads_core::compare;
+use pads_core::analysis::compare;
 
 /// Arguments.
 #[derive(clap::Args, Debug)]
@@ -19,6 +19,6 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let scenario = read_resolved(args.input.scenario.as_deref())?;
     let user = read_user_catalog(args.input.catalog_csv.as_deref())?;
     let catalog = catalog_for(scenario.catalog, user.as_ref())?;
-    let result = compare::compare(&scenario, catalog, args.dense_points)?;
+    let result = compare::compare(&scenario, &catalog, args.dense_points)?;
     print_json(&result)
 }

@@ -2,7 +2,7 @@
 
 use crate::commands::io_args::ScenarioArgs;
 use crate::io::{CliError, print_json, read_resolved, read_user_catalog};
-use pads_core::covariance::{self, RunOptions, Schedule};
+use pads_core::covariance::{self, RunOptions};
 use std::time::Instant;
 
 /// Arguments.
@@ -22,15 +22,15 @@ pub struct Args {
 pub fn run(args: Args) -> Result<(), CliError> {
     let scenario = read_resolved(args.input.scenario.as_deref())?;
     let user = read_user_catalog(args.input.catalog_csv.as_deref())?;
-    let schedule = Schedule::for_scenario_by_name(&scenario, user.as_ref())?;
+    let schedule = pads_core::analysis::schedule_by_name(&scenario, user.as_ref())?;
     let options = RunOptions {
         dense_points: args.dense_points,
         ..RunOptions::default()
     };
     let start = Instant::now();
-    let mut result = covariance::run_with(&scenario, &schedule, &options)?;
+    let mut result = pads_core::analysis::covariance(&scenario, &schedule, &options)?;
     for _ in 1..args.repeat.max(1) {
-        result = covariance::run_with(&scenario, &schedule, &options)?;
+        result = pads_core::analysis::covariance(&scenario, &schedule, &options)?;
     }
     if args.repeat > 1 {
         let per_run = start.elapsed().as_secs_f64() / args.repeat as f64;

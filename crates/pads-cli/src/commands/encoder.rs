@@ -10,7 +10,7 @@
 use crate::io::{CliError, print_json, read_text};
 use pads_core::encoder::{self, EncoderInput};
 use pads_core::error::PadsError;
-use pads_core::scenario::rules::markdown_table;
+use pads_core::rules::markdown_table;
 use std::path::PathBuf;
 
 /// Arguments.

@@ -2,8 +2,7 @@
 
 use crate::commands::io_args::ScenarioArgs;
 use crate::io::{CliError, print_json, read_resolved, read_user_catalog};
-use pads_core::covariance::Schedule;
-use pads_core::montecarlo::{self, MonteCarloConfig};
+use pads_core::montecarlo::MonteCarloConfig;
 
 /// Arguments.
 #[derive(clap::Args, Debug)]
@@ -22,10 +21,12 @@ pub struct Args {
 pub fn run(args: Args) -> Result<(), CliError> {
     let scenario = read_resolved(args.input.scenario.as_deref())?;
     let user = read_user_catalog(args.input.catalog_csv.as_deref())?;
-    let schedule = Schedule::for_scenario_by_name(&scenario, user.as_ref())?;
+    let schedule = pads_core::analysis::schedule_by_name(&scenario, user.as_ref())?;
     let config = MonteCarloConfig {
         runs: args.runs,
         seed: args.seed,
     };
-    print_json(&montecarlo::run(&scenario, &schedule, &config)?)
+    print_json(&pads_core::analysis::montecarlo(
+        &scenario, &schedule, &config,
+    )?)
 }

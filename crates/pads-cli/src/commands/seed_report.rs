@@ -2,7 +2,7 @@
 //! value and corrected value side by side (Markdown).
 
 use crate::io::CliError;
-use pads_core::report1974::{b2, table_3_5};
+use pads_core::analysis::report1974::{b2, table_3_5};
 
 /// Arguments.
 #[derive(clap::Args, Debug)]

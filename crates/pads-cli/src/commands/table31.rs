@@ -1,7 +1,7 @@
 //! `pads table31`: report Table 3-1 recomputed with both catalogs, beside the printed values.
 
 use crate::io::{CliError, OutputFormat, print_json};
-use pads_core::report1974::table_3_1;
+use pads_core::analysis::report1974::table_3_1;
 
 /// Arguments.
 #[derive(clap::Args, Debug)]

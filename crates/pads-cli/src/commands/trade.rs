@@ -5,8 +5,8 @@ use crate::io::{
     CliError, OutputFormat, catalog_for, print_json, read_resolved, read_user_catalog, write_csv,
 };
 use pads_core::ScenarioError;
+use pads_core::analysis::table_trade::{TradeSpec, trade};
 use pads_core::error::ValidationErrors;
-use pads_core::sweep::{TradeSpec, trade};
 use pads_core::tracker::BoresightPreset;
 
 /// Arguments.

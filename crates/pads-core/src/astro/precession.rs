@@ -8,7 +8,7 @@
 use super::time::{DAYS_PER_JULIAN_CENTURY, J2000_JD};
 use nalgebra::Matrix3;
 
-const ARCSEC_TO_RAD: f64 = std::f64::consts::PI / (180.0 * 3600.0);
+use crate::units::RAD_PER_ARCSEC as ARCSEC_TO_RAD;
 
 /// Rotation about axis 2 (y) by `a` radians (frame rotation, as in the Almanac).
 fn r2(a: f64) -> Matrix3<f64> {

@@ -15,7 +15,7 @@ pub const DAYS_PER_JULIAN_YEAR: f64 = 365.25;
 /// Days per Julian century.
 pub const DAYS_PER_JULIAN_CENTURY: f64 = 36_525.0;
 /// Seconds per day.
-pub const SECONDS_PER_DAY: f64 = 86_400.0;
+use crate::units::SECONDS_PER_DAY;
 
 /// A UTC instant, stored as a Julian date (UTC).
 #[derive(Debug, Clone, Copy, PartialEq, PartialOrd, Serialize, Deserialize)]

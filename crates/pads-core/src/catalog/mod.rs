@@ -11,17 +11,30 @@
 //! longitude) positions are used as printed, as LOOK1 did.
 //!
 //! - [`csv`]: the CSV reader for user catalogs and the 1974 list.
-//! - [`binary`]: the compact embedded form of the Hipparcos extract.
+//! - `binary.rs`: the compact embedded form of the Hipparcos extract.
 
-pub mod binary;
+internal_mod!(binary);
 pub mod csv;
 
 use crate::astro::precession::precession_matrix;
 use crate::astro::time::{DAYS_PER_JULIAN_YEAR, Epoch, J2000_JD};
 use crate::error::CatalogError;
+use crate::units::RAD_PER_MAS;
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
-use std::sync::OnceLock;
+use std::sync::{Arc, OnceLock};
+
+/// A catalog by name: the shipped ones, or the one a user loaded.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CatalogName {
+    /// The shipped Hipparcos extract (V magnitudes, every star to V = 8.0).
+    Hipparcos,
+    /// The report's 1974 list (S-20 magnitudes).
+    Seed1974,
+    /// A catalog the user loaded (CSV), supplied alongside the scenario.
+    User,
+}
 
 /// The photometric system a catalog's magnitudes are in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -112,8 +125,8 @@ pub struct CatalogInfo {
 impl Catalog {
     /// The 1974 report's star list (251 rows, 250 usable: row 9 is unidentified), S-20
     /// magnitudes, epoch ≈ 1966, no proper motions.
-    pub fn seed1974() -> &'static Catalog {
-        static CAT: OnceLock<Catalog> = OnceLock::new();
+    pub fn seed1974() -> Arc<Catalog> {
+        static CAT: OnceLock<Arc<Catalog>> = OnceLock::new();
         CAT.get_or_init(|| {
             let mut c = csv::parse_csv(SEED1974_CSV, "seed1974")
                 .expect("bundled seed1974.csv is valid (tested)");
@@ -123,32 +136,34 @@ impl Catalog {
             c.id_prefix = "HR".into();
             c.position_epoch_jd_tt = SEED1974_EQUINOX_JD;
             c.equinox_jd_tt = SEED1974_EQUINOX_JD;
-            c
+            Arc::new(c)
         })
+        .clone()
     }
 
     /// The shipped Hipparcos extract (every star to V = 8.0, J2000/ICRS), decoded on first use.
-    pub fn hipparcos() -> &'static Catalog {
-        static CAT: OnceLock<Catalog> = OnceLock::new();
-        CAT.get_or_init(binary::embedded_hipparcos)
+    pub fn hipparcos() -> Arc<Catalog> {
+        static CAT: OnceLock<Arc<Catalog>> = OnceLock::new();
+        CAT.get_or_init(|| Arc::new(binary::embedded_hipparcos()))
+            .clone()
     }
 
     /// The catalog a scenario names; `user` is the catalog the user loaded, if any.
     pub fn by_name(
-        name: crate::scenario::CatalogName,
-        user: Option<&Catalog>,
-    ) -> Result<&Catalog, crate::error::PadsError> {
-        use crate::scenario::CatalogName;
+        name: CatalogName,
+        user: Option<&Arc<Catalog>>,
+    ) -> Result<Arc<Catalog>, crate::error::PadsError> {
         match name {
             CatalogName::Hipparcos => Ok(Catalog::hipparcos()),
             CatalogName::Seed1974 => Ok(Catalog::seed1974()),
-            CatalogName::User => user.ok_or(crate::error::PadsError::NoUserCatalog),
+            CatalogName::User => user.cloned().ok_or(crate::error::PadsError::NoUserCatalog),
         }
     }
 
-    /// Reads a user catalog from CSV text (see [`csv`] for the columns).
-    pub fn from_csv(text: &str, name: &str) -> Result<Catalog, CatalogError> {
-        csv::parse_csv(text, name)
+    /// Reads a user catalog from CSV text (see [`csv`] for the columns), shared like the
+    /// shipped catalogs (ready for [`Catalog::prepare`]).
+    pub fn from_csv(text: &str, name: &str) -> Result<Arc<Catalog>, CatalogError> {
+        csv::parse_csv(text, name).map(Arc::new)
     }
 
     /// Summary for result documents.
@@ -169,8 +184,9 @@ impl Catalog {
         }
     }
 
-    /// Positions for a run at `epoch` (or as printed when `None`), sorted by magnitude.
-    pub fn prepare(&self, epoch: Option<&Epoch>) -> PreparedCatalog<'_> {
+    /// Positions for a run at `epoch` (or as printed when `None`), sorted by magnitude. The
+    /// prepared catalog shares the catalog (for its star records).
+    pub fn prepare(self: &Arc<Self>, epoch: Option<&Epoch>) -> PreparedCatalog {
         let transform = epoch.map(|e| {
             let jd_tt = e.jd_tt();
             (
@@ -190,7 +206,7 @@ impl Catalog {
         let order: Vec<u32> = keys.into_iter().map(|k| k.2).collect();
         let n = order.len();
         let mut prepared = PreparedCatalog {
-            catalog: self,
+            catalog: Arc::clone(self),
             x: Vec::with_capacity(n),
             y: Vec::with_capacity(n),
             z: Vec::with_capacity(n),
@@ -237,20 +253,19 @@ fn position_at(star: &Star, years: f64) -> Vector3<f64> {
     if star.pm_ra_mas_per_yr == 0.0 && star.pm_dec_mas_per_yr == 0.0 {
         return u;
     }
-    let mas_to_rad = std::f64::consts::PI / (180.0 * 3600.0 * 1000.0);
     let east = Vector3::new(-sa, ca, 0.0);
     let north = Vector3::new(-sd * ca, -sd * sa, cd);
     let moved =
-        u + (east * star.pm_ra_mas_per_yr + north * star.pm_dec_mas_per_yr) * (mas_to_rad * years);
+        u + (east * star.pm_ra_mas_per_yr + north * star.pm_dec_mas_per_yr) * (RAD_PER_MAS * years);
     moved.normalize()
 }
 
 /// A catalog ready for one run: unit vectors at the run's epoch, sorted by magnitude (brightest
 /// first), in structure-of-arrays form for fast scanning.
 #[derive(Debug, Clone)]
-pub struct PreparedCatalog<'a> {
+pub struct PreparedCatalog {
     /// The catalog the positions come from.
-    pub catalog: &'a Catalog,
+    pub catalog: Arc<Catalog>,
     /// x components of the unit vectors (mean equator and equinox of the run's epoch).
     pub x: Vec<f64>,
     /// y components.
@@ -263,7 +278,7 @@ pub struct PreparedCatalog<'a> {
     pub star_index: Vec<u32>,
 }
 
-impl PreparedCatalog<'_> {
+impl PreparedCatalog {
     /// Number of stars.
     pub fn len(&self) -> usize {
         self.mag.len()

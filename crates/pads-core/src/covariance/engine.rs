@@ -13,7 +13,11 @@ use super::dynamics::{Dynamics, Mat6, ProcessNoise, Transition};
 use super::integrate::{Integrals, NodeCache, integrate, theta_variances};
 use super::measurement::{MAX_ROWS_PER_SIGHTING, MeasurementModel, ScalarRow, SightingRows};
 use super::schedule::Schedule;
-use super::{DenseHistory, DenseSampler, PerformanceMeasures, UpdateRecord};
+use super::{
+    CovarianceConfig, DenseHistory, DenseSampler, PerformanceMeasures, RunOptions, UpdateRecord,
+};
+use crate::error::{PadsError, ScenarioError};
+use crate::fidelity::Fidelity;
 
 /// A symmetric 6×6 covariance, row-major.
 pub type Cov = [[f64; 6]; 6];
@@ -387,3 +391,77 @@ fn interval_model(d: &Dynamics, dt: f64) -> IntervalModel {
 pub fn variances_after(d: &Dynamics, p: &Cov, tau_s: f64) -> [f64; 3] {
     theta_variances(d, &to_mat(p), tau_s)
 }
+/// The engine run behind [`super::run_with`]: the corrected recursion or the 1974 program,
+/// with the replay trace when `trace` is set.
+pub fn run_raw(
+    config: &CovarianceConfig,
+    schedule: &Schedule,
+    options: &RunOptions,
+    trace: bool,
+) -> Result<RawRun, PadsError> {
+    super::validate_schedule(schedule)?;
+    super::check_size(config, schedule, options)?;
+    let heads = config.tracker.heads.len();
+    if let Some((i, s)) = schedule
+        .sightings
+        .iter()
+        .enumerate()
+        .find(|(_, s)| s.head.is_some_and(|h| h as usize >= heads))
+    {
+        return Err(ScenarioError::new(
+            format!("sightings[{i}].head"),
+            s.head.unwrap_or(0).to_string(),
+            format!("0 ≤ x < {heads} (tracker.heads)"),
+            "no such head",
+        )
+        .into());
+    }
+    if config.fidelity == Fidelity::Seed1974 && !super::is_scan_plane_schedule(schedule) {
+        return Err(ScenarioError::new(
+            "fidelity",
+            "\"seed1974\"",
+            "\"corrected\" for schedules off the scan plane (two-axis, passes, fixed heads)",
+            "the 1974 program models only single-gimbal sightings in the scan plane",
+        )
+        .into());
+    }
+    let f = &config.filter;
+    let g = &config.gyro;
+    let t = &config.tracker.gimbal;
+    let p0 = super::initial_covariance(f);
+    Ok(match config.fidelity {
+        Fidelity::Corrected => {
+            let inputs = CorrectedInputs {
+                dynamics: super::dynamics_of(config, super::coupling_sign_for(schedule, options)),
+                model: &config.tracker,
+                p0,
+                duration_s: f.duration_s,
+                settle_s: if options.performance_measures {
+                    f.settle_s
+                } else {
+                    f.duration_s
+                },
+            };
+            run_corrected(&inputs, schedule, options.dense_points, trace)
+        }
+        Fidelity::Seed1974 => {
+            let program = super::seed1974::Program1974 {
+                orbit_rate_rad_s: config.orbit_rate_rad_s,
+                sigma_v: g.sigma_v_arcsec_per_sqrt_s,
+                sigma_u: g.sigma_u_arcsec_per_s3_2,
+                noise_cross_scan_arcsec: t.noise_cross_scan_arcsec,
+                noise_along_scan_arcsec: t.noise_along_scan_arcsec,
+                extra_variance_arcsec2: t.extra_variance_arcsec2,
+            };
+            program.run(
+                &p0,
+                schedule,
+                f.duration_s,
+                f.settle_s,
+                options.dense_points,
+                trace,
+            )
+        }
+    })
+}
+

@@ -11,99 +11,33 @@
 //! - **corrected** (default): exact closed-form Φ and Q ([`dynamics`], checked against Van Loan),
 //!   the [`measurement`] rows of the single gimbal with the normalised along-scan row, the
 //!   tracker's cross- and along-scan noises (gyro angle noise and quantisation added), Joseph-
-//!   form scalar updates ([`engine`]), and performance measures integrated over the exact
-//!   propagated variance between updates ([`integrate`]);
-//! - **seed1974**: the original program's arithmetic, defects included ([`seed1974`], spec §6).
+//!   form scalar updates (`engine.rs`), and performance measures integrated over the exact
+//!   propagated variance between updates (`integrate.rs`);
+//! - **seed1974**: the original program's arithmetic, defects included (`seed1974.rs`, spec §6).
 //!
-//! Entry points: [`run`] / [`run_with`] on a [`ResolvedScenario`] and a [`Schedule`]
-//! ([`Schedule::for_scenario`] builds it from availability or the user's list). Results are
+//! Entry points: [`run`] / [`run_with`] on a [`CovarianceConfig`] and a [`Schedule`] (built from
+//! availability, a tracker kind's choices or a user's list). Results are
 //! serde-serialisable with unit-named fields; [`RunOptions::dense_points`] sets the size of the
 //! plotting history. [`farrenkopf`] is the analytic single-axis steady state (spec §7).
 #![allow(clippy::needless_range_loop)] // index loops mirror the matrix formulas
 
-pub mod calibration;
 pub mod dynamics;
-pub mod engine;
+internal_mod!(engine);
 pub mod farrenkopf;
-pub mod integrate;
+internal_mod!(integrate);
 pub mod measurement;
 pub mod schedule;
-pub mod seed1974;
+internal_mod!(seed1974);
 
-pub use schedule::{Schedule, ScheduleSource, ScheduledSighting};
+pub use schedule::{Schedule, ScheduleSource, ScheduledSighting, UserSchedule, UserSighting};
 
 use crate::error::{PadsError, ScenarioError, ValidationErrors};
-use crate::scenario::rules::{FieldRule, check_or_default, json_number};
-use crate::scenario::{Fidelity, ResolvedScenario};
+use crate::fidelity::Fidelity;
+use crate::gyro::GyroModel;
+use crate::rules::json_number;
 use serde::{Deserialize, Serialize};
 
-/// `filter.initial_attitude_sigma_arcsec[]`.
-pub const INITIAL_ATTITUDE_SIGMA: FieldRule = FieldRule::range(
-    "filter.initial_attitude_sigma_arcsec[]",
-    "arcsec",
-    0.0,
-    36_000.0,
-    "[10, 10, 10]",
-    "initial 1σ attitude uncertainty per axis (roll, pitch, yaw)",
-)
-.exclusive_min();
-/// `filter.initial_bias_sigma_deg_per_h`.
-pub const INITIAL_BIAS_SIGMA: FieldRule = FieldRule::range(
-    "filter.initial_bias_sigma_deg_per_h",
-    "deg/h",
-    0.0,
-    100.0,
-    "0.05",
-    "initial 1σ gyro bias uncertainty, every axis",
-)
-.exclusive_min();
-/// `filter.duration_s`.
-pub const DURATION: FieldRule = FieldRule::range(
-    "filter.duration_s",
-    "s",
-    0.0,
-    864_000.0,
-    "86400",
-    "length of the covariance run",
-)
-.exclusive_min();
-/// `filter.settle_s`.
-pub const SETTLE: FieldRule = FieldRule::range(
-    "filter.settle_s",
-    "s",
-    0.0,
-    864_000.0,
-    "21600 (¼ of duration_s if shorter)",
-    "start of the performance-measure window; < duration_s",
-);
-
-/// The rules of the filter section.
-pub const RULES: &[&FieldRule] = &[
-    &INITIAL_ATTITUDE_SIGMA,
-    &INITIAL_BIAS_SIGMA,
-    &DURATION,
-    &SETTLE,
-];
-
-/// The filter section of a scenario.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct FilterInput {
-    /// Initial 1σ attitude uncertainty (roll, pitch, yaw), arcsec.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub initial_attitude_sigma_arcsec: Option<[f64; 3]>,
-    /// Initial 1σ bias uncertainty, deg/h.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub initial_bias_sigma_deg_per_h: Option<f64>,
-    /// Run length, s.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub duration_s: Option<f64>,
-    /// Start of the performance-measure window, s.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub settle_s: Option<f64>,
-}
-
-/// A fully specified covariance run.
+/// The filter of a covariance run: its prior and its time window.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FilterConfig {
     /// Initial 1σ attitude uncertainty per axis, arcsec.
@@ -128,62 +62,21 @@ impl FilterConfig {
     }
 }
 
-impl FilterInput {
-    /// Validates the section and applies defaults; errors are pushed to `errors`.
-    pub fn resolve(&self, errors: &mut Vec<ScenarioError>) -> FilterConfig {
-        let d = FilterConfig::report_case1();
-        let mut att = d.initial_attitude_sigma_arcsec;
-        if let Some(v) = self.initial_attitude_sigma_arcsec {
-            for (i, x) in v.iter().enumerate() {
-                match INITIAL_ATTITUDE_SIGMA
-                    .check_at(&format!("filter.initial_attitude_sigma_arcsec[{i}]"), *x)
-                {
-                    Ok(x) => att[i] = x,
-                    Err(e) => errors.push(e),
-                }
-            }
-        }
-        let duration_s = check_or_default(&DURATION, self.duration_s, d.duration_s, errors);
-        // The report's 6 h settling, or a quarter of a shorter run.
-        let default_settle = if duration_s > d.settle_s {
-            d.settle_s
-        } else {
-            0.25 * duration_s
-        };
-        let settle_s = check_or_default(&SETTLE, self.settle_s, default_settle, errors);
-        if settle_s >= duration_s {
-            errors.push(ScenarioError::new(
-                "filter.settle_s",
-                crate::scenario::rules::json_number(settle_s),
-                format!(
-                    "< filter.duration_s ({})",
-                    crate::scenario::rules::json_number(duration_s)
-                ),
-                "settling time must end before the run does",
-            ));
-        }
-        FilterConfig {
-            initial_attitude_sigma_arcsec: att,
-            initial_bias_sigma_deg_per_h: check_or_default(
-                &INITIAL_BIAS_SIGMA,
-                self.initial_bias_sigma_deg_per_h,
-                d.initial_bias_sigma_deg_per_h,
-                errors,
-            ),
-            duration_s,
-            settle_s,
-        }
-    }
-
-    /// The section that reproduces `config` with every field written out.
-    pub fn from_config(config: &FilterConfig) -> Self {
-        Self {
-            initial_attitude_sigma_arcsec: Some(config.initial_attitude_sigma_arcsec),
-            initial_bias_sigma_deg_per_h: Some(config.initial_bias_sigma_deg_per_h),
-            duration_s: Some(config.duration_s),
-            settle_s: Some(config.settle_s),
-        }
-    }
+/// Everything a covariance run needs besides its schedule: the arithmetic, the error dynamics'
+/// inputs (orbit rate, gyro noise), the filter's prior and window, and the tracker's measurement
+/// model (gimbal angles with their noise, the fixed heads' frames).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CovarianceConfig {
+    /// Corrected arithmetic or the 1974 program's.
+    pub fidelity: Fidelity,
+    /// Orbit rate ω₀ of the local-vertical frame, rad/s.
+    pub orbit_rate_rad_s: f64,
+    /// The gyros.
+    pub gyro: GyroModel,
+    /// The filter's prior and window.
+    pub filter: FilterConfig,
+    /// The tracker's measurement model.
+    pub tracker: measurement::TrackerModel,
 }
 
 /// Largest number of updates of one covariance run (keeps a browser responsive: ~0.1 s of
@@ -519,16 +412,16 @@ pub fn initial_covariance(f: &FilterConfig) -> engine::Cov {
 }
 
 /// Checks the run's size against the resource bounds.
-fn check_size(
-    scenario: &ResolvedScenario,
+pub(crate) fn check_size(
+    config: &CovarianceConfig,
     schedule: &Schedule,
     options: &RunOptions,
 ) -> Result<usize, PadsError> {
-    let updates = schedule.updates_until(scenario.filter.duration_s);
+    let updates = schedule.updates_until(config.filter.duration_s);
     if updates > MAX_TOTAL_UPDATES {
         return Err(ScenarioError::new(
             "filter.duration_s",
-            json_number(scenario.filter.duration_s),
+            json_number(config.filter.duration_s),
             format!(
                 "a run of at most {MAX_TOTAL_UPDATES} updates ({} sightings every {} s)",
                 schedule.sightings.len(),
@@ -550,33 +443,12 @@ fn check_size(
     Ok(updates)
 }
 
-/// The measurement model of `scenario`'s tracker (gimbal angles, and its fixed heads' frames).
-pub fn tracker_model(scenario: &ResolvedScenario) -> measurement::TrackerModel {
-    let t = &scenario.tracker;
-    let extra = scenario.gyro.angle_noise_variance_arcsec2();
-    measurement::TrackerModel {
-        gimbal: measurement::GimbalLos {
-            noise_cross_scan_arcsec: t.noise_cross_scan_arcsec,
-            noise_along_scan_arcsec: t.along_scan_sigma_arcsec(),
-            extra_variance_arcsec2: extra,
-        },
-        heads: scenario
-            .tracker_kinds
-            .heads
-            .iter()
-            .map(|h| {
-                measurement::HeadFrame::new(&h.boresight(), h.nea_cross_arcsec, h.nea_roll_arcsec)
-            })
-            .collect(),
-    }
-}
-
-/// The error dynamics of `scenario` with roll/yaw coupling sign `coupling_sign`.
-pub fn dynamics_of(scenario: &ResolvedScenario, coupling_sign: f64) -> dynamics::Dynamics {
+/// The error dynamics of `config` with roll/yaw coupling sign `coupling_sign`.
+pub fn dynamics_of(config: &CovarianceConfig, coupling_sign: f64) -> dynamics::Dynamics {
     dynamics::Dynamics {
-        sigma_v: scenario.gyro.sigma_v_arcsec_per_sqrt_s,
-        sigma_u: scenario.gyro.sigma_u_arcsec_per_s3_2,
-        orbit_rate_rad_s: scenario.orbit.rate_rad_s(),
+        sigma_v: config.gyro.sigma_v_arcsec_per_sqrt_s,
+        sigma_u: config.gyro.sigma_u_arcsec_per_s3_2,
+        orbit_rate_rad_s: config.orbit_rate_rad_s,
         coupling_sign,
     }
 }
@@ -600,95 +472,18 @@ pub fn coupling_sign_for(schedule: &Schedule, options: &RunOptions) -> f64 {
 }
 
 /// Runs the covariance analysis of `scenario` over `schedule` with default options.
-pub fn run(
-    scenario: &ResolvedScenario,
-    schedule: &Schedule,
-) -> Result<CovarianceResult, PadsError> {
-    run_with(scenario, schedule, &RunOptions::default())
+pub fn run(config: &CovarianceConfig, schedule: &Schedule) -> Result<CovarianceResult, PadsError> {
+    run_with(config, schedule, &RunOptions::default())
 }
 
-/// The engine run behind [`run_with`], with the replay trace when `trace` is set.
-pub fn run_raw(
-    scenario: &ResolvedScenario,
-    schedule: &Schedule,
-    options: &RunOptions,
-    trace: bool,
-) -> Result<engine::RawRun, PadsError> {
-    validate_schedule(schedule)?;
-    check_size(scenario, schedule, options)?;
-    let heads = scenario.tracker_kinds.heads.len();
-    if let Some((i, s)) = schedule
-        .sightings
-        .iter()
-        .enumerate()
-        .find(|(_, s)| s.head.is_some_and(|h| h as usize >= heads))
-    {
-        return Err(ScenarioError::new(
-            format!("sightings[{i}].head"),
-            s.head.unwrap_or(0).to_string(),
-            format!("0 ≤ x < {heads} (tracker.heads)"),
-            "no such head",
-        )
-        .into());
-    }
-    if scenario.fidelity == Fidelity::Seed1974 && !is_scan_plane_schedule(schedule) {
-        return Err(ScenarioError::new(
-            "fidelity",
-            "\"seed1974\"",
-            "\"corrected\" for schedules off the scan plane (two-axis, passes, fixed heads)",
-            "the 1974 program models only single-gimbal sightings in the scan plane",
-        )
-        .into());
-    }
-    let f = &scenario.filter;
-    let g = &scenario.gyro;
-    let t = &scenario.tracker;
-    let p0 = initial_covariance(f);
-    Ok(match scenario.fidelity {
-        Fidelity::Corrected => {
-            let model = tracker_model(scenario);
-            let inputs = engine::CorrectedInputs {
-                dynamics: dynamics_of(scenario, coupling_sign_for(schedule, options)),
-                model: &model,
-                p0,
-                duration_s: f.duration_s,
-                settle_s: if options.performance_measures {
-                    f.settle_s
-                } else {
-                    f.duration_s
-                },
-            };
-            engine::run_corrected(&inputs, schedule, options.dense_points, trace)
-        }
-        Fidelity::Seed1974 => {
-            let program = seed1974::Program1974 {
-                orbit_rate_rad_s: scenario.orbit.rate_rad_s(),
-                sigma_v: g.sigma_v_arcsec_per_sqrt_s,
-                sigma_u: g.sigma_u_arcsec_per_s3_2,
-                noise_cross_scan_arcsec: t.noise_cross_scan_arcsec,
-                noise_along_scan_arcsec: t.along_scan_sigma_arcsec(),
-                extra_variance_arcsec2: g.angle_noise_variance_arcsec2(),
-            };
-            program.run(
-                &p0,
-                schedule,
-                f.duration_s,
-                f.settle_s,
-                options.dense_points,
-                trace,
-            )
-        }
-    })
-}
-
-/// Runs the covariance analysis of `scenario` over `schedule`.
+/// Runs the covariance analysis of `config` over `schedule`.
 pub fn run_with(
-    scenario: &ResolvedScenario,
+    config: &CovarianceConfig,
     schedule: &Schedule,
     options: &RunOptions,
 ) -> Result<CovarianceResult, PadsError> {
-    let raw = run_raw(scenario, schedule, options, false)?;
-    let settle = scenario.filter.settle_s;
+    let raw = engine::run_raw(config, schedule, options, false)?;
+    let settle = config.filter.settle_s;
     let mut max_pre = [0.0f64; 3];
     for r in raw.records.iter().filter(|r| r.t_s >= settle) {
         for i in 0..3 {
@@ -697,7 +492,7 @@ pub fn run_with(
     }
     let fp = engine::from_mat(&raw.final_p);
     let mut notes = Vec::new();
-    match scenario.fidelity {
+    match config.fidelity {
         Fidelity::Corrected => notes.push(
             "corrected arithmetic (spec §5): exact Φ and Q, normalised along-scan row, Joseph-form \
              scalar updates, performance measures integrated over the exact propagated variance"
@@ -710,7 +505,7 @@ pub fn run_with(
                 .to_string(),
         ),
     }
-    if scenario.gyro.angle_noise_variance_arcsec2() > 0.0 {
+    if config.gyro.angle_noise_variance_arcsec2() > 0.0 {
         notes.push(
             "gyro angle noise and quantisation are added to both measurement variances; the \
              attitude σ reported are of the smoothed gyro attitude (add σ_a in quadrature for \
@@ -719,7 +514,7 @@ pub fn run_with(
         );
     }
     Ok(CovarianceResult {
-        fidelity: scenario.fidelity,
+        fidelity: config.fidelity,
         updates: raw.records.len(),
         history: raw.records,
         mean_sigma_arcsec: raw.performance.mean_sigma_arcsec,

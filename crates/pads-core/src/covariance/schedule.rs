@@ -7,14 +7,14 @@
 //! period n is processed at t = n·period + t_k; equal times (double stars) are processed one
 //! after the other with no propagation between them.
 
+use super::CovarianceConfig;
 use super::engine;
 use super::measurement::MeasurementModel;
 use crate::availability::{AvailabilityResult, Crossing};
-use crate::catalog::{Catalog, PreparedCatalog};
-use crate::error::PadsError;
-use crate::scenario::kinds::{PassConfig, TrackerKind};
-use crate::scenario::{ResolvedScenario, UserSchedule};
+use crate::catalog::PreparedCatalog;
+use crate::orbit::Orbit;
 use crate::tracker::fixed_head;
+use crate::tracker::kinds::PassConfig;
 use crate::tracker::two_axis::{self, SelectionPolicy};
 use serde::{Deserialize, Serialize};
 
@@ -53,6 +53,26 @@ impl ScheduledSighting {
             head: None,
         }
     }
+}
+
+/// One sighting of a user's star schedule.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UserSighting {
+    /// Time from the start of the repeat period, s.
+    pub t_s: f64,
+    /// Gimbal-plane angle γ of the star's LOS, degrees.
+    pub gimbal_deg: f64,
+}
+
+/// A user's star schedule (bypassing availability): sightings in time order within one
+/// period, repeated.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct UserSchedule {
+    /// Sightings in time order within one period.
+    pub sightings: Vec<UserSighting>,
+    /// Repeat period, s.
+    pub repeat_period_s: f64,
 }
 
 /// Where a schedule came from.
@@ -116,7 +136,7 @@ impl Schedule {
         }
     }
 
-    /// The user's schedule (validated by the scenario).
+    /// The user's schedule (validated where it was read).
     pub fn from_user(user: &UserSchedule) -> Self {
         Self {
             period_s: user.repeat_period_s,
@@ -126,70 +146,6 @@ impl Schedule {
                 .map(|s| ScheduledSighting::at(s.t_s, s.gimbal_deg))
                 .collect(),
             source: ScheduleSource::User,
-        }
-    }
-
-    /// The scenario's schedule: its user list, or the availability of its tracker kind with
-    /// `catalog`.
-    pub fn for_scenario(scenario: &ResolvedScenario, catalog: &Catalog) -> Self {
-        match &scenario.schedule {
-            Some(user) => Self::from_user(user),
-            None => Self::for_kind(scenario, scenario.tracker_kinds.kind, catalog),
-        }
-    }
-
-    /// The availability schedule of tracker `kind` on `scenario` (ignoring any user list).
-    pub fn for_kind(scenario: &ResolvedScenario, kind: TrackerKind, catalog: &Catalog) -> Self {
-        let prepared = catalog.prepare(scenario.epoch.as_ref());
-        Self::for_kind_prepared(scenario, kind, &prepared, None)
-    }
-
-    /// [`Schedule::for_kind`] with the catalog prepared for the scenario's epoch, and the
-    /// single gimbal's availability when already computed.
-    pub fn for_kind_prepared(
-        scenario: &ResolvedScenario,
-        kind: TrackerKind,
-        prepared: &PreparedCatalog<'_>,
-        single_gimbal: Option<&AvailabilityResult>,
-    ) -> Self {
-        let kinds = &scenario.tracker_kinds;
-        match kind {
-            TrackerKind::SingleGimbal => {
-                let computed;
-                let result = match single_gimbal {
-                    Some(r) => r,
-                    None => {
-                        computed =
-                            crate::availability::compute(&scenario.availability_input(), prepared);
-                        &computed
-                    }
-                };
-                Self::from_availability(result).with_passes(
-                    result,
-                    &kinds.passes,
-                    scenario.orbit.rate_rad_s(),
-                )
-            }
-            TrackerKind::TwoAxis => {
-                let slots = two_axis::update_slots(
-                    &scenario.orbit,
-                    &kinds.two_axis,
-                    &scenario.sun_direction(),
-                    scenario.epoch.as_ref(),
-                    prepared,
-                );
-                Self::from_two_axis_slots(scenario, &slots, prepared)
-            }
-            TrackerKind::FixedHead => {
-                let a = fixed_head::availability(
-                    &scenario.orbit,
-                    &kinds.heads,
-                    &scenario.sun_direction(),
-                    scenario.epoch.as_ref(),
-                    prepared,
-                );
-                Self::from_fixed_heads(&a)
-            }
         }
     }
 
@@ -246,28 +202,30 @@ impl Schedule {
     /// corrected recursion run from P₀ over two periods, the second period's choices forming
     /// the repeated schedule (so they are made from a near-steady covariance, not from P₀).
     pub fn from_two_axis_slots(
-        scenario: &ResolvedScenario,
+        orbit: &Orbit,
+        selection: SelectionPolicy,
+        covariance: &CovarianceConfig,
         slots: &[two_axis::UpdateSlot],
-        catalog: &PreparedCatalog<'_>,
+        catalog: &PreparedCatalog,
     ) -> Self {
-        let period_s = scenario.orbit.period_s();
+        let period_s = orbit.period_s();
         let sighting = |slot: &two_axis::UpdateSlot, c: &two_axis::Candidate| ScheduledSighting {
             t_s: slot.t_s,
             gimbal_deg: c.outer_deg,
-            orbit_angle_deg: Some((slot.t_s * scenario.orbit.rate_rad_s()).to_degrees()),
+            orbit_angle_deg: Some((slot.t_s * orbit.rate_rad_s()).to_degrees()),
             star: Some(catalog.catalog.display_name(catalog.star(c.entry as usize))),
             inner_deg: Some(c.inner_deg),
             head: None,
         };
-        let sightings = match scenario.tracker_kinds.two_axis.selection {
+        let sightings = match selection {
             SelectionPolicy::Brightest => slots
                 .iter()
                 .filter_map(|slot| slot.candidates.first().map(|c| sighting(slot, c)))
                 .collect(),
             SelectionPolicy::BestConditioned => {
-                let model = super::tracker_model(scenario);
-                let d = super::dynamics_of(scenario, super::dynamics::PHYSICAL_COUPLING_SIGN);
-                let mut p = super::initial_covariance(&scenario.filter);
+                let model = &covariance.tracker;
+                let d = super::dynamics_of(covariance, super::dynamics::PHYSICAL_COUPLING_SIGN);
+                let mut p = super::initial_covariance(&covariance.filter);
                 let mut t_prev = 0.0;
                 let mut chosen = Vec::new();
                 for pass in 0..2 {
@@ -327,21 +285,6 @@ impl Schedule {
             period_s: a.orbit_period_s,
             sightings,
             source: ScheduleSource::Availability,
-        }
-    }
-
-    /// The scenario's schedule, looking its catalog up by name (`user` is a loaded user
-    /// catalog, if any). Only availability schedules need a catalog.
-    pub fn for_scenario_by_name(
-        scenario: &ResolvedScenario,
-        user: Option<&Catalog>,
-    ) -> Result<Self, PadsError> {
-        match &scenario.schedule {
-            Some(s) => Ok(Self::from_user(s)),
-            None => Ok(Self::for_scenario(
-                scenario,
-                Catalog::by_name(scenario.catalog, user)?,
-            )),
         }
     }
 

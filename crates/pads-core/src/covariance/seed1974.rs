@@ -382,7 +382,8 @@ impl Program1974 {
     }
 }
 
-/// A state vector from an array (used by the Monte-Carlo).
+/// A state vector from an array.
+#[cfg_attr(not(feature = "internals"), allow(dead_code))] // checked by the integration tests
 pub fn vec6(a: &[f64; 6]) -> Vec6 {
     Vec6::from_column_slice(a)
 }

@@ -8,7 +8,7 @@
 use super::counter::{CounterTiming, NoiseModel};
 use super::statics::StaticErrorModel;
 use crate::error::{ScenarioError, ValidationErrors};
-use crate::scenario::rules::{FieldRule, check_or_default, json_number};
+use crate::rules::{FieldRule, check_or_default, json_number};
 use serde::{Deserialize, Serialize};
 
 /// Largest input document, bytes.
@@ -597,7 +597,7 @@ impl EncoderInput {
         }
         let mut de = serde_json::Deserializer::from_str(text);
         let input: EncoderInput =
-            serde_path_to_error::deserialize(&mut de).map_err(crate::scenario::path_error)?;
+            serde_path_to_error::deserialize(&mut de).map_err(crate::rules::path_error)?;
         de.end()
             .map_err(|e| ScenarioError::new("(document)", "", "one JSON object", e.to_string()))?;
         Ok(input)

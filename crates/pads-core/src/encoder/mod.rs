@@ -135,7 +135,7 @@ use crate::error::ValidationErrors;
 use serde::{Deserialize, Serialize};
 
 /// Arcseconds in a revolution.
-const ARCSEC_PER_REV: f64 = 1_296_000.0;
+use crate::units::ARCSEC_PER_REV;
 
 /// The hardware configurations the report compares (report §2.2, pp. 2-8 and 2-13).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]

@@ -28,6 +28,7 @@
 //! fine reading (±0.703° for S = 256); beyond that the reading slips by a whole fine cycle
 //! (360°/S).
 
+use crate::units::ARCSEC_PER_DEG;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{PI, TAU};
 
@@ -162,7 +163,7 @@ pub struct StaticCurve {
 impl StaticErrorModel {
     fn fine_phase_rad(&self, theta_e_rad: f64) -> f64 {
         let s = f64::from(self.multi_speed);
-        let ind = (self.inductosyn_fine_error_arcsec / 3600.0).to_radians() * s;
+        let ind = (self.inductosyn_fine_error_arcsec / ARCSEC_PER_DEG).to_radians() * s;
         let fine_true = s * theta_e_rad;
         let q = self.quadrature_error_deg.to_radians();
         converter_phase_rad(
@@ -228,8 +229,8 @@ impl StaticErrorModel {
                 gimbal_deg: g,
                 coarse_error_deg: coarse_err.to_degrees(),
                 ripple_deg: ripple.to_degrees(),
-                fine_error_arcsec: fine_err_rad.to_degrees() * 3600.0,
-                combined_error_arcsec: err.to_degrees() * 3600.0,
+                fine_error_arcsec: fine_err_rad.to_degrees() * ARCSEC_PER_DEG,
+                combined_error_arcsec: err.to_degrees() * ARCSEC_PER_DEG,
                 cycle_slip: slip,
             });
         }

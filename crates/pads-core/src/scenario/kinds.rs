@@ -1,5 +1,5 @@
 //! Tracker kinds of a scenario: the single-axis gimbal of the report (with optional tracking
-//! passes), the two-axis gimbal of its reference [1], and body-fixed heads.
+//! passes), the two-axis gimbal of its reference \[1\], and body-fixed heads.
 //!
 //! All three are described in the one `tracker` section so that `pads compare` can run each on
 //! the same scenario: the single-gimbal fields (boresight, gimbal limits, magnitude limit,
@@ -7,44 +7,15 @@
 //! inner gimbal and policy; `tracker.heads` lists the fixed heads (default: one
 //! [`HeadConfig::example`] head). `tracker.kind` selects the one the covariance analysis uses.
 
-use super::rules::{FieldRule, check_or_default, json_number};
 use crate::error::ScenarioError;
+use crate::rules::{FieldRule, check_or_default, json_number};
 use crate::tracker::TrackerConfig;
 use crate::tracker::fixed_head::HeadConfig;
+use crate::tracker::kinds::{
+    MAX_HEADS, MAX_MEASUREMENTS_PER_PASS, PassConfig, TrackerKind, TrackerKinds,
+};
 use crate::tracker::two_axis::{SelectionPolicy, TwoAxisConfig};
 use serde::{Deserialize, Serialize};
-
-/// Which tracker the analysis uses.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum TrackerKind {
-    /// Single-axis gimbal (the report's instrument).
-    #[default]
-    SingleGimbal,
-    /// Two-axis gimbal seeking a star every update period.
-    TwoAxis,
-    /// Body-fixed heads giving full attitude.
-    FixedHead,
-}
-
-impl TrackerKind {
-    /// Every kind, in comparison order.
-    pub const ALL: [TrackerKind; 3] = [Self::SingleGimbal, Self::TwoAxis, Self::FixedHead];
-
-    /// The JSON name.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::SingleGimbal => "single_gimbal",
-            Self::TwoAxis => "two_axis",
-            Self::FixedHead => "fixed_head",
-        }
-    }
-}
-
-/// Most measurements of one tracking pass.
-pub const MAX_MEASUREMENTS_PER_PASS: u32 = 20;
-/// Most fixed heads.
-pub const MAX_HEADS: usize = 4;
 
 /// `tracker.measurements_per_pass`.
 pub const MEASUREMENTS_PER_PASS: FieldRule = FieldRule::range(
@@ -261,28 +232,6 @@ pub struct HeadInput {
     pub moon_exclusion_deg: Option<f64>,
 }
 
-/// Tracking passes of the single gimbal.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct PassConfig {
-    /// Measurements per star crossing (1: the report's one sighting at the scan plane).
-    pub measurements_per_pass: u32,
-    /// Time between them, s (`None`: the pass duration / measurements_per_pass).
-    pub pass_interval_s: Option<f64>,
-}
-
-/// The resolved tracker kinds of a scenario.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct TrackerKinds {
-    /// The kind the analysis uses.
-    pub kind: TrackerKind,
-    /// Tracking passes of the single gimbal.
-    pub passes: PassConfig,
-    /// The two-axis tracker (outer gimbal = the single-gimbal fields).
-    pub two_axis: TwoAxisConfig,
-    /// The fixed heads.
-    pub heads: Vec<HeadConfig>,
-}
-
 /// The raw kind fields of the tracker section, borrowed for resolution.
 pub struct KindFields<'a> {
     /// `tracker.kind`.
@@ -494,32 +443,30 @@ pub fn resolve(
     }
 }
 
-impl TrackerKinds {
-    /// The kind fields that reproduce `self` (for a document with every field written out).
-    pub fn to_input(&self) -> (TwoAxisInput, Vec<HeadInput>) {
-        let t = &self.two_axis;
-        let ta = TwoAxisInput {
-            inner_min_deg: Some(t.inner_min_deg),
-            inner_max_deg: Some(t.inner_max_deg),
-            update_period_s: Some(t.update_period_s),
-            selection: Some(t.selection),
-        };
-        let heads = self
-            .heads
-            .iter()
-            .map(|h| HeadInput {
-                boresight_body: Some(h.boresight_body),
-                fov_deg: Some(h.fov_deg),
-                mag_limit: Some(h.mag_limit),
-                min_stars: Some(h.min_stars as f64),
-                nea_cross_arcsec: Some(h.nea_cross_arcsec),
-                nea_roll_arcsec: Some(h.nea_roll_arcsec),
-                update_period_s: Some(h.update_period_s),
-                sun_exclusion_deg: Some(h.sun_exclusion_deg),
-                earth_margin_deg: Some(h.earth_margin_deg),
-                moon_exclusion_deg: h.moon_exclusion_deg,
-            })
-            .collect();
-        (ta, heads)
-    }
+/// The kind fields that reproduce `kinds` (for a document with every field written out).
+pub fn to_input(kinds: &TrackerKinds) -> (TwoAxisInput, Vec<HeadInput>) {
+    let t = &kinds.two_axis;
+    let ta = TwoAxisInput {
+        inner_min_deg: Some(t.inner_min_deg),
+        inner_max_deg: Some(t.inner_max_deg),
+        update_period_s: Some(t.update_period_s),
+        selection: Some(t.selection),
+    };
+    let heads = kinds
+        .heads
+        .iter()
+        .map(|h| HeadInput {
+            boresight_body: Some(h.boresight_body),
+            fov_deg: Some(h.fov_deg),
+            mag_limit: Some(h.mag_limit),
+            min_stars: Some(h.min_stars as f64),
+            nea_cross_arcsec: Some(h.nea_cross_arcsec),
+            nea_roll_arcsec: Some(h.nea_roll_arcsec),
+            update_period_s: Some(h.update_period_s),
+            sun_exclusion_deg: Some(h.sun_exclusion_deg),
+            earth_margin_deg: Some(h.earth_margin_deg),
+            moon_exclusion_deg: h.moon_exclusion_deg,
+        })
+        .collect();
+    (ta, heads)
 }

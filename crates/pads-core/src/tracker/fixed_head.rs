@@ -184,7 +184,7 @@ pub fn head_availability(
     index: usize,
     sun: &Vector3<f64>,
     epoch: Option<&Epoch>,
-    catalog: &PreparedCatalog<'_>,
+    catalog: &PreparedCatalog,
 ) -> (HeadAvailability, ArcSet) {
     let b = head.boresight();
     let w0 = orbit.rate_rad_s();
@@ -286,7 +286,7 @@ pub fn availability(
     heads: &[HeadConfig],
     sun: &Vector3<f64>,
     epoch: Option<&Epoch>,
-    catalog: &PreparedCatalog<'_>,
+    catalog: &PreparedCatalog,
 ) -> FixedHeadAvailability {
     let mut any = ArcSet::empty();
     let mut out = Vec::with_capacity(heads.len());

@@ -9,7 +9,7 @@
 //! Every constraint is a signed margin in degrees (> 0: satisfied), from which accept/reject is
 //! derived; the margins are reported with each sighting.
 //!
-//! The other tracker kinds, for comparison with the single gimbal (report §1, reference [1]):
+//! The other tracker kinds, for comparison with the single gimbal (report §1, reference \[1\]):
 //! - [`two_axis`]: a two-axis gimbal that seeks stars on a schedule;
 //! - [`fixed_head`]: body-fixed CCD/APS heads giving full attitudes;
 //! - [`arcs`]: the orbit-angle arc sets their availability is built from.
@@ -18,6 +18,7 @@ use serde::{Deserialize, Serialize};
 
 pub mod arcs;
 pub mod fixed_head;
+pub mod kinds;
 pub mod two_axis;
 
 /// Named boresight mountings of report Table 3-1 ("N" = toward the orbit normal).

@@ -1,4 +1,4 @@
-//! The two-axis gimballed tracker of the report's reference [1]: it can seek a star at a chosen
+//! The two-axis gimballed tracker of the report's reference \[1\]: it can seek a star at a chosen
 //! time, so its schedule is a policy.
 //!
 //! Geometry (spec §2 extended): the outer gimbal turns about the roll axis x_r (angle γ, as the
@@ -105,7 +105,7 @@ pub fn update_slots(
     tracker: &TwoAxisConfig,
     sun: &Vector3<f64>,
     epoch: Option<&Epoch>,
-    catalog: &PreparedCatalog<'_>,
+    catalog: &PreparedCatalog,
 ) -> Vec<UpdateSlot> {
     let w0 = orbit.rate_rad_s();
     let period = orbit.period_s();

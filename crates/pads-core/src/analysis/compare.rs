@@ -2,18 +2,19 @@
 //! heads on one scenario (same orbit, date, gyros, filter and budget).
 //!
 //! Each kind is described by the scenario's `tracker` section (see
-//! [`crate::scenario::kinds`]); for each, the availability schedule of one orbit, the
+//! [`crate::tracker::kinds`]); for each, the availability schedule of one orbit, the
 //! corrected covariance over it and the error budget. `max_gap_deg` is the largest orbit angle
 //! between consecutive measurements (wrapping) — for the single gimbal without passes exactly
 //! availability's largest gap.
 
-use crate::budget;
 use crate::catalog::{Catalog, PreparedCatalog};
 use crate::covariance::{self, RunOptions, Schedule};
 use crate::error::PadsError;
-use crate::scenario::kinds::TrackerKind;
-use crate::scenario::{Fidelity, ResolvedScenario};
+use crate::fidelity::Fidelity;
+use crate::scenario::ResolvedScenario;
+use crate::tracker::kinds::TrackerKind;
 use serde::{Deserialize, Serialize};
+use std::sync::Arc;
 
 /// One tracker kind's figures.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -74,14 +75,14 @@ pub fn max_gap_s(schedule: &Schedule) -> f64 {
 pub fn summarise(
     scenario: &ResolvedScenario,
     kind: TrackerKind,
-    catalog: &PreparedCatalog<'_>,
+    catalog: &PreparedCatalog,
     dense_points: usize,
 ) -> Result<KindSummary, PadsError> {
     let mut s = scenario.clone();
     s.fidelity = Fidelity::Corrected;
     s.tracker_kinds.kind = kind;
     s.schedule = None;
-    let schedule = Schedule::for_kind_prepared(&s, kind, catalog, None);
+    let schedule = super::kind_schedule(&s, kind, catalog, None);
     let gap = max_gap_s(&schedule);
     let mut notes = Vec::new();
     if schedule.sightings.is_empty() {
@@ -91,8 +92,8 @@ pub fn summarise(
         dense_points,
         ..RunOptions::default()
     };
-    let cov = covariance::run_with(&s, &schedule, &options)?;
-    let b = budget::compute(&s, &s.budget, &schedule)?;
+    let cov = super::covariance(&s, &schedule, &options)?;
+    let b = super::budget(&s, &schedule)?;
     if kind == TrackerKind::FixedHead {
         notes.push(
             "budget: the default star-tracker bias and random rows are the report's gimballed \
@@ -116,17 +117,29 @@ pub fn summarise(
     })
 }
 
-/// Every kind on `scenario` with `catalog`.
+/// Every kind on `scenario` with `catalog` (prepared here for the scenario's epoch, once for
+/// every kind).
 pub fn compare(
     scenario: &ResolvedScenario,
-    catalog: &Catalog,
+    catalog: &Arc<Catalog>,
     dense_points: usize,
 ) -> Result<CompareResult, PadsError> {
-    // The catalog is prepared for the epoch once, for every kind.
-    let prepared = catalog.prepare(scenario.epoch.as_ref());
+    compare_prepared(
+        scenario,
+        &catalog.prepare(scenario.epoch.as_ref()),
+        dense_points,
+    )
+}
+
+/// [`compare`] with the catalog already prepared for the scenario's epoch.
+pub fn compare_prepared(
+    scenario: &ResolvedScenario,
+    prepared: &PreparedCatalog,
+    dense_points: usize,
+) -> Result<CompareResult, PadsError> {
     let kinds = TrackerKind::ALL
         .iter()
-        .map(|&k| summarise(scenario, k, &prepared, dense_points))
+        .map(|&k| summarise(scenario, k, prepared, dense_points))
         .collect::<Result<Vec<_>, _>>()?;
     let mut notes = vec![
         "corrected analysis for every kind; the same orbit, epoch, gyros, filter and budget"

@@ -4,7 +4,7 @@
 //! with [`FieldRule::check`], so the error a user sees and the table in the README
 //! (`pads rules --markdown`, checked by a test) come from the same place.
 
-use crate::error::ScenarioError;
+use crate::error::{ScenarioError, ValidationErrors};
 use serde::Serialize;
 
 /// How a bound applies.
@@ -198,6 +198,77 @@ pub fn markdown_table(rules: &[&FieldRule]) -> String {
         ));
     }
     s
+}
+
+/// Converts a serde error with its path (of any JSON document: the scenario, the encoder
+/// configuration) into a [`ScenarioError`]: the field is the path, the
+/// reason a short phrase with the position in the text, the allowed values those serde lists.
+pub(crate) fn path_error(e: serde_path_to_error::Error<serde_json::Error>) -> ValidationErrors {
+    let path = e.path().to_string();
+    let inner = e.into_inner();
+    let location = if inner.line() > 0 {
+        format!(" at line {} column {}", inner.line(), inner.column())
+    } else {
+        String::new()
+    };
+    let full = inner.to_string();
+    // serde_json appends " at line L column C"; strip it, the location is kept separately.
+    let msg = full.split(" at line ").next().unwrap_or(&full).to_string();
+    let value = msg
+        .split('`')
+        .nth(1)
+        .map(str::to_string)
+        .unwrap_or_default();
+    let (value, reason, allowed) = if let Some(rest) = msg.strip_prefix("invalid type: ") {
+        let (found, expected) = rest
+            .split_once(", expected ")
+            .unwrap_or((rest, "another type"));
+        let expected = match expected {
+            "f64" | "f32" => "a number",
+            "u32" | "u64" | "usize" | "i32" | "i64" => "a whole number",
+            other => other,
+        };
+        (
+            found.to_string(),
+            "wrong type".to_string(),
+            expected.to_string(),
+        )
+    } else {
+        let (r, a) = reason_and_allowed(&msg);
+        (value, r, a)
+    };
+    let field = if path == "." || path.is_empty() {
+        "(document)".to_string()
+    } else {
+        path
+    };
+    ScenarioError::new(field, value, allowed, format!("{reason}{location}")).into()
+}
+
+/// Splits a serde message "head, expected X" into a short reason and the allowed values.
+fn reason_and_allowed(msg: &str) -> (String, String) {
+    if let Some((head, expected)) = msg.split_once(", expected ") {
+        let head = if head.starts_with("unknown field") {
+            "unknown field"
+        } else if head.starts_with("unknown variant") {
+            "unknown value"
+        } else {
+            head
+        };
+        // serde lists two names as "`a` or `b`" and more as "one of `a`, `b`, `c`": one form.
+        let expected = match expected.split_once("` or `") {
+            Some((a, b)) if !expected.starts_with("one of") => format!("one of {a}`, `{b}"),
+            _ => expected.to_string(),
+        };
+        (head.to_string(), expected)
+    } else if let Some((head, expected)) = msg.split_once(" expected ") {
+        (head.trim_end_matches(',').to_string(), expected.to_string())
+    } else {
+        (
+            msg.to_string(),
+            "valid JSON of the scenario schema".to_string(),
+        )
+    }
 }
 
 #[cfg(test)]

@@ -18,6 +18,7 @@ use crate::orbit::Orbit;
 use crate::scenario::J2000_OBLIQUITY_DEG;
 use crate::tracker::{BoresightPreset, TrackerConfig};
 use serde::{Deserialize, Serialize};
+use std::sync::Arc;
 
 /// A season of Table 3-1.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -275,7 +276,7 @@ pub struct ComparisonRow {
     pub note: String,
 }
 
-fn recompute(case: &PrintedCase, catalog: &Catalog, obliquity_rad: f64) -> Recomputed {
+fn recompute(case: &PrintedCase, catalog: &Arc<Catalog>, obliquity_rad: f64) -> Recomputed {
     let orbit = Orbit::geo1974();
     let tracker = TrackerConfig {
         boresight_deg: case.boresight.boresight_deg(),
@@ -304,8 +305,8 @@ pub fn compare() -> Vec<ComparisonRow> {
     printed_cases()
         .into_iter()
         .map(|case| {
-            let s = recompute(&case, seed, LOOK1_OBLIQUITY_RAD);
-            let h = recompute(&case, hip, J2000_OBLIQUITY_DEG.to_radians());
+            let s = recompute(&case, &seed, LOOK1_OBLIQUITY_RAD);
+            let h = recompute(&case, &hip, J2000_OBLIQUITY_DEG.to_radians());
             let note = case.explanation.to_string();
             ComparisonRow {
                 case,
@@ -353,7 +354,7 @@ mod tests {
     use super::*;
 
     fn seed(case: &PrintedCase) -> Recomputed {
-        recompute(case, Catalog::seed1974(), LOOK1_OBLIQUITY_RAD)
+        recompute(case, &Catalog::seed1974(), LOOK1_OBLIQUITY_RAD)
     }
 
     #[test]

@@ -13,14 +13,15 @@
 //! (σ_n on both angles).
 
 use crate::catalog::Catalog;
-use crate::covariance::{self, RunOptions, Schedule, UpdateRecord};
+use crate::covariance::{RunOptions, Schedule, UpdateRecord};
 use crate::error::PadsError;
-use crate::scenario::{Fidelity, ResolvedScenario, Scenario};
+use crate::fidelity::Fidelity;
+use crate::scenario::{ResolvedScenario, Scenario};
 use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 
 /// The printed rows, as bundled.
-const B2_ROWS_JSON: &str = include_str!("../../../../tests/fixtures/b2-rows.json");
+const B2_ROWS_JSON: &str = include_str!("../../../../../tests/fixtures/b2-rows.json");
 
 /// A case's parameters, as printed in the B.2 case table.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -137,7 +138,7 @@ pub fn params_scenario(p: &B2Params, fidelity: Fidelity) -> Result<ResolvedScena
 /// The report's sighting sequence (LOOK1 with the 1974 list, orbit and obliquity).
 pub fn seed_schedule() -> Result<Schedule, PadsError> {
     let s = Scenario::from_json(r#"{"fidelity": "seed1974"}"#)?.resolve()?;
-    Ok(Schedule::for_scenario(&s, Catalog::seed1974()))
+    Ok(crate::analysis::schedule(&s, &Catalog::seed1974()))
 }
 
 /// A printed row beside the two recomputations.
@@ -227,8 +228,10 @@ pub fn compare_case(case: &B2Case, schedule: &Schedule) -> Result<B2Comparison, 
         dense_points: 0,
         ..RunOptions::default()
     };
-    let seed = covariance::run_with(&case.scenario(Fidelity::Seed1974)?, schedule, &options)?;
-    let corr = covariance::run_with(&case.scenario(Fidelity::Corrected)?, schedule, &options)?;
+    let seed =
+        crate::analysis::covariance(&case.scenario(Fidelity::Seed1974)?, schedule, &options)?;
+    let corr =
+        crate::analysis::covariance(&case.scenario(Fidelity::Corrected)?, schedule, &options)?;
     let rows: Vec<B2RowComparison> = case
         .rows
         .iter()

@@ -7,6 +7,7 @@
 #![allow(clippy::needless_range_loop)] // index loops mirror the matrix formulas
 
 use crate::covariance::dynamics::{IDX_BIAS, IDX_THETA};
+use crate::units::{ARCSEC_PER_RAD, PER_PPM};
 use nalgebra::{SMatrix, SVector};
 
 /// Number of states.
@@ -27,10 +28,8 @@ pub const MISALIGNMENT_ELEMENTS: [(usize, usize); 6] =
 /// Indices of the tracker misalignment angles φ₁, φ₂, φ₃ (arcsec).
 pub const IDX_TRACKER: [usize; 3] = [15, 16, 17];
 
-/// Arcseconds per radian.
-pub const ARCSEC_PER_RAD: f64 = 206_264.806_247_096_36;
 /// Rate error in arcsec/s of a 1 ppm scale-factor error at 1 rad/s.
-pub const ARCSEC_PER_S_PER_PPM_RAD_S: f64 = 1e-6 * ARCSEC_PER_RAD;
+pub const ARCSEC_PER_S_PER_PPM_RAD_S: f64 = PER_PPM * ARCSEC_PER_RAD;
 
 /// Display names of the 18 states.
 pub const STATE_NAMES: [&str; N] = [
@@ -156,6 +155,7 @@ impl ExtendedDynamics {
     }
 
     /// The dense system matrix F at body rate ω.
+    #[cfg_attr(not(feature = "internals"), allow(dead_code))] // checked by the integration tests
     pub fn system_matrix(omega: &[f64; 3]) -> Mat18 {
         let rows = Self::theta_rows(omega);
         let mut f = Mat18::zeros();

@@ -18,9 +18,9 @@
 //! no printout of those runs exists and the cause is unknown.
 
 use super::b2::{B2Params, params_scenario, seed_schedule};
-use crate::covariance::{self, RunOptions, Schedule};
+use crate::covariance::{RunOptions, Schedule};
 use crate::error::PadsError;
-use crate::scenario::Fidelity;
+use crate::fidelity::Fidelity;
 use serde::Serialize;
 
 /// One printed row of Table 3-5.
@@ -210,7 +210,7 @@ pub fn compare_row(row: &Table35Row, schedule: &Schedule) -> Result<Table35Compa
         ..RunOptions::default()
     };
     let measure = |fidelity| -> Result<Measures, PadsError> {
-        let r = covariance::run_with(
+        let r = crate::analysis::covariance(
             &params_scenario(&row.params(), fidelity)?,
             schedule,
             &options,

@@ -1,0 +1,600 @@
+//! A stateful engine for interactive callers (the page's `Pads` class, one per Web Worker):
+//! scenario JSON text in, shared results out, computed once per distinct request.
+//!
+//! The engine owns the catalogs it uses (shared [`Arc`]s: a replaced user catalog is freed as
+//! soon as no cached result refers to it) and one small most-recently-used [`ResultCache`] of
+//! results of any type — analyses, prepared catalogs, sweeps, Monte-Carlos, comparisons,
+//! encoder simulations — keyed by the request's kind, its normalised scenario JSON and its
+//! arguments. An [`Analysis`] computes availability at once and its schedule, covariance run
+//! and budget when first asked for. Engines are independent: several may coexist.
+
+use super::{compare, fidelity_variant, kind_schedule, schedule_prepared};
+use crate::availability::{self, AvailabilityResult};
+use crate::budget::BudgetResult;
+use crate::catalog::{Catalog, CatalogInfo, PreparedCatalog};
+use crate::covariance::{CovarianceResult, RunOptions, Schedule};
+use crate::encoder::{EncoderInput, EncoderResult};
+use crate::error::{PadsError, ScenarioError, ValidationErrors};
+use crate::fidelity::Fidelity;
+use crate::montecarlo::{self, MonteCarloConfig, MonteCarloResult};
+use crate::scenario::{ResolvedScenario, Scenario};
+use crate::sweep::{self, SweepResult};
+use serde::Serialize;
+use std::any::Any;
+use std::cell::{OnceCell, RefCell};
+use std::rc::Rc;
+use std::sync::Arc;
+
+/// Any failure of an engine call.
+#[derive(Debug, Clone, PartialEq)]
+pub enum EngineError {
+    /// The scenario (or a user catalog) is invalid, or an analysis refused it.
+    Pads(PadsError),
+    /// An argument other than the scenario is invalid.
+    Argument(ScenarioError),
+    /// A long analysis was cancelled by its progress callback.
+    Cancelled {
+        /// Steps done.
+        done: u32,
+        /// Steps requested.
+        total: u32,
+    },
+}
+
+impl std::fmt::Display for EngineError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Pads(e) => write!(f, "{e}"),
+            Self::Argument(e) => write!(f, "{e}"),
+            Self::Cancelled { done, total } => write!(f, "cancelled after {done} of {total}"),
+        }
+    }
+}
+
+impl std::error::Error for EngineError {}
+
+impl From<PadsError> for EngineError {
+    fn from(e: PadsError) -> Self {
+        Self::Pads(e)
+    }
+}
+
+impl From<ValidationErrors> for EngineError {
+    fn from(e: ValidationErrors) -> Self {
+        Self::Pads(PadsError::Validation(e))
+    }
+}
+
+/// A small most-recently-used cache of shared results of any type, keyed by text.
+#[derive(Debug)]
+pub struct ResultCache {
+    capacity: usize,
+    /// Most recently used last.
+    entries: RefCell<Vec<(String, Rc<dyn Any>)>>,
+}
+
+impl ResultCache {
+    /// An empty cache holding at most `capacity` results.
+    pub fn new(capacity: usize) -> Self {
+        Self {
+            capacity: capacity.max(1),
+            entries: RefCell::new(Vec::new()),
+        }
+    }
+
+    /// The cached result of `key`, or `compute()`'s, cached when it succeeds.
+    pub fn get_or_try<T: 'static, E>(
+        &self,
+        key: String,
+        compute: impl FnOnce() -> Result<T, E>,
+    ) -> Result<Rc<T>, E> {
+        if let Some(hit) = self.take(&key) {
+            if let Ok(v) = hit.clone().downcast::<T>() {
+                self.entries.borrow_mut().push((key, hit));
+                return Ok(v);
+            }
+        }
+        // Computed without holding the borrow: `compute` may use the cache itself.
+        let value = Rc::new(compute()?);
+        let mut entries = self.entries.borrow_mut();
+        entries.retain(|(k, _)| *k != key);
+        if entries.len() >= self.capacity {
+            entries.remove(0);
+        }
+        entries.push((key, value.clone() as Rc<dyn Any>));
+        Ok(value)
+    }
+
+    fn take(&self, key: &str) -> Option<Rc<dyn Any>> {
+        let mut entries = self.entries.borrow_mut();
+        let i = entries.iter().position(|(k, _)| k == key)?;
+        Some(entries.remove(i).1)
+    }
+
+    /// Forgets every result.
+    pub fn clear(&self) {
+        self.entries.borrow_mut().clear();
+    }
+
+    /// Number of results held.
+    pub fn len(&self) -> usize {
+        self.entries.borrow().len()
+    }
+
+    /// Whether no result is held.
+    pub fn is_empty(&self) -> bool {
+        self.entries.borrow().is_empty()
+    }
+}
+
+/// Results the engine keeps (a few analyses of recent edits, their prepared catalogs, the last
+/// sweep, Monte-Carlo, comparison and encoder simulations).
+pub const CACHE_ENTRIES: usize = 24;
+
+/// Longest name of a user catalog, characters.
+pub const MAX_USER_CATALOG_NAME_CHARS: usize = 200;
+/// Largest user catalog CSV accepted, bytes (16 MiB: about 400 000 stars of ~40 bytes).
+pub const MAX_USER_CATALOG_BYTES: usize = 16 * 1024 * 1024;
+
+/// An analysis of one scenario: availability at once, the schedule, the covariance run and the
+/// error budget when first asked for.
+#[derive(Debug)]
+pub struct Analysis {
+    /// The scenario, resolved.
+    pub resolved: ResolvedScenario,
+    /// The catalog, prepared for the scenario's epoch.
+    pub prepared: Arc<PreparedCatalog>,
+    /// Star availability of the single gimbal over one orbit.
+    pub availability: AvailabilityResult,
+    schedule: OnceCell<Rc<Schedule>>,
+    covariance: OnceCell<Result<Rc<CovarianceResult>, EngineError>>,
+    budget: OnceCell<Result<Rc<BudgetResult>, EngineError>>,
+}
+
+impl Analysis {
+    /// The analysis of `resolved` with `prepared` (the catalog prepared for its epoch).
+    pub fn new(resolved: ResolvedScenario, prepared: Arc<PreparedCatalog>) -> Self {
+        let availability = availability::compute(&resolved.availability_input(), &prepared);
+        Self {
+            resolved,
+            prepared,
+            availability,
+            schedule: OnceCell::new(),
+            covariance: OnceCell::new(),
+            budget: OnceCell::new(),
+        }
+    }
+
+    /// The covariance run's star schedule: the user's, or the availability of the scenario's
+    /// tracker kind (the single gimbal's with its tracking passes, the two-axis tracker's
+    /// choices, the fixed heads' outputs), repeated.
+    pub fn schedule(&self) -> Rc<Schedule> {
+        self.schedule
+            .get_or_init(|| {
+                Rc::new(schedule_prepared(
+                    &self.resolved,
+                    &self.prepared,
+                    Some(&self.availability),
+                ))
+            })
+            .clone()
+    }
+
+    /// The covariance run over the scenario's duration, with the dense σ(t) history.
+    pub fn covariance(&self) -> Result<Rc<CovarianceResult>, EngineError> {
+        self.covariance
+            .get_or_init(|| {
+                super::covariance(&self.resolved, &self.schedule(), &RunOptions::default())
+                    .map(Rc::new)
+                    .map_err(EngineError::from)
+            })
+            .clone()
+    }
+
+    /// The error budget (report Table 3-2) with its covariance contributions.
+    pub fn budget(&self) -> Result<Rc<BudgetResult>, EngineError> {
+        self.budget
+            .get_or_init(|| {
+                super::budget(&self.resolved, &self.schedule())
+                    .map(Rc::new)
+                    .map_err(EngineError::from)
+            })
+            .clone()
+    }
+}
+
+/// Availability figures of one fidelity, for the 1974-vs-corrected comparison.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FidelitySummary {
+    /// "seed1974" or "corrected".
+    pub fidelity: Fidelity,
+    /// The variant scenario that was run.
+    pub scenario: Scenario,
+    /// Catalog used.
+    pub catalog: String,
+    /// Sightings per orbit.
+    pub count: usize,
+    /// Largest gap, degrees.
+    pub max_gap_deg: f64,
+    /// Mean gap, degrees.
+    pub mean_gap_deg: f64,
+    /// Orbit period, s.
+    pub orbit_period_s: f64,
+    /// Covariance run of the variant: time-averaged σ per axis after settling, arcsec.
+    pub mean_sigma_arcsec: [f64; 3],
+    /// Covariance run of the variant: final bias σ per axis, °/h.
+    pub final_bias_sigma_deg_per_h: [f64; 3],
+}
+
+/// The size of a Monte-Carlo of a scenario.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct MonteCarloSize {
+    /// Updates (sightings processed) per run.
+    pub updates: usize,
+    /// Largest runs × updates of one Monte-Carlo.
+    pub max_steps: usize,
+    /// Largest number of updates of one Monte-Carlo.
+    pub max_updates: usize,
+}
+
+/// The engine: catalogs, the user catalog and the result cache.
+#[derive(Debug)]
+pub struct Engine {
+    cache: ResultCache,
+    user: RefCell<Option<Arc<Catalog>>>,
+}
+
+impl Default for Engine {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+/// The cache key of a parsed document: its normalised JSON.
+fn normalised(scenario: &Scenario) -> String {
+    serde_json::to_string(scenario).unwrap_or_default()
+}
+
+impl Engine {
+    /// A new engine with an empty cache and no user catalog.
+    pub fn new() -> Self {
+        Self {
+            cache: ResultCache::new(CACHE_ENTRIES),
+            user: RefCell::new(None),
+        }
+    }
+
+    /// The result cache (for tests and for callers caching their own derived results).
+    pub fn cache(&self) -> &ResultCache {
+        &self.cache
+    }
+
+    /// Reads a user catalog from CSV text (columns: see [`crate::catalog::csv`]) and makes it
+    /// the catalog of scenarios with `"catalog": "user"`, replacing (and, once no result refers
+    /// to it, freeing) the previous one. Errors name the line, the column and the value; a file
+    /// over [`MAX_USER_CATALOG_BYTES`] is refused before parsing.
+    pub fn load_user_catalog(
+        &self,
+        csv_text: &str,
+        name: &str,
+    ) -> Result<CatalogInfo, EngineError> {
+        if csv_text.len() > MAX_USER_CATALOG_BYTES {
+            return Err(EngineError::Argument(ScenarioError::new(
+                "(catalog file)",
+                format!("{} bytes", csv_text.len()),
+                format!("at most {MAX_USER_CATALOG_BYTES} bytes"),
+                "catalog file too large",
+            )));
+        }
+        let name = name.trim();
+        if name.is_empty() || name.chars().count() > MAX_USER_CATALOG_NAME_CHARS {
+            return Err(EngineError::Argument(ScenarioError::new(
+                "(catalog name)",
+                name.chars().take(40).collect::<String>(),
+                format!("1 to {MAX_USER_CATALOG_NAME_CHARS} characters"),
+                "bad catalog name",
+            )));
+        }
+        let parsed = Catalog::from_csv(csv_text, name).map_err(PadsError::Catalog)?;
+        let info = parsed.info();
+        let same = self.user.borrow().as_ref().is_some_and(|c| **c == *parsed);
+        if !same {
+            // Every cached result may refer to the old catalog: drop them all.
+            self.cache.clear();
+            *self.user.borrow_mut() = Some(parsed);
+        }
+        Ok(info)
+    }
+
+    /// Forgets the user catalog: scenarios with `"catalog": "user"` then fail with
+    /// [`PadsError::NoUserCatalog`] until one is loaded again.
+    pub fn clear_user_catalog(&self) {
+        if self.user.borrow_mut().take().is_some() {
+            self.cache.clear();
+        }
+    }
+
+    /// The loaded user catalog, if any.
+    pub fn user_catalog(&self) -> Option<Arc<Catalog>> {
+        self.user.borrow().clone()
+    }
+
+    /// The loaded user catalog's summary, if one is loaded.
+    pub fn user_catalog_info(&self) -> Option<CatalogInfo> {
+        self.user.borrow().as_ref().map(|c| c.info())
+    }
+
+    /// The catalog of `r`, prepared for its epoch (cached).
+    pub fn prepared(&self, r: &ResolvedScenario) -> Result<Rc<Arc<PreparedCatalog>>, EngineError> {
+        let key = format!(
+            "prepared\0{:?}\0{:?}",
+            r.catalog,
+            r.epoch.map(|e| e.jd_tt().to_bits())
+        );
+        self.cache.get_or_try(key, || {
+            let user = self.user.borrow().clone();
+            let catalog = Catalog::by_name(r.catalog, user.as_ref())?;
+            Ok(Arc::new(catalog.prepare(r.epoch.as_ref())))
+        })
+    }
+
+    /// The analysis of a scenario (cached: the same normalised scenario is analysed once).
+    pub fn analysis(&self, scenario: &Scenario) -> Result<Rc<Analysis>, EngineError> {
+        self.cache
+            .get_or_try(format!("analysis\0{}", normalised(scenario)), || {
+                let resolved = scenario.resolve()?;
+                let prepared = self.prepared(&resolved)?;
+                Ok(Analysis::new(resolved, Arc::clone(&prepared)))
+            })
+    }
+
+    /// A season sweep of `days` days (cached). `progress(done, total)` is called after each
+    /// day; returning `false` cancels.
+    pub fn sweep(
+        &self,
+        scenario: &Scenario,
+        days: f64,
+        progress: &mut dyn FnMut(u32, u32) -> bool,
+    ) -> Result<Rc<SweepResult>, EngineError> {
+        let days = sweep::SWEEP_DAYS
+            .check(days)
+            .map_err(EngineError::Argument)? as u32;
+        let key = format!("sweep\0{}\0{days}", normalised(scenario));
+        self.cache.get_or_try(key, || {
+            let resolved = scenario.resolve()?;
+            let prepared = self.prepared(&resolved)?;
+            super::season_sweep(&resolved, &prepared, days, progress).map_err(|c| {
+                EngineError::Cancelled {
+                    done: c.done,
+                    total: c.total,
+                }
+            })
+        })
+    }
+
+    /// A Monte-Carlo check of the scenario's covariance run (arguments validated by the rules
+    /// `montecarlo.runs` and `montecarlo.seed`; cached).
+    pub fn montecarlo(
+        &self,
+        scenario: &Scenario,
+        runs: f64,
+        seed: f64,
+    ) -> Result<Rc<MonteCarloResult>, EngineError> {
+        let runs = montecarlo::RUNS
+            .check(runs)
+            .map_err(EngineError::Argument)? as usize;
+        let seed = montecarlo::SEED
+            .check(seed)
+            .map_err(EngineError::Argument)? as u64;
+        let config = MonteCarloConfig { runs, seed };
+        let key = format!("montecarlo\0{}\0{runs}\0{seed}", normalised(scenario));
+        self.cache.get_or_try(key, || {
+            let a = self.analysis(scenario)?;
+            Ok(super::montecarlo(&a.resolved, &a.schedule(), &config)?)
+        })
+    }
+
+    /// The updates per run of the scenario's Monte-Carlo and the core's bounds on its size.
+    pub fn montecarlo_size(&self, scenario: &Scenario) -> Result<MonteCarloSize, EngineError> {
+        let a = self.analysis(scenario)?;
+        Ok(MonteCarloSize {
+            updates: a.schedule().updates_until(a.resolved.filter.duration_s),
+            max_steps: montecarlo::MAX_STEPS,
+            max_updates: montecarlo::MAX_UPDATES,
+        })
+    }
+
+    /// The tracker kinds compared on the scenario ([`compare`], as `pads compare`), without
+    /// dense histories (cached).
+    pub fn compare_trackers(
+        &self,
+        scenario: &Scenario,
+    ) -> Result<Rc<compare::CompareResult>, EngineError> {
+        let key = format!("compare\0{}", normalised(scenario));
+        self.cache.get_or_try(key, || {
+            let r = scenario.resolve()?;
+            let prepared = self.prepared(&r)?;
+            Ok(compare::compare_prepared(&r, &prepared, 0)?)
+        })
+    }
+
+    /// Availability and covariance of the scenario in the 1974 program's arithmetic and data
+    /// and in the corrected analysis ([`fidelity_variant`]), everything else as given.
+    pub fn fidelity_comparison(
+        &self,
+        scenario: &Scenario,
+    ) -> Result<Vec<FidelitySummary>, EngineError> {
+        scenario.resolve()?;
+        let mut out = Vec::new();
+        for fidelity in [Fidelity::Seed1974, Fidelity::Corrected] {
+            let s = fidelity_variant(scenario, fidelity);
+            let r = s.resolve()?;
+            let prepared = self.prepared(&r)?;
+            let a = availability::compute(&r.availability_input(), &prepared);
+            let schedule = match &r.schedule {
+                Some(user) => Schedule::from_user(user),
+                None => Schedule::from_availability(&a),
+            };
+            let options = RunOptions {
+                dense_points: 0,
+                ..Default::default()
+            };
+            let c = super::covariance(&r, &schedule, &options)?;
+            out.push(FidelitySummary {
+                fidelity,
+                scenario: s,
+                catalog: a.catalog.name.clone(),
+                count: a.sightings.len(),
+                max_gap_deg: a.gaps.max_deg,
+                mean_gap_deg: a.gaps.mean_deg,
+                orbit_period_s: a.orbit_period_s,
+                mean_sigma_arcsec: c.performance.mean_sigma_arcsec,
+                final_bias_sigma_deg_per_h: c.final_bias_sigma_deg_per_h,
+            });
+        }
+        Ok(out)
+    }
+
+    /// The schedule of tracker `kind` on the scenario (its availability views).
+    pub fn kind_schedule(
+        &self,
+        scenario: &Scenario,
+        kind: crate::tracker::kinds::TrackerKind,
+    ) -> Result<Rc<Schedule>, EngineError> {
+        let key = format!("kind_schedule\0{}\0{}", normalised(scenario), kind.name());
+        self.cache.get_or_try(key, || {
+            let a = self.analysis(scenario)?;
+            Ok(kind_schedule(
+                &a.resolved,
+                kind,
+                &a.prepared,
+                Some(&a.availability),
+            ))
+        })
+    }
+
+    /// The gimbal encoder simulator's result for an encoder document (cached by the
+    /// normalised document: a recent document is not simulated again).
+    pub fn encoder(&self, input: &EncoderInput) -> Result<Rc<EncoderResult>, EngineError> {
+        let key = format!(
+            "encoder\0{}",
+            serde_json::to_string(input).unwrap_or_default()
+        );
+        self.cache.get_or_try(key, || {
+            let config = input.resolve()?;
+            Ok(crate::encoder::simulate(&config))
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    //! The engine's caching and ownership; its numbers are the analyses' (tested where the
+    //! analyses are, and through the wasm API against the CLI).
+    use super::*;
+
+    fn doc(text: &str) -> Scenario {
+        Scenario::from_json(text).unwrap()
+    }
+
+    #[test]
+    fn results_are_cached_by_normalised_scenario_and_shared() {
+        let e = Engine::new();
+        let a = e.analysis(&doc(r#"{"fidelity": "seed1974"}"#)).unwrap();
+        let b = e.analysis(&doc(r#"{ "fidelity" : "seed1974" }"#)).unwrap();
+        assert!(Rc::ptr_eq(&a, &b));
+        let c = e
+            .analysis(&doc(
+                r#"{"fidelity": "seed1974", "tracker": {"gimbal_max_deg": 30}}"#,
+            ))
+            .unwrap();
+        assert!(!Rc::ptr_eq(&a, &c));
+        assert!(
+            Arc::ptr_eq(&a.prepared, &c.prepared),
+            "one prepared catalog"
+        );
+        assert!(Rc::ptr_eq(
+            &a.covariance().unwrap(),
+            &a.covariance().unwrap()
+        ));
+    }
+
+    #[test]
+    fn the_cache_is_bounded_and_keeps_the_most_recent() {
+        let cache = ResultCache::new(2);
+        let one = cache.get_or_try::<_, ()>("a".into(), || Ok(1)).unwrap();
+        cache.get_or_try::<_, ()>("b".into(), || Ok(2)).unwrap();
+        // Using "a" makes "b" the least recently used: "c" evicts it.
+        assert!(Rc::ptr_eq(
+            &one,
+            &cache.get_or_try::<i32, ()>("a".into(), || Ok(9)).unwrap()
+        ));
+        cache.get_or_try::<_, ()>("c".into(), || Ok(3)).unwrap();
+        assert_eq!(cache.len(), 2);
+        assert_eq!(
+            *cache.get_or_try::<i32, ()>("b".into(), || Ok(20)).unwrap(),
+            20
+        );
+        // A failure is not cached.
+        assert!(
+            cache
+                .get_or_try::<i32, &str>("d".into(), || Err("no"))
+                .is_err()
+        );
+        assert_eq!(
+            *cache.get_or_try::<i32, &str>("d".into(), || Ok(4)).unwrap(),
+            4
+        );
+    }
+
+    /// A replaced user catalog is freed: no cached result keeps it alive.
+    #[test]
+    fn a_replaced_user_catalog_is_freed() {
+        let e = Engine::new();
+        let csv = include_str!("../../../../catalog/seed1974.csv");
+        e.load_user_catalog(csv, "first").unwrap();
+        let first = Arc::downgrade(&e.user_catalog().unwrap());
+        let s = doc(r#"{"catalog": "user", "fidelity": "seed1974"}"#);
+        let a = e.analysis(&s).unwrap();
+        assert_eq!(a.availability.sightings.len(), 104);
+        drop(a);
+        assert!(first.upgrade().is_some(), "in use while loaded");
+        let second = "ra_deg,dec_deg,vmag\n10,20,3\n200,-30,2\n";
+        e.load_user_catalog(second, "second").unwrap();
+        assert!(first.upgrade().is_none(), "the replaced catalog is freed");
+        assert_eq!(e.analysis(&s).unwrap().availability.catalog.name, "second");
+        let second_weak = Arc::downgrade(&e.user_catalog().unwrap());
+        e.clear_user_catalog();
+        assert!(
+            second_weak.upgrade().is_none(),
+            "a cleared catalog is freed"
+        );
+        assert!(matches!(
+            e.analysis(&s).unwrap_err(),
+            EngineError::Pads(PadsError::NoUserCatalog)
+        ));
+    }
+
+    #[test]
+    fn engines_are_independent() {
+        let (a, b) = (Engine::new(), Engine::new());
+        a.load_user_catalog("ra_deg,dec_deg,vmag\n10,20,3\n", "mine")
+            .unwrap();
+        assert!(b.user_catalog_info().is_none());
+        assert!(b.analysis(&doc(r#"{"catalog": "user"}"#)).is_err());
+        assert!(a.analysis(&doc(r#"{"catalog": "user"}"#)).is_ok());
+    }
+
+    #[test]
+    fn sweep_arguments_and_cancel() {
+        let e = Engine::new();
+        let s = doc(r#"{"fidelity": "seed1974"}"#);
+        let err = e.sweep(&s, 0.5, &mut |_, _| true).unwrap_err();
+        assert!(matches!(err, EngineError::Argument(ref f) if f.field == "days"));
+        let err = e.sweep(&s, 20.0, &mut |done, _| done < 5).unwrap_err();
+        assert_eq!(err, EngineError::Cancelled { done: 5, total: 20 });
+        let r = e.sweep(&s, 3.0, &mut |_, _| true).unwrap();
+        let again = e.sweep(&s, 3.0, &mut |_, _| panic!("cached")).unwrap();
+        assert!(Rc::ptr_eq(&r, &again));
+    }
+}

@@ -1,0 +1,252 @@
+//! The composition layer: the analyses of a resolved scenario.
+//!
+//! The analyses ([`crate::availability`], [`crate::sweep`], [`crate::covariance`],
+//! [`crate::montecarlo`], [`crate::calibration`], [`crate::budget`]) take plain configurations
+//! and know nothing of the scenario document; [`crate::scenario`] turns a document into those
+//! configurations ([`ResolvedScenario::covariance_config`], …). This module runs them for a
+//! [`ResolvedScenario`]: it builds the star schedule of the scenario's tracker kind (or its
+//! user list), feeds each analysis its configuration, and maps the analyses' errors, which name
+//! their own quantities (`duration_s`), to the document's paths (`filter.duration_s`).
+//!
+//! - [`compare`]: the three tracker kinds on one scenario.
+//! - [`report1974`]: the report's printed cases recomputed.
+//! - [`table_trade`]: report Table 3-1 style trade tables of availability.
+//! - [`Engine`]: a stateful engine (prepared catalogs, a user catalog, a result cache) for
+//!   interactive callers — the page's `Pads` class.
+
+pub mod compare;
+mod engine;
+pub mod report1974;
+pub mod table_trade;
+
+pub use engine::{
+    Analysis, CACHE_ENTRIES, Engine, EngineError, FidelitySummary, MAX_USER_CATALOG_BYTES,
+    MAX_USER_CATALOG_NAME_CHARS, MonteCarloSize, ResultCache,
+};
+
+use crate::availability::{self, AvailabilityResult};
+use crate::budget::{self, BudgetResult, BudgetSources};
+use crate::calibration::{self, CalibrationConfig, CalibrationOptions, CalibrationResult};
+use crate::catalog::{Catalog, CatalogName, PreparedCatalog};
+use crate::covariance::{self, CovarianceResult, RunOptions, Schedule};
+use crate::error::{PadsError, ScenarioError, ValidationErrors};
+use crate::fidelity::Fidelity;
+use crate::montecarlo::{self, MonteCarloConfig, MonteCarloResult};
+use crate::scenario::{OrbitPreset, ResolvedScenario, Scenario};
+use crate::sweep::{self, Cancelled, SweepResult};
+use crate::tracker::kinds::TrackerKind;
+use crate::tracker::{fixed_head, two_axis};
+use std::sync::Arc;
+
+/// The document path of an analysis quantity named in an analysis error (its own name when the
+/// document uses the same one).
+fn document_path(field: &str) -> String {
+    match field {
+        "duration_s" => "filter.duration_s".into(),
+        "settle_s" => "filter.settle_s".into(),
+        other => other.into(),
+    }
+}
+
+/// An analysis error with its fields named by their document paths.
+pub fn in_document(e: PadsError) -> PadsError {
+    match e {
+        PadsError::Validation(ValidationErrors(errors)) => PadsError::Validation(ValidationErrors(
+            errors
+                .into_iter()
+                .map(|e| ScenarioError {
+                    field: document_path(&e.field),
+                    ..e
+                })
+                .collect(),
+        )),
+        other => other,
+    }
+}
+
+/// The scenario in the given fidelity: its catalog and (for the GEO presets) orbit constants
+/// switched to that fidelity's own; a user catalog is kept. (The 1974-vs-corrected comparison:
+/// the report's numbers come from its own list and orbit constants, not from the arithmetic
+/// alone.)
+pub fn fidelity_variant(base: &Scenario, fidelity: Fidelity) -> Scenario {
+    let mut s = base.clone();
+    s.fidelity = Some(fidelity);
+    if s.catalog != Some(CatalogName::User) {
+        s.catalog = Some(match fidelity {
+            Fidelity::Seed1974 => CatalogName::Seed1974,
+            Fidelity::Corrected => CatalogName::Hipparcos,
+        });
+    }
+    if let Some(o) = s.orbit.as_mut() {
+        o.preset = match (o.preset, fidelity) {
+            (Some(OrbitPreset::Geo), Fidelity::Seed1974) => Some(OrbitPreset::Geo1974),
+            (Some(OrbitPreset::Geo1974), Fidelity::Corrected) => Some(OrbitPreset::Geo),
+            (p, _) => p,
+        };
+    }
+    s
+}
+
+/// The availability schedule of tracker `kind` on `scenario` (ignoring any user list), with the
+/// catalog prepared for the scenario's epoch and the single gimbal's availability when already
+/// computed: the single gimbal's sightings with its tracking passes, the two-axis tracker's
+/// choices, or the fixed heads' attitude outputs — one orbit, repeated.
+pub fn kind_schedule(
+    scenario: &ResolvedScenario,
+    kind: TrackerKind,
+    prepared: &PreparedCatalog,
+    single_gimbal: Option<&AvailabilityResult>,
+) -> Schedule {
+    let kinds = &scenario.tracker_kinds;
+    match kind {
+        TrackerKind::SingleGimbal => {
+            let computed;
+            let result = match single_gimbal {
+                Some(r) => r,
+                None => {
+                    computed = availability::compute(&scenario.availability_input(), prepared);
+                    &computed
+                }
+            };
+            Schedule::from_availability(result).with_passes(
+                result,
+                &kinds.passes,
+                scenario.orbit.rate_rad_s(),
+            )
+        }
+        TrackerKind::TwoAxis => {
+            let slots = two_axis::update_slots(
+                &scenario.orbit,
+                &kinds.two_axis,
+                &scenario.sun_direction(),
+                scenario.epoch.as_ref(),
+                prepared,
+            );
+            Schedule::from_two_axis_slots(
+                &scenario.orbit,
+                kinds.two_axis.selection,
+                &scenario.covariance_config(),
+                &slots,
+                prepared,
+            )
+        }
+        TrackerKind::FixedHead => {
+            let a = fixed_head::availability(
+                &scenario.orbit,
+                &kinds.heads,
+                &scenario.sun_direction(),
+                scenario.epoch.as_ref(),
+                prepared,
+            );
+            Schedule::from_fixed_heads(&a)
+        }
+    }
+}
+
+/// The scenario's schedule: its user list, or the availability of its tracker kind with
+/// `prepared` (the catalog prepared for its epoch; `single_gimbal` its availability, if known).
+pub fn schedule_prepared(
+    scenario: &ResolvedScenario,
+    prepared: &PreparedCatalog,
+    single_gimbal: Option<&AvailabilityResult>,
+) -> Schedule {
+    match &scenario.schedule {
+        Some(user) => Schedule::from_user(user),
+        None => kind_schedule(
+            scenario,
+            scenario.tracker_kinds.kind,
+            prepared,
+            single_gimbal,
+        ),
+    }
+}
+
+/// The scenario's schedule with `catalog` (prepared here when the schedule needs stars).
+pub fn schedule(scenario: &ResolvedScenario, catalog: &Arc<Catalog>) -> Schedule {
+    match &scenario.schedule {
+        Some(user) => Schedule::from_user(user),
+        None => {
+            let prepared = catalog.prepare(scenario.epoch.as_ref());
+            kind_schedule(scenario, scenario.tracker_kinds.kind, &prepared, None)
+        }
+    }
+}
+
+/// The scenario's schedule, its catalog looked up by name (`user`: a loaded user catalog).
+/// Only availability schedules need a catalog.
+pub fn schedule_by_name(
+    scenario: &ResolvedScenario,
+    user: Option<&Arc<Catalog>>,
+) -> Result<Schedule, PadsError> {
+    match &scenario.schedule {
+        Some(s) => Ok(Schedule::from_user(s)),
+        None => Ok(schedule(
+            scenario,
+            &Catalog::by_name(scenario.catalog, user)?,
+        )),
+    }
+}
+
+/// The covariance run of `scenario` over `schedule`.
+pub fn covariance(
+    scenario: &ResolvedScenario,
+    schedule: &Schedule,
+    options: &RunOptions,
+) -> Result<CovarianceResult, PadsError> {
+    covariance::run_with(&scenario.covariance_config(), schedule, options).map_err(in_document)
+}
+
+/// The budget sources of `scenario`: its covariance configuration, its calibration section and
+/// its encoder.
+fn budget_sources<'a>(
+    scenario: &'a ResolvedScenario,
+    covariance: &'a covariance::CovarianceConfig,
+) -> BudgetSources<'a> {
+    BudgetSources {
+        covariance,
+        calibration: scenario.calibration.as_ref(),
+        encoder: scenario.tracker.encoder,
+    }
+}
+
+/// The error budget of `scenario` (its `budget` section or the default) over `schedule`.
+pub fn budget(scenario: &ResolvedScenario, schedule: &Schedule) -> Result<BudgetResult, PadsError> {
+    let config = scenario.covariance_config();
+    budget::compute(
+        &budget_sources(scenario, &config),
+        &scenario.budget,
+        schedule,
+    )
+    .map_err(in_document)
+}
+
+/// The Monte-Carlo check of the covariance run of `scenario` over `schedule`.
+pub fn montecarlo(
+    scenario: &ResolvedScenario,
+    schedule: &Schedule,
+    config: &MonteCarloConfig,
+) -> Result<MonteCarloResult, PadsError> {
+    montecarlo::run(&scenario.covariance_config(), schedule, config).map_err(in_document)
+}
+
+/// The calibration analysis of `scenario` with `config` (its `calibration` section, or the
+/// default one) over `schedule`.
+pub fn calibration(
+    scenario: &ResolvedScenario,
+    config: &CalibrationConfig,
+    schedule: &Schedule,
+    options: &CalibrationOptions,
+) -> Result<CalibrationResult, PadsError> {
+    calibration::run(&scenario.covariance_config(), config, schedule, options).map_err(in_document)
+}
+
+/// A season sweep of `days` days from the scenario's epoch or sun longitude, with `prepared`;
+/// `progress(done, total)` after each day, `false` cancels.
+pub fn season_sweep(
+    scenario: &ResolvedScenario,
+    prepared: &PreparedCatalog,
+    days: u32,
+    progress: &mut dyn FnMut(u32, u32) -> bool,
+) -> Result<SweepResult, Cancelled> {
+    sweep::season_sweep_with_progress(&scenario.sweep_input(), prepared, days, progress)
+}
