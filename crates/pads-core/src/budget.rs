@@ -22,9 +22,9 @@
 #![allow(clippy::needless_range_loop)] // index loops mirror the matrix formulas
 
 use crate::calibration::{self, CalibrationConfig};
-use crate::covariance::dynamics::{Dynamics, Mat6};
-use crate::covariance::engine::{UpdateGains, from_mat, to_mat};
-use crate::covariance::integrate::{Integrals, integrate};
+use crate::covariance::dynamics::Dynamics;
+use crate::covariance::engine::{UpdateGains, from_mat};
+use crate::covariance::integrate;
 use crate::covariance::measurement::ScalarRow;
 use crate::covariance::{self, CovarianceConfig, RunOptions, Schedule};
 use crate::error::{PadsError, ScenarioError};
@@ -357,82 +357,144 @@ pub struct BudgetResult {
     pub notes: Vec<String>,
 }
 
-#[derive(Clone, Copy, PartialEq)]
-enum Source {
-    Initial,
-    Tracker,
-    Arw,
-    Rrw,
-}
-
-/// Splits the corrected covariance of `covariance` over `schedule` into its sources.
+/// Splits the corrected covariance of `covariance` over `schedule` into its sources (runs the
+/// corrected filter with its replay trace, then [`contributions_from_trace`]).
 pub fn contributions(
     covariance: &CovarianceConfig,
     schedule: &Schedule,
 ) -> Result<CovarianceContributions, PadsError> {
+    let s = corrected(covariance);
+    let options = split_options();
+    let (_, trace) = covariance::run_traced(&s, schedule, &options)?;
+    contributions_from_trace(&s, &trace)
+}
+
+/// The configuration the split uses: `covariance` in the corrected arithmetic.
+fn corrected(covariance: &CovarianceConfig) -> CovarianceConfig {
     let mut s = covariance.clone();
     s.fidelity = Fidelity::Corrected;
-    let options = RunOptions {
+    s
+}
+
+/// The run options of the split's own covariance run.
+fn split_options() -> RunOptions {
+    RunOptions {
         dense_points: 0,
         ..RunOptions::default()
-    };
-    let raw = covariance::engine::run_raw(&s, schedule, &options, true)?;
-    let trace = raw
+    }
+}
+
+/// The source split of a corrected run of `covariance` from its replay `trace`: the initial
+/// uncertainty, the tracker noise, the angle random walk and the rate random walk, each
+/// propagated alone through the run's gains (module documentation), their variances
+/// integrated over the performance window exactly as the run integrates its own (the four
+/// together: [`integrate::integrate_variances`]).
+pub fn contributions_from_trace(
+    covariance: &CovarianceConfig,
+    run: &covariance::RunTrace,
+) -> Result<CovarianceContributions, PadsError> {
+    contributions_from_trace_memo(covariance, run, &mut SplitMemo::transient())
+}
+
+/// The nodes of the source split's quadrature, kept between the budgets of runs over one
+/// schedule (the points of a trade study that share it): a pure cache, which changes no
+/// result (see [`contributions_from_trace_memo`]).
+#[derive(Debug, Clone, Default)]
+pub struct SplitMemo(integrate::NodeMemo);
+
+impl SplitMemo {
+    /// An empty memo.
+    pub fn new() -> Self {
+        Self(integrate::NodeMemo::new())
+    }
+
+    /// A memo that holds one interval at a time (a single budget).
+    fn transient() -> Self {
+        Self(integrate::NodeMemo::transient())
+    }
+
+    /// Forgets every node (for another schedule: a memo holds at most ≈ 30 MB).
+    pub fn clear(&mut self) {
+        self.0.clear();
+    }
+}
+
+/// [`contributions_from_trace`] with the quadrature nodes of earlier splits over the same
+/// schedule taken from `memo` (and this split's added to it). The same result, bit for bit.
+pub fn contributions_from_trace_memo(
+    covariance: &CovarianceConfig,
+    run: &covariance::RunTrace,
+    memo: &mut SplitMemo,
+) -> Result<CovarianceContributions, PadsError> {
+    let sign = run.coupling_sign;
+    let trace = run
         .trace
+        .as_ref()
         .ok_or_else(|| ScenarioError::new("budget", "", "", "no trace"))?;
+    let s = covariance;
     let (w0, w1) = (s.filter.settle_s, s.filter.duration_s);
     let g = &s.gyro;
-    let w = s.orbit_rate_rad_s;
-    let dyn_for = |src: Source| Dynamics {
-        sigma_v: if src == Source::Arw {
+    // The sources: initial uncertainty, tracker noise, angle and rate random walk.
+    let dyn_for = |arw: bool, rrw: bool| Dynamics {
+        sigma_v: if arw {
             g.sigma_v_arcsec_per_sqrt_s
         } else {
             0.0
         },
-        sigma_u: if src == Source::Rrw {
-            g.sigma_u_arcsec_per_s3_2
-        } else {
-            0.0
-        },
-        orbit_rate_rad_s: w,
-        coupling_sign: covariance::coupling_sign_for(schedule, &options),
+        sigma_u: if rrw { g.sigma_u_arcsec_per_s3_2 } else { 0.0 },
+        orbit_rate_rad_s: s.orbit_rate_rad_s,
+        coupling_sign: sign,
     };
-    let mut rms = [[0.0; 3]; 4];
-    for (n, src) in [Source::Initial, Source::Tracker, Source::Arw, Source::Rrw]
-        .into_iter()
-        .enumerate()
-    {
-        let d = dyn_for(src);
-        let mut p = if src == Source::Initial {
-            trace.p0
-        } else {
-            Mat6::zeros()
-        };
-        let mut acc = Integrals::default();
-        let mut t_prev = 0.0;
-        let step_integral = |p: &Mat6, t0: f64, t1: f64, acc: &mut Integrals| {
+    let dyns = [
+        dyn_for(false, false),
+        dyn_for(false, false),
+        dyn_for(true, false),
+        dyn_for(false, true),
+    ];
+    let noise = dyns.map(|d| (d.sigma_v * d.sigma_v, d.sigma_u * d.sigma_u));
+    let mut p: [[[f64; 6]; 6]; 4] = [
+        from_mat(&trace.p0),
+        [[0.0; 6]; 6],
+        [[0.0; 6]; 6],
+        [[0.0; 6]; 6],
+    ];
+    let mut acc = [[0.0f64; 3]; 4];
+    let mut t_prev = 0.0;
+    let mut step_integral =
+        |p: &[[[f64; 6]; 6]; 4], t0: f64, t1: f64, slot: usize, acc: &mut [[f64; 3]; 4]| {
             if t1 > w0 && t0 < w1 {
-                acc.add(&integrate(&d, p, (w0 - t0).max(0.0), w1.min(t1) - t0));
-            }
-        };
-        for step in &trace.steps {
-            let dt = trace.intervals[step.interval].dt_s;
-            step_integral(&p, t_prev, step.t_s, &mut acc);
-            let mut a = from_mat(&p);
-            crate::covariance::engine::propagate(&mut a, &d.transition(dt), &d.process_noise(dt));
-            if let UpdateGains::Sequential { rows, k } = &step.update {
-                for (r, kk) in rows.iter().zip(k) {
-                    joseph_with_gain(&mut a, r, kk, src == Source::Tracker);
+                let v = integrate::integrate_variances(
+                    &dyns[0],
+                    p,
+                    &noise,
+                    (w0 - t0).max(0.0),
+                    w1.min(t1) - t0,
+                    &mut memo.0,
+                    slot,
+                );
+                for (a, v) in acc.iter_mut().zip(&v) {
+                    for i in 0..3 {
+                        a[i] += v[i];
+                    }
                 }
             }
-            p = to_mat(&a);
-            t_prev = step.t_s;
+        };
+    for (slot, step) in trace.steps.iter().enumerate() {
+        let dt = trace.intervals[step.interval].dt_s;
+        step_integral(&p, t_prev, step.t_s, slot, &mut acc);
+        let tr = dyns[0].transition(dt);
+        for (n, (pn, d)) in p.iter_mut().zip(&dyns).enumerate() {
+            crate::covariance::engine::propagate(pn, &tr, &d.process_noise(dt));
+            if let UpdateGains::Sequential { rows, k } = &step.update {
+                for (r, kk) in rows.iter().zip(k) {
+                    joseph_with_gain(pn, r, kk, n == 1);
+                }
+            }
         }
-        step_integral(&p, t_prev, w1, &mut acc);
-        for i in 0..3 {
-            rms[n][i] = (acc.variance[i] / (w1 - w0)).max(0.0).sqrt();
-        }
+        t_prev = step.t_s;
     }
+    step_integral(&p, t_prev, w1, trace.steps.len(), &mut acc);
+    let rms: [[f64; 3]; 4] = acc.map(|a| a.map(|v| (v / (w1 - w0)).max(0.0).sqrt()));
     let total = std::array::from_fn(|i| (0..4).map(|n| rms[n][i].powi(2)).sum::<f64>().sqrt());
     Ok(CovarianceContributions {
         initial_uncertainty_arcsec: rms[0],
@@ -507,17 +569,60 @@ pub struct BudgetSources<'a> {
     pub encoder: Option<EncoderReadout>,
 }
 
-/// Computes the budget with rows `config` over `schedule`.
+/// Computes the budget with rows `config` over `schedule` (running the corrected filter, or
+/// the calibration filter, for the covariance rows).
 pub fn compute(
     sources: &BudgetSources<'_>,
     config: &BudgetConfig,
     schedule: &Schedule,
 ) -> Result<BudgetResult, PadsError> {
-    let covariance = sources.covariance;
     let cov = match sources.calibration {
-        Some(c) => calibration_contributions(covariance, c, schedule)?,
-        None => contributions(covariance, schedule)?,
+        Some(c) => calibration_contributions(sources.covariance, c, schedule)?,
+        None => contributions(sources.covariance, schedule)?,
     };
+    Ok(assemble(sources, config, cov))
+}
+
+/// [`compute`] with the covariance rows split from `run`, the replay trace of the run of
+/// `sources.covariance` over `schedule` (`covariance::run_traced`), instead of running the
+/// filter again — the same result, bit for bit. A trace that cannot be replayed (a 1974-fidelity
+/// run, another coupling sign) and a calibration section fall back to [`compute`]'s own runs.
+pub fn compute_with_trace(
+    sources: &BudgetSources<'_>,
+    config: &BudgetConfig,
+    schedule: &Schedule,
+    run: &covariance::RunTrace,
+) -> Result<BudgetResult, PadsError> {
+    compute_with_trace_memo(sources, config, schedule, run, &mut SplitMemo::transient())
+}
+
+/// [`compute_with_trace`] with the split's quadrature nodes shared through `memo` with the
+/// other budgets over `schedule` ([`contributions_from_trace_memo`]).
+pub fn compute_with_trace_memo(
+    sources: &BudgetSources<'_>,
+    config: &BudgetConfig,
+    schedule: &Schedule,
+    run: &covariance::RunTrace,
+    memo: &mut SplitMemo,
+) -> Result<BudgetResult, PadsError> {
+    let replayable = sources.calibration.is_none()
+        && sources.covariance.fidelity == Fidelity::Corrected
+        && run.is_replayable()
+        && run.coupling_sign == covariance::coupling_sign_for(schedule, &split_options());
+    if !replayable {
+        return compute(sources, config, schedule);
+    }
+    let cov = contributions_from_trace_memo(sources.covariance, run, memo)?;
+    Ok(assemble(sources, config, cov))
+}
+
+/// The budget of rows `config` with the covariance contributions `cov`.
+fn assemble(
+    sources: &BudgetSources<'_>,
+    config: &BudgetConfig,
+    cov: CovarianceContributions,
+) -> BudgetResult {
+    let covariance = sources.covariance;
     let rows: Vec<BudgetRow> = config
         .rows
         .iter()
@@ -586,7 +691,7 @@ pub fn compute(
                 .into(),
         );
     }
-    Ok(BudgetResult {
+    BudgetResult {
         rows,
         subtotals,
         total_arcsec: total,
@@ -595,7 +700,7 @@ pub fn compute(
         meets_goal: total.map(|t| t <= goal),
         covariance: cov,
         notes,
-    })
+    }
 }
 
 impl BudgetResult {
@@ -639,6 +744,174 @@ impl BudgetResult {
 mod tests {
     //! The default rows reproduce Table 3-2's subtotals; the source split adds up exactly.
     use super::*;
+
+    /// The source split as it was first written: each source replayed alone through the run's
+    /// gains, its variance integrated by [`integrate::integrate`] — the reference the joint
+    /// replay ([`contributions_from_trace`]) must equal bit for bit.
+    fn reference_split(covariance: &CovarianceConfig, schedule: &Schedule) -> [[f64; 3]; 4] {
+        use crate::covariance::dynamics::Mat6;
+        use crate::covariance::engine::to_mat;
+        use crate::covariance::integrate::{Integrals, integrate};
+        #[derive(Clone, Copy, PartialEq)]
+        enum Source {
+            Initial,
+            Tracker,
+            Arw,
+            Rrw,
+        }
+        let mut s = covariance.clone();
+        s.fidelity = Fidelity::Corrected;
+        let options = split_options();
+        let raw = covariance::engine::run_raw(&s, schedule, &options, true).unwrap();
+        let trace = raw.trace.unwrap();
+        let (w0, w1) = (s.filter.settle_s, s.filter.duration_s);
+        let g = &s.gyro;
+        let dyn_for = |src: Source| Dynamics {
+            sigma_v: if src == Source::Arw {
+                g.sigma_v_arcsec_per_sqrt_s
+            } else {
+                0.0
+            },
+            sigma_u: if src == Source::Rrw {
+                g.sigma_u_arcsec_per_s3_2
+            } else {
+                0.0
+            },
+            orbit_rate_rad_s: s.orbit_rate_rad_s,
+            coupling_sign: covariance::coupling_sign_for(schedule, &options),
+        };
+        let mut rms = [[0.0; 3]; 4];
+        for (n, src) in [Source::Initial, Source::Tracker, Source::Arw, Source::Rrw]
+            .into_iter()
+            .enumerate()
+        {
+            let d = dyn_for(src);
+            let mut p = if src == Source::Initial {
+                trace.p0
+            } else {
+                Mat6::zeros()
+            };
+            let mut acc = Integrals::default();
+            let mut t_prev = 0.0;
+            let step_integral = |p: &Mat6, t0: f64, t1: f64, acc: &mut Integrals| {
+                if t1 > w0 && t0 < w1 {
+                    acc.add(&integrate(&d, p, (w0 - t0).max(0.0), w1.min(t1) - t0));
+                }
+            };
+            for step in &trace.steps {
+                let dt = trace.intervals[step.interval].dt_s;
+                step_integral(&p, t_prev, step.t_s, &mut acc);
+                let mut a = from_mat(&p);
+                crate::covariance::engine::propagate(
+                    &mut a,
+                    &d.transition(dt),
+                    &d.process_noise(dt),
+                );
+                if let UpdateGains::Sequential { rows, k } = &step.update {
+                    for (r, kk) in rows.iter().zip(k) {
+                        joseph_with_gain(&mut a, r, kk, src == Source::Tracker);
+                    }
+                }
+                p = to_mat(&a);
+                t_prev = step.t_s;
+            }
+            step_integral(&p, t_prev, w1, &mut acc);
+            for i in 0..3 {
+                rms[n][i] = (acc.variance[i] / (w1 - w0)).max(0.0).sqrt();
+            }
+        }
+        rms
+    }
+
+    /// The joint replay of the four sources gives exactly (bit for bit) the per-source replay,
+    /// on schedules of every kind: the report's list (scan plane, κ = +1), Hipparcos with
+    /// tracking passes (off the plane, κ = −1), a user schedule with a double star, a gyro
+    /// with only one noise term, a short run ending inside the first orbit.
+    #[test]
+    fn the_joint_split_is_the_per_source_split() {
+        use crate::covariance::{ScheduleSource, ScheduledSighting};
+        use crate::gyro::GyroModel;
+        use crate::tracker::TrackerConfig;
+        let base = CovarianceConfig {
+            fidelity: Fidelity::Corrected,
+            orbit_rate_rad_s: 7.292e-5,
+            gyro: GyroModel::report_case1(),
+            filter: covariance::FilterConfig::report_case1(),
+            tracker: covariance::measurement::TrackerModel {
+                gimbal: covariance::measurement::GimbalLos {
+                    noise_cross_scan_arcsec: 3.0,
+                    noise_along_scan_arcsec: 3.0,
+                    extra_variance_arcsec2: 0.0,
+                },
+                heads: vec![],
+            },
+        };
+        let orbit = crate::orbit::Orbit::geo();
+        let cat = crate::catalog::Catalog::seed1974().prepare(None);
+        let tracker = TrackerConfig {
+            cross_scan_fov_deg: Some(2.0),
+            ..TrackerConfig::baseline()
+        };
+        let found = crate::availability::compute(
+            &crate::availability::AvailabilityInput {
+                orbit: &orbit,
+                tracker: &tracker,
+                sun: nalgebra::Vector3::new(1.0, 0.0, 0.0),
+                epoch: None,
+            },
+            &cat,
+        );
+        let geo = Schedule::from_availability(&found);
+        assert!(geo.sightings.len() > 50);
+        let passes = Schedule::from_availability(&found).with_passes(
+            &found,
+            &crate::tracker::kinds::PassConfig {
+                measurements_per_pass: 3,
+                pass_interval_s: Some(20.0),
+            },
+            orbit.rate_rad_s(),
+        );
+        assert!(passes.sightings.len() > geo.sightings.len());
+        let user = Schedule {
+            period_s: 5400.0,
+            sightings: [
+                (100.0, 10.0),
+                (100.0, -30.0),
+                (1900.0, 40.0),
+                (4000.0, -5.0),
+            ]
+            .iter()
+            .map(|&(t, g)| ScheduledSighting::at(t, g))
+            .collect(),
+            source: ScheduleSource::User,
+        };
+        let mut arw_only = base.clone();
+        arw_only.gyro.sigma_u_arcsec_per_s3_2 = 0.0;
+        let mut short = base.clone();
+        short.filter.duration_s = 30_000.0;
+        short.filter.settle_s = 7_500.0;
+        let mut leo = base.clone();
+        leo.orbit_rate_rad_s = 1.1e-3;
+        for (config, schedule) in [
+            (&base, &geo),
+            (&base, &passes),
+            (&leo, &user),
+            (&arw_only, &geo),
+            (&short, &geo),
+        ] {
+            let joint = contributions(config, schedule).unwrap();
+            let reference = reference_split(config, schedule);
+            assert_eq!(
+                [
+                    joint.initial_uncertainty_arcsec,
+                    joint.tracker_noise_arcsec,
+                    joint.gyro_angle_random_walk_arcsec,
+                    joint.gyro_rate_random_walk_arcsec,
+                ],
+                reference
+            );
+        }
+    }
 
     #[test]
     fn report_rows_give_the_printed_subtotals() {

@@ -119,8 +119,10 @@ fn errors_of(section: &str, text: &str) -> Vec<String> {
 fn every_rule_rejects_its_bad_values_naming_the_field() {
     let mut tried = 0;
     for section in rule_sections() {
-        if section.title == "Analysis arguments" {
-            continue; // command arguments, tested by the CLI and the API
+        if section.title == "Analysis arguments" || section.title == "Trade studies" {
+            // Command arguments, tested by the CLI and the API; the trade inputs by the trade
+            // definition's tests (`scenario::trade`).
+            continue;
         }
         // The context documents are valid.
         for r in &section.rules {

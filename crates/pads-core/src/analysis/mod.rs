@@ -18,6 +18,7 @@ pub mod compare;
 mod engine;
 pub mod report1974;
 pub mod table_trade;
+pub mod trade;
 
 pub use engine::{
     Analysis, CACHE_ENTRIES, Engine, EngineError, FidelitySummary, MAX_USER_CATALOG_BYTES,
@@ -143,6 +144,62 @@ pub fn kind_schedule(
     }
 }
 
+/// What the star schedule of `scenario` ([`schedule_prepared`]) depends on, as a resolved
+/// scenario with every other field set to a fixed value: two scenarios with equal inputs have
+/// the same schedule (and the same prepared catalog and single-gimbal availability). Kept in
+/// step with [`kind_schedule`]: the gyro, the filter, the tracker noise and encoder, the
+/// fidelity, the budget and the calibration section matter only to the two-axis tracker's
+/// `best_conditioned` choice (through the covariance configuration); a user list makes the
+/// rest irrelevant.
+pub fn schedule_inputs(scenario: &ResolvedScenario) -> ResolvedScenario {
+    let mut k = scenario.clone();
+    k.name = None;
+    k.budget = crate::budget::BudgetConfig {
+        goal_arcsec: 0.0,
+        rows: vec![],
+    };
+    k.calibration = None;
+    if let Some(user) = &scenario.schedule {
+        // Nothing but the list matters; a fixed scenario around it.
+        let mut fixed = Scenario::default()
+            .resolve()
+            .expect("the default scenario is valid (tested)");
+        fixed.name = None;
+        fixed.budget = k.budget;
+        fixed.schedule = Some(user.clone());
+        return fixed;
+    }
+    let kinds = &mut k.tracker_kinds;
+    let best_conditioned = kinds.kind == TrackerKind::TwoAxis
+        && kinds.two_axis.selection == two_axis::SelectionPolicy::BestConditioned;
+    let reference = Scenario::default()
+        .resolve()
+        .expect("the default scenario is valid (tested)");
+    match kinds.kind {
+        TrackerKind::SingleGimbal => {
+            kinds.two_axis = reference.tracker_kinds.two_axis.clone();
+            kinds.heads = vec![];
+        }
+        TrackerKind::TwoAxis => {
+            kinds.passes = reference.tracker_kinds.passes;
+            kinds.heads = vec![];
+        }
+        TrackerKind::FixedHead => {
+            kinds.passes = reference.tracker_kinds.passes;
+            kinds.two_axis = reference.tracker_kinds.two_axis.clone();
+        }
+    }
+    if !best_conditioned {
+        k.gyro = reference.gyro;
+        k.filter = reference.filter;
+        k.fidelity = reference.fidelity;
+        k.tracker.noise_cross_scan_arcsec = reference.tracker.noise_cross_scan_arcsec;
+        k.tracker.noise_along_scan_arcsec = reference.tracker.noise_along_scan_arcsec;
+        k.tracker.encoder = None;
+    }
+    k
+}
+
 /// The scenario's schedule: its user list, or the availability of its tracker kind with
 /// `prepared` (the catalog prepared for its epoch; `single_gimbal` its availability, if known).
 pub fn schedule_prepared(
@@ -196,9 +253,29 @@ pub fn covariance(
     covariance::run_with(&scenario.covariance_config(), schedule, options).map_err(in_document)
 }
 
+/// The covariance run of `scenario` over `schedule` and its error budget, from one run of the
+/// filter: the budget's source split replays that run's trace. Both are exactly what
+/// [`covariance`] and [`budget`] give.
+pub fn covariance_and_budget(
+    scenario: &ResolvedScenario,
+    schedule: &Schedule,
+    options: &RunOptions,
+) -> Result<(CovarianceResult, BudgetResult), PadsError> {
+    let config = scenario.covariance_config();
+    let (cov, trace) = covariance::run_traced(&config, schedule, options).map_err(in_document)?;
+    let b = budget::compute_with_trace(
+        &budget_sources(scenario, &config),
+        &scenario.budget,
+        schedule,
+        &trace,
+    )
+    .map_err(in_document)?;
+    Ok((cov, b))
+}
+
 /// The budget sources of `scenario`: its covariance configuration, its calibration section and
 /// its encoder.
-fn budget_sources<'a>(
+pub(crate) fn budget_sources<'a>(
     scenario: &'a ResolvedScenario,
     covariance: &'a covariance::CovarianceConfig,
 ) -> BudgetSources<'a> {

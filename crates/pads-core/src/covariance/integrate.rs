@@ -392,6 +392,399 @@ pub fn integrate(d: &Dynamics, p: &Mat6, tau_a_s: f64, tau_b_s: f64) -> Integral
     out
 }
 
+/// Φ(τ) and the τ-only factors of the attitude Q(τ) at one quadrature node — what
+/// [`theta_variances`] computes from τ before it uses the noise densities — shared by every
+/// covariance of an [`integrate_variances`] call.
+#[derive(Debug, Clone, Copy)]
+struct NodeTau {
+    tr: super::dynamics::Transition,
+    /// τ, s.
+    t: f64,
+    /// (x − sin x)/x³ at x = ω₀τ (as [`Dynamics::process_noise`] computes it).
+    g: f64,
+    /// τ = 0: Φ = I and Q = 0 (as [`Dynamics::process_noise`] returns them).
+    zero: bool,
+}
+
+impl NodeTau {
+    #[inline]
+    fn at(d: &Dynamics, tau: f64) -> Self {
+        Self {
+            tr: d.transition(tau),
+            t: tau,
+            g: super::dynamics::x_minus_sin_over_x3(d.orbit_rate_rad_s * tau),
+            zero: tau == 0.0,
+        }
+    }
+}
+
+/// [`theta_variances`] of the covariance `p` at node `n` with noise densities `v2` = σ_v² and
+/// `u2` = σ_u²: the same operations in the same order (so the same bits), Φ and the τ parts of
+/// Q taken from the node.
+#[inline]
+fn theta_variances_at(p: &[[f64; 6]; 6], n: &NodeTau, v2: f64, u2: f64) -> [f64; 3] {
+    let rows = n.tr.theta_rows();
+    const RY: [usize; 4] = [0, 1, 4, 5];
+    let quad = |r: &[f64; 6]| {
+        let mut s = 0.0;
+        for (a, &i) in RY.iter().enumerate() {
+            let mut t = 0.0;
+            for &j in &RY[a + 1..] {
+                t += r[j] * p[i][j];
+            }
+            s += r[i] * (r[i] * p[i][i] + 2.0 * t);
+        }
+        s
+    };
+    let r1 = &rows[1];
+    let pitch = p[2][2] + r1[3] * (2.0 * p[2][3] + r1[3] * p[3][3]);
+    let (q13, q2) = if n.zero {
+        (0.0, 0.0)
+    } else {
+        let t = n.t;
+        (
+            v2 * t + 2.0 * u2 * t * t * t * n.g,
+            v2 * t + u2 * t * t * t / 3.0,
+        )
+    };
+    [quad(&rows[0]) + q13, pitch + q2, quad(&rows[2]) + q13]
+}
+
+/// ∫σᵢ² dτ over [τa, τb] of each of `N` (≤ 32) covariances `p[k]` propagated with the orbit
+/// rate and coupling sign of `d` and the noise densities `noise[k]` = (σ_v², σ_u²): for each,
+/// exactly the `variance` of [`integrate`] with those densities (the same panels, refined by
+/// the same tests, the same nodes and sums, bit for bit), with Φ(τ) and the τ parts of Q(τ)
+/// evaluated once per node for all of them — and kept in `memo` for the next call over the
+/// same interval (`slot` names the interval: the budget's source split uses its step index, so
+/// runs over one schedule share the nodes of every step). The budget's source split integrates
+/// its four sources this way.
+pub fn integrate_variances<const N: usize>(
+    d: &Dynamics,
+    p: &[[[f64; 6]; 6]; N],
+    noise: &[(f64, f64); N],
+    tau_a_s: f64,
+    tau_b_s: f64,
+    memo: &mut NodeMemo,
+    slot: usize,
+) -> [[f64; 3]; N] {
+    const { assert!(N <= 32) };
+    let mut out = [[0.0; 3]; N];
+    if tau_b_s <= tau_a_s || tau_b_s.is_nan() || tau_a_s.is_nan() {
+        return out;
+    }
+    let all = if N == 32 { u32::MAX } else { (1u32 << N) - 1 };
+    let at = |n: &NodeTau| -> [[f64; 3]; N] {
+        std::array::from_fn(|k| theta_variances_at(&p[k], n, noise[k].0, noise[k].1))
+    };
+    let step = memo.step(d, slot, tau_a_s, tau_b_s);
+    let pieces = memo.steps[step].roots.len();
+    let span = tau_b_s - tau_a_s;
+    let h = span / pieces as f64;
+    let mut va = at(&memo.steps[step].ends[0]);
+    let joint = Joint { d, p, noise };
+    for k in 0..pieces {
+        let a = tau_a_s + h * k as f64;
+        let b = if k + 1 == pieces { tau_b_s } else { a + h };
+        let vb = at(&memo.steps[step].ends[k + 1]);
+        let root = memo.steps[step].roots[k];
+        joint.panel(memo, root, a, b, &va, &vb, 0, all, &mut out);
+        va = vb;
+    }
+    out
+}
+
+/// Largest number of panels a [`NodeMemo`] keeps (≈ 600 bytes each): past it, it starts over.
+const MEMO_MAX_PANELS: usize = 50_000;
+
+/// The 8 nodes of one Gauss–Legendre panel, by component (so that evaluating a covariance at
+/// all of them vectorises): Φ's entries and the τ parts of Q, as [`NodeTau`] holds them.
+#[derive(Debug, Clone, Copy)]
+struct PanelNodes {
+    c: [f64; 8],
+    ks: [f64; 8],
+    p: [f64; 8],
+    kq: [f64; 8],
+    dt: [f64; 8],
+    t: [f64; 8],
+    g: [f64; 8],
+    zero: [bool; 8],
+}
+
+impl PanelNodes {
+    fn new(d: &Dynamics, a: f64, b: f64) -> Self {
+        let half = 0.5 * (b - a);
+        let mid = 0.5 * (a + b);
+        let mut n = Self {
+            c: [0.0; 8],
+            ks: [0.0; 8],
+            p: [0.0; 8],
+            kq: [0.0; 8],
+            dt: [0.0; 8],
+            t: [0.0; 8],
+            g: [0.0; 8],
+            zero: [false; 8],
+        };
+        for (k, &x) in GL8_X.iter().enumerate() {
+            for (j, tau) in [(2 * k, mid - half * x), (2 * k + 1, mid + half * x)] {
+                let node = NodeTau::at(d, tau);
+                n.c[j] = node.tr.c;
+                n.ks[j] = node.tr.ks;
+                n.p[j] = node.tr.p;
+                n.kq[j] = node.tr.kq;
+                n.dt[j] = node.tr.dt_s;
+                n.t[j] = node.t;
+                n.g[j] = node.g;
+                n.zero[j] = node.zero;
+            }
+        }
+        n
+    }
+
+    /// [`theta_variances_at`] at each node, by axis (roll, pitch, yaw; lane j = node j): lane by
+    /// lane the same operations in the same order, so the same values. (The sums there start
+    /// from `0.0 +`, which can change only the sign of a zero; every value here ends with
+    /// `+ Q`, Q ≥ +0, which makes that sign +, so those additions are left out.)
+    #[inline]
+    fn variances(&self, p: &[[f64; 6]; 6], v2: f64, u2: f64) -> [[f64; 8]; 3] {
+        let mut out = [[0.0; 8]; 3];
+        // quad(r) of `theta_variances` over the indices (0, 1, 4, 5), unrolled.
+        let quad = |r0: f64, r1: f64, r4: f64, r5: f64| {
+            let t0 = r1 * p[0][1] + r4 * p[0][4] + r5 * p[0][5];
+            let mut s = r0 * (r0 * p[0][0] + 2.0 * t0);
+            let t1 = r4 * p[1][4] + r5 * p[1][5];
+            s += r1 * (r1 * p[1][1] + 2.0 * t1);
+            s += r4 * (r4 * p[4][4] + 2.0 * (r5 * p[4][5]));
+            s += r5 * (r5 * p[5][5]);
+            s
+        };
+        for j in 0..8 {
+            let (c, ks, pp, kq) = (self.c[j], self.ks[j], self.p[j], self.kq[j]);
+            // Roll row (c, −p, 0, 0, κs, −κq), yaw row (−κs, κq, 0, 0, c, −p), pitch (…, −T, …).
+            out[0][j] = quad(c, -pp, ks, -kq);
+            out[2][j] = quad(-ks, kq, c, -pp);
+            let r13 = -self.dt[j];
+            out[1][j] = p[2][2] + r13 * (2.0 * p[2][3] + r13 * p[3][3]);
+        }
+        for j in 0..8 {
+            let (q13, q2) = if self.zero[j] {
+                (0.0, 0.0)
+            } else {
+                let t = self.t[j];
+                let g = self.g[j];
+                (
+                    v2 * t + 2.0 * u2 * t * t * t * g,
+                    v2 * t + u2 * t * t * t / 3.0,
+                )
+            };
+            out[0][j] += q13;
+            out[1][j] += q2;
+            out[2][j] += q13;
+        }
+        out
+    }
+}
+
+/// One Gauss–Legendre panel of a [`NodeMemo`]: its 8 nodes, and its halves once refined.
+#[derive(Debug, Clone)]
+struct MemoPanel {
+    nodes: PanelNodes,
+    /// The node at the middle and the two halves.
+    split: Option<(NodeTau, u32, u32)>,
+}
+
+impl MemoPanel {
+    fn new(d: &Dynamics, a: f64, b: f64) -> Self {
+        Self {
+            nodes: PanelNodes::new(d, a, b),
+            split: None,
+        }
+    }
+}
+
+/// The panels of one interval [τa, τb].
+#[derive(Debug, Clone)]
+struct MemoStep {
+    tau_a_s: f64,
+    tau_b_s: f64,
+    /// Nodes at τa and at the end of each piece.
+    ends: Vec<NodeTau>,
+    /// The first panel of each piece.
+    roots: Vec<u32>,
+}
+
+/// Φ(τ) and the τ parts of Q(τ) at the nodes of the panels [`integrate_variances`] has
+/// visited, by interval. A pure cache: its values depend only on τ, the orbit rate and the
+/// coupling sign (it starts over when those change, and past [`MEMO_MAX_PANELS`]), so results
+/// never depend on what it holds.
+#[derive(Debug, Clone, Default)]
+pub struct NodeMemo {
+    /// Keeps only the interval of the last call (a single run: no interval comes back).
+    transient: bool,
+    rate_bits: u64,
+    sign_bits: u64,
+    steps: Vec<MemoStep>,
+    /// Index into `steps` of each slot's interval (`usize::MAX`: none yet).
+    slots: Vec<usize>,
+    arena: Vec<MemoPanel>,
+}
+
+impl NodeMemo {
+    /// A memo kept across calls and runs (the runs of a trade study over one schedule).
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// A memo that keeps only the last call's interval: the bounded memory of a single run.
+    pub fn transient() -> Self {
+        Self {
+            transient: true,
+            ..Self::default()
+        }
+    }
+
+    /// Forgets everything (keeping the allocations).
+    pub fn clear(&mut self) {
+        self.steps.clear();
+        self.slots.clear();
+        self.arena.clear();
+    }
+
+    /// The index (into `steps`) of the panels of [τa, τb] at `slot`, built if absent.
+    fn step(&mut self, d: &Dynamics, slot: usize, tau_a_s: f64, tau_b_s: f64) -> usize {
+        let (rate, sign) = (d.orbit_rate_rad_s.to_bits(), d.coupling_sign.to_bits());
+        if self.transient
+            || rate != self.rate_bits
+            || sign != self.sign_bits
+            || self.arena.len() > MEMO_MAX_PANELS
+        {
+            self.clear();
+            self.rate_bits = rate;
+            self.sign_bits = sign;
+        }
+        if self.slots.len() <= slot {
+            self.slots.resize(slot + 1, usize::MAX);
+        }
+        let hit = self.steps.get(self.slots[slot]).is_some_and(|s| {
+                s.tau_a_s.to_bits() == tau_a_s.to_bits() && s.tau_b_s.to_bits() == tau_b_s.to_bits()
+            });
+        if hit {
+            return self.slots[slot];
+        }
+        let span = tau_b_s - tau_a_s;
+        let pieces = ((d.orbit_rate_rad_s * span / MAX_PANEL_RAD).ceil() as usize).max(1);
+        let h = span / pieces as f64;
+        let mut ends = vec![NodeTau::at(d, tau_a_s)];
+        let mut roots = Vec::with_capacity(pieces);
+        for k in 0..pieces {
+            let a = tau_a_s + h * k as f64;
+            let b = if k + 1 == pieces { tau_b_s } else { a + h };
+            ends.push(NodeTau::at(d, b));
+            roots.push(self.arena.len() as u32);
+            self.arena.push(MemoPanel::new(d, a, b));
+        }
+        self.steps.push(MemoStep {
+            tau_a_s,
+            tau_b_s,
+            ends,
+            roots,
+        });
+        self.slots[slot] = self.steps.len() - 1;
+        self.slots[slot]
+    }
+
+    /// The middle node and the two halves of panel `i` over [a, b], built if absent.
+    fn split(&mut self, d: &Dynamics, i: u32, a: f64, b: f64) -> (NodeTau, u32, u32) {
+        if let Some(s) = self.arena[i as usize].split {
+            return s;
+        }
+        let mid = 0.5 * (a + b);
+        let left = self.arena.len() as u32;
+        self.arena.push(MemoPanel::new(d, a, mid));
+        self.arena.push(MemoPanel::new(d, mid, b));
+        let s = (NodeTau::at(d, mid), left, left + 1);
+        self.arena[i as usize].split = Some(s);
+        s
+    }
+}
+
+/// The inputs of one [`integrate_variances`] call.
+struct Joint<'a, const N: usize> {
+    d: &'a Dynamics,
+    p: &'a [[[f64; 6]; 6]; N],
+    noise: &'a [(f64, f64); N],
+}
+
+impl<const N: usize> Joint<'_, N> {
+    /// [`panel`] for the covariances of `active` (a bit per covariance) on the memo's panel
+    /// `node` over [a, b]: each one's nodes, test and sums as there; the ones that need it are
+    /// refined together.
+    #[allow(clippy::too_many_arguments)]
+    fn panel(
+        &self,
+        memo: &mut NodeMemo,
+        node: u32,
+        a: f64,
+        b: f64,
+        va: &[[f64; 3]; N],
+        vb: &[[f64; 3]; N],
+        depth: u32,
+        active: u32,
+        out: &mut [[f64; 3]; N],
+    ) {
+        let half = 0.5 * (b - a);
+        let mid = 0.5 * (a + b);
+        let panel = &memo.arena[node as usize].nodes;
+        // Node j has weight GL8_W[j / 2].
+        let weights: [f64; 8] = std::array::from_fn(|j| half * GL8_W[j / 2]);
+        let mut refine = 0u32;
+        for s in 0..N {
+            if active & (1 << s) == 0 {
+                continue;
+            }
+            let (v2, u2) = self.noise[s];
+            let nodes = panel.variances(&self.p[s], v2, u2);
+            let mut accept = true;
+            for (i, axis) in nodes.iter().enumerate() {
+                let lo_end = va[s][i].min(vb[s][i]);
+                let mut lo = lo_end;
+                let mut hi = va[s][i].max(vb[s][i]);
+                for &v in axis {
+                    lo = lo.min(v);
+                    hi = hi.max(v);
+                }
+                if hi <= NEGLIGIBLE_VARIANCE_ARCSEC2 {
+                    continue;
+                }
+                if hi > MAX_PANEL_RATIO * lo.max(0.0) || lo < lo_end * (1.0 - 1e-9) {
+                    accept = false;
+                }
+            }
+            if !accept && depth < MAX_DEPTH && half > 0.0 {
+                refine |= 1 << s;
+                continue;
+            }
+            // The sums run over the nodes in order.
+            for (i, axis) in nodes.iter().enumerate() {
+                for (&v, hw) in axis.iter().zip(&weights) {
+                    out[s][i] += hw * v.max(0.0);
+                }
+            }
+        }
+        if refine == 0 {
+            return;
+        }
+        let (m, left, right) = memo.split(self.d, node, a, b);
+        let mut vm = [[0.0; 3]; N];
+        for s in 0..N {
+            if refine & (1 << s) != 0 {
+                vm[s] = theta_variances_at(&self.p[s], &m, self.noise[s].0, self.noise[s].1);
+            }
+        }
+        self.panel(memo, left, a, mid, va, &vm, depth + 1, refine, out);
+        self.panel(memo, right, mid, b, &vm, vb, depth + 1, refine, out);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     //! The quadrature against closed forms: the pitch variance is a cubic in τ (integrated

@@ -483,6 +483,51 @@ pub fn run_with(
     options: &RunOptions,
 ) -> Result<CovarianceResult, PadsError> {
     let raw = engine::run_raw(config, schedule, options, false)?;
+    Ok(assemble(config, schedule, raw))
+}
+
+/// The replay data of one corrected covariance run (opaque): every step's measurement rows,
+/// gains and covariances, which the error budget's source split replays instead of running the
+/// filter again ([`crate::budget::compute_with_trace`]). Empty for a 1974-fidelity run (the
+/// budget always splits the corrected filter).
+#[derive(Debug, Clone)]
+pub struct RunTrace {
+    pub(crate) trace: Option<engine::Trace>,
+    /// The roll/yaw coupling sign the run used.
+    pub(crate) coupling_sign: f64,
+}
+
+impl RunTrace {
+    /// Whether the trace holds a corrected run's replay data.
+    pub fn is_replayable(&self) -> bool {
+        self.trace.is_some()
+    }
+}
+
+/// [`run_with`], keeping the run's replay data when its arithmetic is the corrected one. The
+/// result is the same as [`run_with`]'s, bit for bit (the trace only copies what the recursion
+/// computes).
+pub fn run_traced(
+    config: &CovarianceConfig,
+    schedule: &Schedule,
+    options: &RunOptions,
+) -> Result<(CovarianceResult, RunTrace), PadsError> {
+    let corrected = config.fidelity == Fidelity::Corrected;
+    let mut raw = engine::run_raw(config, schedule, options, corrected)?;
+    let trace = RunTrace {
+        trace: raw.trace.take(),
+        coupling_sign: coupling_sign_for(schedule, options),
+    };
+    Ok((assemble(config, schedule, raw), trace))
+}
+
+/// The result of an engine run: the largest pre-update σ after settling, the final σ and the
+/// notes added to the engine's records and measures.
+fn assemble(
+    config: &CovarianceConfig,
+    schedule: &Schedule,
+    raw: engine::RawRun,
+) -> CovarianceResult {
     let settle = config.filter.settle_s;
     let mut max_pre = [0.0f64; 3];
     for r in raw.records.iter().filter(|r| r.t_s >= settle) {
@@ -513,7 +558,7 @@ pub fn run_with(
                 .to_string(),
         );
     }
-    Ok(CovarianceResult {
+    CovarianceResult {
         fidelity: config.fidelity,
         updates: raw.records.len(),
         history: raw.records,
@@ -528,5 +573,5 @@ pub fn run_with(
         schedule_source: schedule.source,
         dense: raw.dense,
         notes,
-    })
+    }
 }

@@ -18,6 +18,7 @@ pub mod kinds;
 pub mod orbit;
 mod sightings;
 pub mod tracker;
+pub mod trade;
 
 use crate::astro::sun::{
     LOOK1_OBLIQUITY_RAD, sun_direction, sun_direction_from_ecliptic_longitude,
@@ -170,7 +171,7 @@ pub struct RuleSection {
 }
 
 /// Every validated numeric input: the scenario document, the command arguments with resource
-/// bounds, and the encoder configuration.
+/// bounds, the trade-study inputs, and the encoder configuration.
 pub fn rule_sections() -> Vec<RuleSection> {
     let mut arguments: Vec<&'static FieldRule> = vec![&crate::sweep::SWEEP_DAYS];
     arguments.extend_from_slice(crate::montecarlo::RULES);
@@ -184,6 +185,11 @@ pub fn rule_sections() -> Vec<RuleSection> {
             title: "Analysis arguments",
             context: "`pads sweep --days`, `pads montecarlo --runs --seed`, and the same arguments of the wasm API",
             rules: arguments,
+        },
+        RuleSection {
+            title: "Trade studies",
+            context: "`pads trade --vary`, `pads chart trade` and the wasm API's `tradePlan` and `trade`",
+            rules: trade::RULES.to_vec(),
         },
         RuleSection {
             title: "Encoder configuration",
