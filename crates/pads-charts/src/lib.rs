@@ -16,6 +16,8 @@
 //! - [`compare`]: tracker kinds compared on one scenario, mean σ per axis as grouped bars.
 //! - [`montecarlo`]: a Monte-Carlo check, sample RMS against covariance σ per axis and the NEES
 //!   against its χ² interval.
+//! - [`trade`]: a trade study — a metric against one input (lines per axis, the goal, the
+//!   current design), or a heat map over two (the pass/fail boundary), small multiples for three.
 //!
 //! Text is laid out with fixed metrics ([`backend`]), so the same inputs give byte-identical SVG
 //! natively (CLI, tests) and in WebAssembly (page, Web Worker). Charts draw numbers they are
@@ -31,6 +33,7 @@ pub mod montecarlo;
 mod plot;
 pub mod sky;
 pub mod sweep;
+pub mod trade;
 
 use pads_core::error::ScenarioError;
 use pads_core::rules::FieldRule;

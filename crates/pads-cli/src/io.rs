@@ -127,6 +127,23 @@ pub enum OutputFormat {
     Markdown,
 }
 
+/// A number for a Markdown table: whole numbers as such, others to 4 significant digits.
+pub fn markdown_number(v: f64) -> String {
+    if !v.is_finite() {
+        return v.to_string();
+    }
+    if v.fract() == 0.0 && v.abs() < 1e15 {
+        return format!("{v:.0}");
+    }
+    let magnitude = if v == 0.0 {
+        0
+    } else {
+        v.abs().log10().floor() as i32
+    };
+    let decimals = (3 - magnitude).clamp(0, 12) as usize;
+    format!("{v:.decimals$}")
+}
+
 fn csv_cell(s: &str) -> String {
     if s.contains([',', '"', '\n']) {
         format!("\"{}\"", s.replace('"', "\"\""))

@@ -31,8 +31,17 @@ enum Command {
     Availability(commands::availability::Args),
     /// Availability for every day of a year (count and largest gap per day).
     Sweep(commands::sweep::Args),
-    /// Availability over lists of boresights × gimbal freedoms × magnitude limits × seasons.
+    /// A trade study: every combination of 1–3 varied inputs (`--vary PATH=SPEC`), each design
+    /// point's availability, attitude σ and budget verdict (or its error), on every core.
+    /// Without `--vary`: report Table 3-1's availability lists (boresights × gimbals × mags ×
+    /// seasons).
     Trade(commands::trade::Args),
+    /// JSON-lines scenarios on standard input → one JSON-lines summary (or error) per line,
+    /// in order; exit 2 at the end if any line was bad.
+    Batch(commands::batch::Args),
+    /// Two designs figure by figure: `--scenario BASELINE --scenario CURRENT` → baseline,
+    /// current and Δ of every summary figure.
+    Diff(commands::diff::Args),
     /// Report Table 3-1 recomputed with the 1974 list and with Hipparcos, beside the printed rows.
     Table31(commands::table31::Args),
     /// Attitude and gyro-bias covariance over the run (PADSCO).
@@ -65,6 +74,11 @@ fn main() -> ExitCode {
         Command::Availability(a) => commands::availability::run(a),
         Command::Sweep(a) => commands::sweep::run(a),
         Command::Trade(a) => commands::trade::run(a),
+        Command::Batch(a) => match commands::batch::run(a) {
+            Ok(code) => return code,
+            Err(e) => Err(e),
+        },
+        Command::Diff(a) => commands::diff::run(a),
         Command::Table31(a) => commands::table31::run(a),
         Command::Covariance(a) => commands::covariance::run(a),
         Command::SeedReport(a) => commands::seed_report::run(a),

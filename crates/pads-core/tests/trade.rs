@@ -207,17 +207,25 @@ fn invalid_cells_carry_their_error() {
         panic!("{:?}", points[1])
     };
     assert_eq!(
-        (e.field.as_str(), e.value.as_str(), e.allowed.as_str()),
+        (
+            e.first.field.as_str(),
+            e.first.value.as_str(),
+            e.first.allowed.as_str()
+        ),
         ("tracker.gimbal_freedom_deg", "0.0", "0 < x ≤ 180 deg")
     );
     let PointOutcome::Error(e) = &points[2].outcome else {
         panic!("{:?}", points[2])
     };
     assert_eq!(
-        (e.kind.as_str(), e.field.as_str(), e.value.as_str()),
+        (
+            e.kind.as_str(),
+            e.first.field.as_str(),
+            e.first.value.as_str()
+        ),
         ("validation", "tracker.mag_limit", "25.0")
     );
-    assert_eq!(e.allowed, "−2 ≤ x ≤ 20 mag");
+    assert_eq!(e.first.allowed, "−2 ≤ x ≤ 20 mag");
     assert_eq!(
         points[1].values,
         [TradeValue::Number(3.5), TradeValue::Number(0.0)]

@@ -8,6 +8,7 @@
 //! Web Worker).
 
 use pads_charts::{ChartError, ChartSize};
+use pads_core::analysis::trade::{TradeChunk, TradeFieldInfo, TradePlan, TradeRange, TradeStudy};
 use pads_core::analysis::{
     Analysis, Engine, EngineError, FidelitySummary, MAX_USER_CATALOG_BYTES, MonteCarloSize,
 };
@@ -19,6 +20,7 @@ use pads_core::error::{PadsError, ScenarioError, ValidationErrors};
 use pads_core::gyro::{GyroPreset, GyroPresetInfo};
 use pads_core::montecarlo::MonteCarloResult;
 use pads_core::rules::FieldRule;
+use pads_core::scenario::trade::TradeDefinition;
 use pads_core::scenario::{ResolvedScenario, Scenario};
 use pads_core::sweep::SweepResult;
 use serde::Serialize;
@@ -219,6 +221,12 @@ pub fn parse(text: &str) -> Result<Scenario, ApiError> {
     Ok(Scenario::from_json(text)?)
 }
 
+/// Parses a trade definition from JSON text, within the size and depth limits.
+pub fn parse_trade(text: &str) -> Result<TradeDefinition, ApiError> {
+    check_scenario_text(text)?;
+    Ok(TradeDefinition::from_json(text)?)
+}
+
 /// The default scenario with every field written out.
 pub fn default_scenario() -> Scenario {
     Scenario::default_document()
@@ -346,6 +354,114 @@ impl Pads {
     /// cached per normalised document).
     pub fn encoder(&self, text: &str) -> Result<Rc<EncoderResult>, ApiError> {
         Ok(self.engine.encoder(&EncoderInput::from_json(text)?)?)
+    }
+
+    // ---- designs compared ----
+
+    /// The summary figures of a scenario: the trade metrics and the availability, covariance
+    /// and budget summaries (what `pads batch` prints for it), from the cached analysis.
+    pub fn summary(
+        &self,
+        text: &str,
+    ) -> Result<pads_core::analysis::trade::PointAnalysis, ApiError> {
+        Ok(self.engine.summary(&parse(text)?)?)
+    }
+
+    /// Two designs figure by figure (`pads diff`): baseline, current and Δ of every figure.
+    pub fn diff(
+        &self,
+        baseline_text: &str,
+        current_text: &str,
+    ) -> Result<pads_core::analysis::diff::DiffResult, ApiError> {
+        Ok(self
+            .engine
+            .diff(&parse(baseline_text)?, &parse(current_text)?)?)
+    }
+
+    // ---- trade studies ----
+
+    /// Every input a trade study may vary (path, label, unit, rule, choices, a default range,
+    /// whether the schedule depends on it) with the scenario's current value of each.
+    pub fn trade_fields(&self, scenario_text: &str) -> Result<Vec<TradeFieldInfo>, ApiError> {
+        Ok(self.engine.trade_fields(&parse(scenario_text)?))
+    }
+
+    /// The plan of a trade study: axes with their values, points, groups sharing a schedule.
+    pub fn trade_plan(&self, definition_text: &str) -> Result<TradePlan, ApiError> {
+        Ok(self.engine.trade_plan(&parse_trade(definition_text)?)?)
+    }
+
+    /// Points `range_text` (`{"start", "count"}` or `{"points": [...]}`) of a trade study.
+    pub fn trade(
+        &self,
+        definition_text: &str,
+        range_text: &str,
+        progress: &mut dyn FnMut(u32, u32) -> bool,
+    ) -> Result<TradeChunk, ApiError> {
+        let definition = parse_trade(definition_text)?;
+        let range: TradeRange = serde_json::from_str(range_text).map_err(|_| {
+            ApiError::Argument(ScenarioError::new(
+                "range",
+                range_text.chars().take(60).collect::<String>(),
+                "{\"start\": n, \"count\": n} or {\"points\": [i, …]}",
+                "not a range of points",
+            ))
+        })?;
+        Ok(self.engine.trade(&definition, &range, progress)?)
+    }
+
+    /// The scenario document of point `index` of a trade study.
+    pub fn trade_scenario(&self, definition_text: &str, index: f64) -> Result<Scenario, ApiError> {
+        let definition = parse_trade(definition_text)?;
+        if !(index.is_finite() && index >= 0.0 && index.fract() == 0.0) {
+            return Err(ApiError::Argument(ScenarioError::new(
+                "index",
+                pads_core::rules::json_number(index),
+                "a whole number ≥ 0",
+                "not a point index",
+            )));
+        }
+        Ok(self
+            .engine
+            .trade_point_scenario(&definition, index as usize)?)
+    }
+
+    /// The chart of a trade study's points (`points_text`: the points computed so far, as
+    /// `trade()` returned them, merged), `options_text` = `{"metric", "component"?}`.
+    pub fn trade_chart_svg(
+        &self,
+        definition_text: &str,
+        points_text: &str,
+        options_text: &str,
+        width: f64,
+        height: f64,
+    ) -> Result<String, ApiError> {
+        let size = ChartSize::new(width, height)?;
+        let study = TradeStudy::new(&parse_trade(definition_text)?)?;
+        let points: Vec<pads_charts::trade::ChartPoint> = serde_json::from_str(points_text)
+            .map_err(|e| {
+                ApiError::Argument(ScenarioError::new(
+                    "points",
+                    "",
+                    "the points trade() returned (index, values, metrics or error)",
+                    e.to_string(),
+                ))
+            })?;
+        let options: pads_charts::trade::TradeChartOptions = serde_json::from_str(options_text)
+            .map_err(|e| {
+                ApiError::Argument(ScenarioError::new(
+                    "options",
+                    options_text.chars().take(60).collect::<String>(),
+                    "{\"metric\": name, \"component\"?: \"roll\" | \"pitch\" | \"yaw\" | \"max\"}",
+                    e.to_string(),
+                ))
+            })?;
+        Ok(pads_charts::trade::trade_chart_svg(
+            &study.plan(),
+            &points,
+            &options,
+            size,
+        )?)
     }
 
     // ---- charts (SVG text) ----
@@ -758,6 +874,164 @@ mod tests {
         assert_eq!(direct.kinds.len(), 3);
         let err = e.compare_trackers(r#"{"catalog": "user"}"#).unwrap_err();
         assert_eq!(err.kind(), "no_user_catalog");
+    }
+
+    const STUDY: &str = r#"{"scenario": {"catalog": "seed1974", "fidelity": "seed1974"},
+        "vary": [{"path": "tracker.gimbal_freedom_deg", "values": [30, 45, 0]},
+        {"path": "gyro.sigma_v_arcsec_per_sqrt_s", "values": [0.1, 0.2]}]}"#;
+
+    /// The API's trade is the core's study; any split of the points over engines (the page's
+    /// workers), in any order, gives the same points; the plan's groups are the core's.
+    #[test]
+    fn trade_is_the_cores_in_any_pieces() {
+        use pads_core::analysis::trade::TradeStudy;
+        let study = TradeStudy::from_json(STUDY).unwrap();
+        let catalogs = |r: &ResolvedScenario| {
+            Ok(std::sync::Arc::new(
+                Catalog::by_name(r.catalog, None)?.prepare(r.epoch.as_ref()),
+            ))
+        };
+        let mut context = pads_core::analysis::trade::EvalContext::new(&catalogs, 1);
+        let all: Vec<usize> = (0..6).collect();
+        let direct = study.run(&all, &mut context, &mut |_, _| true).unwrap();
+        let e = Pads::new();
+        let whole = e
+            .trade(STUDY, r#"{"start": 0, "count": 6}"#, &mut |_, _| true)
+            .unwrap();
+        assert_eq!(whole.points, direct);
+        let plan = e.trade_plan(STUDY).unwrap();
+        assert_eq!(plan, study.plan());
+        assert_eq!(plan.groups, [vec![0, 1], vec![2, 3], vec![4, 5]]);
+        // Two workers, each a group at a time, the groups in another order.
+        let (w1, w2) = (Pads::new(), Pads::new());
+        let mut merged = Vec::new();
+        merged.extend(
+            w2.trade(STUDY, r#"{"points": [4, 5]}"#, &mut |_, _| true)
+                .unwrap()
+                .points,
+        );
+        merged.extend(
+            w1.trade(STUDY, r#"{"points": [2, 3]}"#, &mut |_, _| true)
+                .unwrap()
+                .points,
+        );
+        merged.extend(
+            w2.trade(STUDY, r#"{"points": [1, 0]}"#, &mut |_, _| true)
+                .unwrap()
+                .points,
+        );
+        merged.sort_by_key(|p| p.index);
+        assert_eq!(merged, direct);
+        // The same engine again: its schedules are kept (none computed).
+        let again = e
+            .trade(STUDY, r#"{"start": 2, "count": 2}"#, &mut |_, _| true)
+            .unwrap();
+        assert_eq!(again.schedules_computed, 0);
+        assert_eq!(again.points, direct[2..4]);
+        // The point's document, and the chart of what has been computed.
+        let doc = e.trade_scenario(STUDY, 3.0).unwrap();
+        assert_eq!(doc.tracker.as_ref().unwrap().gimbal_max_deg, Some(45.0));
+        assert_eq!(
+            doc.gyro.as_ref().unwrap().sigma_v_arcsec_per_sqrt_s,
+            Some(0.2)
+        );
+        let points = serde_json::to_string(&direct[..4]).unwrap();
+        let svg = e
+            .trade_chart_svg(
+                STUDY,
+                &points,
+                r#"{"metric": "budget_total_arcsec"}"#,
+                800.0,
+                450.0,
+            )
+            .unwrap();
+        let chart_points: Vec<pads_charts::trade::ChartPoint> = direct[..4]
+            .iter()
+            .map(pads_charts::trade::ChartPoint::from)
+            .collect();
+        assert_eq!(
+            svg,
+            pads_charts::trade::trade_chart_svg(
+                &plan,
+                &chart_points,
+                &pads_charts::trade::TradeChartOptions {
+                    metric: pads_core::scenario::trade::Metric::BudgetTotalArcsec,
+                    component: pads_charts::trade::Component::Max,
+                },
+                ChartSize::new(800.0, 450.0).unwrap()
+            )
+            .unwrap()
+        );
+    }
+
+    /// Errors: a definition's (the field named), a range outside the study, a bad index, a
+    /// cancel, an unknown chart metric.
+    #[test]
+    fn trade_errors() {
+        let e = Pads::new();
+        let err = e
+            .trade_plan(r#"{"vary": [{"path": "tracker.gimbal", "values": "1:2:1"}]}"#)
+            .unwrap_err();
+        assert_eq!(err.kind(), "validation");
+        assert_eq!(err.field_errors()[0].field, "vary[0].path");
+        let err = e
+            .trade(STUDY, r#"{"start": 4, "count": 3}"#, &mut |_, _| true)
+            .unwrap_err();
+        assert_eq!(
+            (err.kind(), err.field_errors()[0].field.as_str()),
+            ("argument", "range")
+        );
+        let err = e
+            .trade(STUDY, r#"{"points": [9]}"#, &mut |_, _| true)
+            .unwrap_err();
+        assert_eq!(err.field_errors()[0].field, "range.points[0]");
+        let err = e
+            .trade(STUDY, r#"{"first": 1}"#, &mut |_, _| true)
+            .unwrap_err();
+        assert_eq!(err.field_errors()[0].field, "range");
+        let err = e
+            .trade(STUDY, r#"{"start": 0, "count": 6}"#, &mut |d, _| d < 2)
+            .unwrap_err();
+        assert_eq!(err, ApiError::Cancelled { done: 2, total: 6 });
+        assert_eq!(
+            e.trade_scenario(STUDY, 6.0).unwrap_err().field_errors()[0].field,
+            "index"
+        );
+        assert_eq!(e.trade_scenario(STUDY, 1.5).unwrap_err().kind(), "argument");
+        let err = e
+            .trade_chart_svg(STUDY, "[]", r#"{"metric": "speed"}"#, 800.0, 450.0)
+            .unwrap_err();
+        assert_eq!(err.field_errors()[0].field, "options");
+        let fields = e.trade_fields("").unwrap();
+        let g = fields
+            .iter()
+            .find(|f| f.path == "tracker.gimbal_freedom_deg")
+            .unwrap();
+        assert_eq!(g.allowed, "0 < x ≤ 180 deg");
+        assert_eq!(
+            g.current,
+            Some(pads_core::scenario::trade::TradeValue::Number(45.0))
+        );
+    }
+
+    /// A design's summary is its trade point's metrics; the diff of a design with itself is
+    /// zero everywhere.
+    #[test]
+    fn summary_and_diff() {
+        let e = Pads::new();
+        let s = r#"{"catalog": "seed1974", "fidelity": "seed1974", "tracker": {"gimbal_min_deg": -45, "gimbal_max_deg": 45},
+            "gyro": {"sigma_v_arcsec_per_sqrt_s": 0.2}}"#;
+        let summary = e.summary(s).unwrap();
+        let point = e
+            .trade(STUDY, r#"{"points": [3]}"#, &mut |_, _| true)
+            .unwrap();
+        let pads_core::analysis::trade::PointOutcome::Metrics(m) = &point.points[0].outcome else {
+            panic!()
+        };
+        assert_eq!(summary.metrics, *m);
+        let d = e.diff(s, s).unwrap();
+        assert_eq!(d.rows.len(), 30);
+        assert!(d.rows.iter().all(|r| r.delta == Some(0.0)));
     }
 
     #[test]

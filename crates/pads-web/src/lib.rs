@@ -362,6 +362,114 @@ impl Pads {
         call(|| Ok(self.inner.encoder(&scenario_text(&config)?)?))
     }
 
+    /// The summary figures of a scenario — the trade metrics and the availability, covariance
+    /// and budget summaries (as `pads batch` prints them) — from its cached analysis.
+    #[wasm_bindgen(unchecked_return_type = "PointAnalysis")]
+    pub fn summary(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Scenario | string")] scenario: JsValue,
+    ) -> Result<JsValue, JsValue> {
+        call(|| Ok(Box::new(self.inner.summary(&scenario_text(&scenario)?)?)))
+    }
+
+    /// Two designs figure by figure (as `pads diff`): `{rows: [{figure, label, unit, baseline,
+    /// current, delta}]}` for every summary figure (the pinned baseline against the current
+    /// design).
+    #[wasm_bindgen(unchecked_return_type = "DiffResult")]
+    pub fn diff(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Scenario | string")] baseline: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "Scenario | string")] current: JsValue,
+    ) -> Result<JsValue, JsValue> {
+        call(|| {
+            let (b, c) = (scenario_text(&baseline)?, scenario_text(&current)?);
+            Ok(Box::new(self.inner.diff(&b, &c)?))
+        })
+    }
+
+    /// Every input a trade study may vary — document path, label, unit, rule (allowed range),
+    /// choices, a default range, whether the star schedule depends on it — with the scenario's
+    /// current value of each.
+    #[wasm_bindgen(js_name = tradeFields, unchecked_return_type = "TradeFieldInfo[]")]
+    pub fn trade_fields(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Scenario | string | undefined")] scenario: JsValue,
+    ) -> Result<JsValue, JsValue> {
+        call(|| {
+            Ok(Box::new(
+                self.inner.trade_fields(&scenario_text(&scenario)?)?,
+            ))
+        })
+    }
+
+    /// Checks a trade definition and returns its plan: the axes with their values and the
+    /// current design's, the number of points (grid order: row-major, the last input fastest)
+    /// and the groups of points that share a star schedule (split a pool of workers along
+    /// them). A definition error throws (kind "validation", field `vary[i].path`, …).
+    #[wasm_bindgen(js_name = tradePlan, unchecked_return_type = "TradePlan")]
+    pub fn trade_plan(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "TradeDefinition | string")] definition: JsValue,
+    ) -> Result<JsValue, JsValue> {
+        call(|| {
+            Ok(Box::new(
+                self.inner.trade_plan(&scenario_text(&definition)?)?,
+            ))
+        })
+    }
+
+    /// Points of a trade study: `range` = `{start, count}` (grid order) or `{points: [i, …]}`
+    /// (a plan's group), each with its metrics or its error (field, value, allowed). A point's
+    /// result is the same whichever engine computes it. `onProgress(done, total)` after each
+    /// point; returning `false` cancels (the call then throws an Error of kind "cancelled").
+    #[wasm_bindgen(unchecked_return_type = "TradeChunk")]
+    pub fn trade(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "TradeDefinition | string")] definition: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "TradeRange")] range: JsValue,
+        #[wasm_bindgen(js_name = onProgress, unchecked_param_type = "((done: number, total: number) => boolean | void) | undefined")]
+        on_progress: JsValue,
+    ) -> Result<JsValue, JsValue> {
+        let mut progress = progress_of(&on_progress);
+        call(|| {
+            let (d, r) = (scenario_text(&definition)?, scenario_text(&range)?);
+            Ok(Box::new(self.inner.trade(&d, &r, &mut progress)?))
+        })
+    }
+
+    /// The scenario document of point `index` of a trade study (to load it into the controls).
+    #[wasm_bindgen(js_name = tradeScenario, unchecked_return_type = "Scenario")]
+    pub fn trade_scenario(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "TradeDefinition | string")] definition: JsValue,
+        index: f64,
+    ) -> Result<JsValue, JsValue> {
+        call(|| {
+            Ok(Box::new(
+                self.inner
+                    .trade_scenario(&scenario_text(&definition)?, index)?,
+            ))
+        })
+    }
+
+    /// The chart of a trade study's points (those computed so far: `points` as `trade()`
+    /// returned them, merged) as SVG — the same as `pads chart trade`. `options` =
+    /// `{metric, component?: "max" | "roll" | "pitch" | "yaw"}`.
+    #[wasm_bindgen(js_name = tradeChartSvg)]
+    pub fn trade_chart_svg(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "TradeDefinition | string")] definition: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "TradePoint[] | string")] points: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "TradeChartOptions | string")] options: JsValue,
+        width: f64,
+        height: f64,
+    ) -> Result<String, JsValue> {
+        let d = scenario_text(&definition)?;
+        let p = scenario_text(&points)?;
+        let o = scenario_text(&options)?;
+        call_plain(|| self.inner.trade_chart_svg(&d, &p, &o, width, height))
+    }
+
     /// The sky map as SVG, `width` × `height` pixels.
     #[wasm_bindgen(js_name = skyMapSvg)]
     pub fn sky_map_svg(

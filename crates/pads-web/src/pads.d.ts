@@ -573,3 +573,130 @@ export interface CompareResult {
   goal_arcsec: number;
   notes: string[];
 }
+
+// ---------- trade studies: tradeFields(), tradePlan(), trade(), tradeScenario(), tradeChartSvg() ----------
+
+/** A metric of a design point; per-axis metrics are [roll, pitch, yaw]. */
+export type TradeMetric =
+  | "sightings_per_orbit" | "max_gap_deg" | "mean_gap_deg" | "mean_sigma_arcsec" | "rss_mean_sigma_arcsec"
+  | "worst_sigma_arcsec" | "final_bias_sigma_deg_per_h" | "budget_total_arcsec" | "pass" | "margin_arcsec";
+
+/** A value of a varied input: a number, or a name of a choice field. */
+export type TradeValue = number | string;
+
+/** A trade study: the fixed scenario, 1 to 3 varied inputs by document path, the metrics. */
+export interface TradeDefinition {
+  /** The fixed inputs (absent: the default scenario). */
+  scenario?: Scenario;
+  /** `values`: "start:stop:step", "a,b,c", or a list of numbers (names for a choice field). */
+  vary: { path: string; values: string | TradeValue[] }[];
+  /** Absent: every metric. Only what they need is computed (availability alone is fast). */
+  metrics?: TradeMetric[];
+}
+
+/** An input a study may vary (`tradeFields()`). */
+export interface TradeFieldInfo {
+  path: string;
+  label: string;
+  kind: "number" | "choice";
+  unit: string;
+  /** The field's rule (numbers): bounds, whole numbers; `allowed` is its text. */
+  rule: Omit<FieldRule, "allowed"> | null;
+  allowed: string;
+  /** The names of a choice field (empty for numbers). */
+  choices: string[];
+  /** A sensible default: "start:stop:step" or "a,b,c", and its values. */
+  default_spec: string;
+  default_values: TradeValue[];
+  /** Whether the star schedule depends on the input (points differing only in inputs where this is false share one). */
+  schedule: boolean;
+  /** The scenario's own value (the current design), when it has one. */
+  current: TradeValue | null;
+}
+
+/** One varied input of a plan. */
+export interface TradePlanAxis {
+  path: string;
+  label: string;
+  unit: string;
+  kind: "number" | "choice";
+  values: TradeValue[];
+  schedule: boolean;
+  current: TradeValue | null;
+}
+
+/** `tradePlan()`: what a study computes and how its points share work. */
+export interface TradePlan {
+  axes: TradePlanAxis[];
+  /** Values per axis; point index = row-major over the axes (the last axis fastest). */
+  shape: number[];
+  points: number;
+  metrics: TradeMetric[];
+  /** Point indices that share a star schedule (split workers along these). */
+  groups: number[][];
+  /** The fixed scenario's budget goal, arcsec (null when the scenario is invalid). */
+  goal_arcsec: number | null;
+  max_points: number;
+}
+
+/** Which points `trade()` evaluates. */
+export type TradeRange = { start: number; count: number } | { points: number[] };
+
+/** A design point's metrics (those the study asked for). */
+export interface PointMetrics {
+  sightings_per_orbit?: number;
+  max_gap_deg?: number;
+  mean_gap_deg?: number;
+  mean_sigma_arcsec?: Axes;
+  rss_mean_sigma_arcsec?: number;
+  worst_sigma_arcsec?: Axes;
+  final_bias_sigma_deg_per_h?: Axes;
+  budget_total_arcsec?: Axes;
+  pass?: boolean;
+  margin_arcsec?: Axes;
+}
+
+/** Why a point has no metrics: the first field error, and all of them. */
+export interface PointError {
+  kind: "validation" | "no_user_catalog" | "catalog";
+  field: string;
+  value: string;
+  allowed: string;
+  reason: string;
+  errors: ScenarioError[];
+}
+
+/** One design point: its metrics, or its error. */
+export type TradePoint = { index: number; values: TradeValue[] } & ({ metrics: PointMetrics } | { error: PointError });
+
+/** `trade()`: the points asked for, in that order. */
+export interface TradeChunk {
+  points: TradePoint[];
+  /** Star schedules computed for these points (the others came from earlier calls on this engine). */
+  schedules_computed: number;
+}
+
+/** `tradeChartSvg()` options. */
+export interface TradeChartOptions {
+  metric: TradeMetric;
+  /** Which axis of a per-axis metric a heat map shows (default "max": the worst). */
+  component?: "max" | "roll" | "pitch" | "yaw";
+}
+
+// ---------- designs compared: summary(), diff() ----------
+
+/** `summary()`: a design's trade metrics and summaries (a `pads batch` line without `line`). */
+export interface PointAnalysis {
+  metrics: PointMetrics;
+  availability: { sightings_per_orbit: number; max_gap_deg: number; max_gap_s: number; mean_gap_deg: number; period_s: number };
+  covariance?: {
+    fidelity: "corrected" | "seed1974"; mean_sigma_arcsec: Axes; rms_sigma_arcsec: Axes; rms_spread_arcsec: Axes;
+    max_pre_sigma_after_settle_arcsec: Axes; final_attitude_sigma_arcsec: Axes; final_bias_sigma_deg_per_h: Axes; updates: number;
+  };
+  budget?: { total_arcsec: Axes; goal_arcsec: number; margin_arcsec: Axes; meets_goal: [boolean, boolean, boolean] };
+}
+
+/** `diff()`: every summary figure of a baseline and the current design, and current − baseline. */
+export interface DiffResult {
+  rows: { figure: string; label: string; unit: string; baseline: number | null; current: number | null; delta: number | null }[];
+}

@@ -136,6 +136,30 @@ fn typescript_declarations_name_every_field() {
         &serde_json::to_value(e.montecarlo_size(mc).unwrap()).unwrap(),
         &mut all,
     );
+    // Trade studies (every metric, a valid point and an invalid one) and designs compared.
+    keys(
+        &serde_json::to_value(e.trade_fields("").unwrap()).unwrap(),
+        &mut all,
+    );
+    let study = r#"{"scenario": {"catalog": "seed1974"}, "vary": [
+        {"path": "tracker.gimbal_freedom_deg", "values": [45, 0]}]}"#;
+    keys(
+        &serde_json::to_value(e.trade_plan(study).unwrap()).unwrap(),
+        &mut all,
+    );
+    let chunk = e
+        .trade(study, r#"{"start": 0, "count": 2}"#, &mut |_, _| true)
+        .unwrap();
+    assert!(serde_json::to_string(&chunk).unwrap().contains("\"error\""));
+    keys(&serde_json::to_value(&chunk).unwrap(), &mut all);
+    keys(
+        &serde_json::to_value(e.summary(r#"{"catalog": "seed1974"}"#).unwrap()).unwrap(),
+        &mut all,
+    );
+    keys(
+        &serde_json::to_value(e.diff("", r#"{"catalog": "seed1974"}"#).unwrap()).unwrap(),
+        &mut all,
+    );
     // The epoch's inner fields are opaque in the declarations (`epoch: unknown`).
     let epoch_keys: BTreeSet<String> = {
         let mut s = BTreeSet::new();

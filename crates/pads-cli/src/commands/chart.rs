@@ -35,6 +35,9 @@ pub enum Kind {
     EncoderHistogram,
     /// Encoder coarse error vs gimbal angle (report Figs. 2-2, 2-3).
     EncoderError,
+    /// A trade study (`--vary PATH=SPEC`, 1–3 inputs; `--metric`): a metric against one input,
+    /// a heat map over two with the pass/fail boundary, small multiples over three.
+    Trade,
 }
 
 /// Arguments.
@@ -57,6 +60,16 @@ pub struct Args {
     /// Encoder document of the `encoder-*` charts (JSON; `-` or absent: standard input).
     #[arg(long, value_name = "FILE")]
     pub config: Option<std::path::PathBuf>,
+    /// The study of a `trade` chart.
+    #[command(flatten)]
+    pub study: crate::commands::trade::StudyArgs,
+    /// The metric a `trade` chart draws.
+    #[arg(long, default_value = "budget_total_arcsec")]
+    pub metric: String,
+    /// The axis of a per-axis metric a `trade` heat map shows: max (the worst), roll, pitch,
+    /// yaw.
+    #[arg(long, default_value = "max")]
+    pub component: String,
 }
 
 fn chart_error(e: ChartError) -> CliError {
@@ -82,6 +95,9 @@ pub fn run(args: Args) -> Result<(), CliError> {
         }
         .map_err(chart_error)?;
         return write_svg(&svg);
+    }
+    if args.kind == Kind::Trade {
+        return trade_chart(&args, size);
     }
     let scenario = read_resolved(args.input.scenario.as_deref())?;
     let user = read_user_catalog(args.input.catalog_csv.as_deref())?;
@@ -115,12 +131,39 @@ pub fn run(args: Args) -> Result<(), CliError> {
             pads_charts::attitude::covariance_history_svg(&scenario, &c, size)
         }
         Kind::Gyro => pads_charts::gyro::gyro_model_svg(&scenario.gyro, size),
-        // Drawn from the encoder document, above.
-        Kind::EncoderHistogram | Kind::EncoderError => {
+        // Drawn from the encoder document or the study, above.
+        Kind::EncoderHistogram | Kind::EncoderError | Kind::Trade => {
             return Err(CliError::Io("an encoder chart needs --config".into()));
         }
     }
     .map_err(chart_error)?;
+    write_svg(&svg)
+}
+
+/// The chart of a trade study (evaluated on `--jobs` threads).
+fn trade_chart(args: &Args, size: ChartSize) -> Result<(), CliError> {
+    use pads_charts::trade::{ChartPoint, TradeChartOptions};
+    let options: TradeChartOptions = serde_json::from_value(serde_json::json!({
+        "metric": args.metric, "component": args.component
+    }))
+    .map_err(|e| {
+        CliError::Input(
+            pads_core::ScenarioError::new(
+                "--metric/--component",
+                format!("{} {}", args.metric, args.component),
+                "a metric name (pads trade --help) and max, roll, pitch or yaw",
+                e.to_string(),
+            )
+            .into(),
+        )
+    })?;
+    let study = crate::commands::trade::study(&args.study, args.input.scenario.as_deref())?;
+    let user = read_user_catalog(args.input.catalog_csv.as_deref())?;
+    let all: Vec<usize> = (0..study.points()).collect();
+    let (points, _) = crate::commands::trade::run_study(&study, &all, user, args.study.jobs);
+    let points: Vec<ChartPoint> = points.iter().map(ChartPoint::from).collect();
+    let svg = pads_charts::trade::trade_chart_svg(&study.plan(), &points, &options, size)
+        .map_err(chart_error)?;
     write_svg(&svg)
 }
 

@@ -1,12 +1,14 @@
 //! One module per subcommand; each parses its arguments and delegates to pads-core.
 
 pub mod availability;
+pub mod batch;
 pub mod budget;
 pub mod calibration;
 pub mod catalog;
 pub mod chart;
 pub mod compare;
 pub mod covariance;
+pub mod diff;
 pub mod encoder;
 pub mod io_args;
 pub mod montecarlo;

@@ -92,8 +92,7 @@ pub fn summarise(
         dense_points,
         ..RunOptions::default()
     };
-    let cov = super::covariance(&s, &schedule, &options)?;
-    let b = super::budget(&s, &schedule)?;
+    let (cov, b) = super::covariance_and_budget(&s, &schedule, &options)?;
     if kind == TrackerKind::FixedHead {
         notes.push(
             "budget: the default star-tracker bias and random rows are the report's gimballed \

@@ -8,11 +8,11 @@
 //! arguments. An [`Analysis`] computes availability at once and its schedule, covariance run
 //! and budget when first asked for. Engines are independent: several may coexist.
 
-use super::{compare, fidelity_variant, kind_schedule, schedule_prepared};
+use super::{compare, fidelity_variant, kind_schedule, schedule_prepared, trade};
 use crate::availability::{self, AvailabilityResult};
 use crate::budget::BudgetResult;
 use crate::catalog::{Catalog, CatalogInfo, PreparedCatalog};
-use crate::covariance::{CovarianceResult, RunOptions, Schedule};
+use crate::covariance::{CovarianceResult, RunOptions, RunTrace, Schedule};
 use crate::encoder::{EncoderInput, EncoderResult};
 use crate::error::{PadsError, ScenarioError, ValidationErrors};
 use crate::fidelity::Fidelity;
@@ -148,6 +148,8 @@ pub struct Analysis {
     pub availability: AvailabilityResult,
     schedule: OnceCell<Rc<Schedule>>,
     covariance: OnceCell<Result<Rc<CovarianceResult>, EngineError>>,
+    /// The covariance run's replay trace, until the budget has used it.
+    trace: RefCell<Option<RunTrace>>,
     budget: OnceCell<Result<Rc<BudgetResult>, EngineError>>,
 }
 
@@ -161,6 +163,7 @@ impl Analysis {
             availability,
             schedule: OnceCell::new(),
             covariance: OnceCell::new(),
+            trace: RefCell::new(None),
             budget: OnceCell::new(),
         }
     }
@@ -180,24 +183,39 @@ impl Analysis {
             .clone()
     }
 
-    /// The covariance run over the scenario's duration, with the dense σ(t) history.
+    /// The covariance run over the scenario's duration, with the dense σ(t) history (its
+    /// replay trace kept for [`Self::budget`]).
     pub fn covariance(&self) -> Result<Rc<CovarianceResult>, EngineError> {
         self.covariance
             .get_or_init(|| {
-                super::covariance(&self.resolved, &self.schedule(), &RunOptions::default())
-                    .map(Rc::new)
-                    .map_err(EngineError::from)
+                let (c, trace) = super::covariance_traced(
+                    &self.resolved,
+                    &self.schedule(),
+                    &RunOptions::default(),
+                )?;
+                if self.budget.get().is_none() {
+                    *self.trace.borrow_mut() = Some(trace);
+                }
+                Ok(Rc::new(c))
             })
             .clone()
     }
 
-    /// The error budget (report Table 3-2) with its covariance contributions.
+    /// The error budget (report Table 3-2) with its covariance contributions, split from the
+    /// covariance run's trace (the run is not repeated; the result is [`super::budget`]'s).
     pub fn budget(&self) -> Result<Rc<BudgetResult>, EngineError> {
         self.budget
             .get_or_init(|| {
-                super::budget(&self.resolved, &self.schedule())
-                    .map(Rc::new)
-                    .map_err(EngineError::from)
+                // A failed covariance run leaves no trace: the budget then runs its own filter
+                // (and reports its own error, as `pads budget` would).
+                let _ = self.covariance();
+                let trace = self.trace.borrow_mut().take();
+                let schedule = self.schedule();
+                let b = match trace {
+                    Some(t) => super::budget_from_trace(&self.resolved, &schedule, &t),
+                    None => super::budget(&self.resolved, &schedule),
+                };
+                b.map(Rc::new).map_err(EngineError::from)
             })
             .clone()
     }
@@ -242,6 +260,8 @@ pub struct MonteCarloSize {
 pub struct Engine {
     cache: ResultCache,
     user: RefCell<Option<Arc<Catalog>>>,
+    /// Trade studies' schedules and quadrature nodes, kept between the pieces of a study.
+    trade: RefCell<trade::TradeCache>,
 }
 
 impl Default for Engine {
@@ -261,6 +281,7 @@ impl Engine {
         Self {
             cache: ResultCache::new(CACHE_ENTRIES),
             user: RefCell::new(None),
+            trade: RefCell::new(trade::TradeCache::new()),
         }
     }
 
@@ -301,6 +322,7 @@ impl Engine {
         if !same {
             // Every cached result may refer to the old catalog: drop them all.
             self.cache.clear();
+            self.trade.borrow_mut().clear();
             *self.user.borrow_mut() = Some(parsed);
         }
         Ok(info)
@@ -311,6 +333,7 @@ impl Engine {
     pub fn clear_user_catalog(&self) {
         if self.user.borrow_mut().take().is_some() {
             self.cache.clear();
+            self.trade.borrow_mut().clear();
         }
     }
 
@@ -401,6 +424,113 @@ impl Engine {
             updates: a.schedule().updates_until(a.resolved.filter.duration_s),
             max_steps: montecarlo::MAX_STEPS,
             max_updates: montecarlo::MAX_UPDATES,
+        })
+    }
+
+    /// The summary figures of a scenario — the trade metrics and the availability, covariance
+    /// and budget summaries, as `pads batch` prints them — from its cached analysis.
+    pub fn summary(&self, scenario: &Scenario) -> Result<trade::PointAnalysis, EngineError> {
+        let a = self.analysis(scenario)?;
+        let schedule = a.schedule();
+        let r = &a.resolved;
+        let single = r.tracker_kinds.kind == crate::tracker::kinds::TrackerKind::SingleGimbal
+            && r.schedule.is_none();
+        let av = trade::availability_summary(single.then_some(&a.availability), &schedule);
+        let cov = a.covariance()?;
+        let bud = a.budget()?;
+        Ok(trade::PointAnalysis::of(
+            &crate::scenario::trade::Metric::ALL,
+            &av,
+            Some(&cov),
+            Some(&bud),
+        ))
+    }
+
+    /// Two designs figure by figure: baseline, current and current − baseline.
+    pub fn diff(
+        &self,
+        baseline: &Scenario,
+        current: &Scenario,
+    ) -> Result<super::diff::DiffResult, EngineError> {
+        Ok(super::diff::diff(
+            &self.summary(baseline)?,
+            &self.summary(current)?,
+        ))
+    }
+
+    /// The inputs a trade study may vary, with `scenario`'s value of each
+    /// ([`trade::field_infos`]).
+    pub fn trade_fields(&self, scenario: &Scenario) -> Vec<trade::TradeFieldInfo> {
+        trade::field_infos(scenario)
+    }
+
+    /// The plan of a trade study: its axes, its points and the groups of points that share a
+    /// schedule (definition errors name `vary[i]`, `metrics`, `trade.points`).
+    pub fn trade_plan(
+        &self,
+        definition: &crate::scenario::trade::TradeDefinition,
+    ) -> Result<trade::TradePlan, EngineError> {
+        Ok(trade::TradeStudy::new(definition)?.plan())
+    }
+
+    /// The scenario document of point `index` of a study (to load a design into the controls).
+    pub fn trade_point_scenario(
+        &self,
+        definition: &crate::scenario::trade::TradeDefinition,
+        index: usize,
+    ) -> Result<Scenario, EngineError> {
+        let study = trade::TradeStudy::new(definition)?;
+        if index >= study.points() {
+            return Err(EngineError::Argument(ScenarioError::new(
+                "index",
+                index.to_string(),
+                format!("0 ≤ x < {} (the study's points)", study.points()),
+                "outside the study",
+            )));
+        }
+        Ok(study.point_scenario(index)?)
+    }
+
+    /// Points `range` of a trade study, each with its metrics or its error (a point's result
+    /// is the same whichever engine computes it, and with whatever else). The prepared
+    /// catalogs come from the engine's cache; the schedules of the last groups and the split's
+    /// quadrature nodes are kept for the next piece. `progress(done, total)` after each point;
+    /// `false` cancels.
+    pub fn trade(
+        &self,
+        definition: &crate::scenario::trade::TradeDefinition,
+        range: &trade::TradeRange,
+        progress: &mut dyn FnMut(u32, u32) -> bool,
+    ) -> Result<trade::TradeChunk, EngineError> {
+        let study = trade::TradeStudy::new(definition)?;
+        let indices = range
+            .indices(study.points())
+            .map_err(EngineError::Argument)?;
+        let catalogs = |r: &ResolvedScenario| -> Result<Arc<PreparedCatalog>, PadsError> {
+            self.prepared(r)
+                .map(|p| Arc::clone(&p))
+                .map_err(|e| match e {
+                    EngineError::Pads(p) => p,
+                    other => {
+                        PadsError::from(ScenarioError::new("catalog", "", "", other.to_string()))
+                    }
+                })
+        };
+        let cache = std::mem::take(&mut *self.trade.borrow_mut());
+        let before = cache.schedules_computed;
+        let mut context = trade::EvalContext::with_cache(&catalogs, 1, cache);
+        let result = study.run(&indices, &mut context, &mut |done, total| {
+            progress(done as u32, total as u32)
+        });
+        let computed = context.cache.schedules_computed - before;
+        *self.trade.borrow_mut() = context.cache;
+        let points = result.map_err(|c| EngineError::Cancelled {
+            done: c.done as u32,
+            total: c.total as u32,
+        })?;
+        Ok(trade::TradeChunk {
+            points,
+            schedules_computed: computed,
         })
     }
 

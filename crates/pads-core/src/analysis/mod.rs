@@ -11,10 +11,13 @@
 //! - [`compare`]: the three tracker kinds on one scenario.
 //! - [`report1974`]: the report's printed cases recomputed.
 //! - [`table_trade`]: report Table 3-1 style trade tables of availability.
+//! - [`trade`]: trade studies over 1–3 inputs (every metric of every design point, the work
+//!   points share done once, natively on every core); [`diff`]: two designs figure by figure.
 //! - [`Engine`]: a stateful engine (prepared catalogs, a user catalog, a result cache) for
 //!   interactive callers — the page's `Pads` class.
 
 pub mod compare;
+pub mod diff;
 mod engine;
 pub mod report1974;
 pub mod table_trade;
@@ -253,6 +256,35 @@ pub fn covariance(
     covariance::run_with(&scenario.covariance_config(), schedule, options).map_err(in_document)
 }
 
+/// The covariance run of `scenario` over `schedule` with its replay trace (for
+/// [`budget_from_trace`]); the run is exactly [`covariance`]'s.
+pub fn covariance_traced(
+    scenario: &ResolvedScenario,
+    schedule: &Schedule,
+    options: &RunOptions,
+) -> Result<(CovarianceResult, covariance::RunTrace), PadsError> {
+    covariance::run_traced(&scenario.covariance_config(), schedule, options).map_err(in_document)
+}
+
+/// The error budget of `scenario` over `schedule` with its covariance rows split from `trace`,
+/// the trace of the scenario's covariance run ([`covariance_traced`]) — exactly [`budget`]'s
+/// result, without running the filter again (a 1974-fidelity run's trace cannot be replayed:
+/// the budget then runs its own corrected filter, as [`budget`] does).
+pub fn budget_from_trace(
+    scenario: &ResolvedScenario,
+    schedule: &Schedule,
+    trace: &covariance::RunTrace,
+) -> Result<BudgetResult, PadsError> {
+    let config = scenario.covariance_config();
+    budget::compute_with_trace(
+        &budget_sources(scenario, &config),
+        &scenario.budget,
+        schedule,
+        trace,
+    )
+    .map_err(in_document)
+}
+
 /// The covariance run of `scenario` over `schedule` and its error budget, from one run of the
 /// filter: the budget's source split replays that run's trace. Both are exactly what
 /// [`covariance`] and [`budget`] give.
@@ -261,15 +293,8 @@ pub fn covariance_and_budget(
     schedule: &Schedule,
     options: &RunOptions,
 ) -> Result<(CovarianceResult, BudgetResult), PadsError> {
-    let config = scenario.covariance_config();
-    let (cov, trace) = covariance::run_traced(&config, schedule, options).map_err(in_document)?;
-    let b = budget::compute_with_trace(
-        &budget_sources(scenario, &config),
-        &scenario.budget,
-        schedule,
-        &trace,
-    )
-    .map_err(in_document)?;
+    let (cov, trace) = covariance_traced(scenario, schedule, options)?;
+    let b = budget_from_trace(scenario, schedule, &trace)?;
     Ok((cov, b))
 }
 

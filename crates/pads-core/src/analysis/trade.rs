@@ -19,9 +19,6 @@
 //! `pads covariance` (mean σ, largest pre-update σ after settling, final bias σ) and
 //! `pads budget` (total, margin, pass) for the point's scenario — equal, not close (tested).
 
-// A point's error is a result like its metrics (kept per point in result lists): not boxed.
-#![allow(clippy::result_large_err)]
-
 use super::{budget_sources, compare, in_document, schedule_inputs, schedule_prepared};
 use crate::availability::{self, AvailabilityResult};
 use crate::budget::{self, BudgetResult, SplitMemo};
@@ -110,19 +107,15 @@ impl PointMetrics {
     }
 }
 
-/// Why a point (or a batch line) has no result: the first field error flattened, and all.
+/// Why a point (or a batch line) has no result: the first field error (field, value, allowed,
+/// reason) flattened, and all.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct PointError {
     /// "validation", "no_user_catalog" or "catalog".
     pub kind: String,
-    /// The field (document path).
-    pub field: String,
-    /// The offending value.
-    pub value: String,
-    /// What is allowed.
-    pub allowed: String,
-    /// Why it is refused.
-    pub reason: String,
+    /// The first field error.
+    #[serde(flatten)]
+    pub first: Box<ScenarioError>,
     /// Every field error (the first is the one above).
     pub errors: Vec<ScenarioError>,
 }
@@ -135,10 +128,7 @@ impl PointError {
             .unwrap_or_else(|| ScenarioError::new("(document)", "", "", "invalid"));
         Self {
             kind: kind.into(),
-            field: first.field,
-            value: first.value,
-            allowed: first.allowed,
-            reason: first.reason,
+            first: Box::new(first),
             errors,
         }
     }
@@ -314,6 +304,126 @@ pub struct TradePlan {
     pub goal_arcsec: Option<f64>,
     /// [`MAX_TRADE_POINTS`].
     pub max_points: usize,
+}
+
+/// An input a study may vary, as a control shows it (`tradeFields()`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TradeFieldInfo {
+    /// Document path.
+    pub path: String,
+    /// Label.
+    pub label: String,
+    /// Numbers or names.
+    pub kind: FieldKind,
+    /// Unit ("" for choices and dimensionless fields).
+    pub unit: String,
+    /// The rule of a numeric field: bounds, whole numbers, the allowed range as text.
+    pub rule: Option<crate::rules::FieldRule>,
+    /// The allowed values as text ("0 < x ≤ 180 deg", or the names).
+    pub allowed: String,
+    /// The names of a choice field.
+    pub choices: Vec<String>,
+    /// A sensible default: `"start:stop:step"` or a comma list.
+    pub default_spec: String,
+    /// That default's values.
+    pub default_values: Vec<TradeValue>,
+    /// Whether the star schedule depends on the field.
+    pub schedule: bool,
+    /// The scenario's own value, when it has one (and is valid).
+    pub current: Option<TradeValue>,
+}
+
+/// Every input a study may vary, with `scenario`'s value of each.
+pub fn field_infos(scenario: &crate::Scenario) -> Vec<TradeFieldInfo> {
+    let resolved = scenario.resolve().ok();
+    crate::scenario::trade::trade_fields()
+        .iter()
+        .map(|f| TradeFieldInfo {
+            path: f.path.into(),
+            label: f.label.into(),
+            kind: f.kind,
+            unit: f.unit().into(),
+            rule: f.rule.copied(),
+            allowed: match f.rule {
+                Some(r) => r.allowed(),
+                None => format!("one of {}", f.choices.join(", ")),
+            },
+            choices: f.choices.iter().map(|c| c.to_string()).collect(),
+            default_spec: f.default_values.into(),
+            default_values: f.default_list(),
+            schedule: f.schedule,
+            current: resolved.as_ref().and_then(|r| f.current(scenario, r)),
+        })
+        .collect()
+}
+
+/// Which points of a study to evaluate: `{start, count}` in grid order, or a list of indices
+/// (a group of the plan).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged, deny_unknown_fields)]
+pub enum TradeRange {
+    /// Points start, start + 1, …, start + count − 1.
+    Span {
+        /// First point.
+        start: usize,
+        /// Number of points.
+        count: usize,
+    },
+    /// These points, in this order.
+    Points {
+        /// Point indices.
+        points: Vec<usize>,
+    },
+}
+
+impl TradeRange {
+    /// The point indices, each checked against a study of `points` points.
+    pub fn indices(&self, points: usize) -> Result<Vec<usize>, ScenarioError> {
+        match self {
+            Self::Span { start, count } => {
+                let end = start
+                    .checked_add(*count)
+                    .filter(|&e| e <= points)
+                    .ok_or_else(|| {
+                        ScenarioError::new(
+                            "range",
+                            format!("start {start}, count {count}"),
+                            format!("start + count ≤ {points} (the study's points)"),
+                            "outside the study",
+                        )
+                    })?;
+                Ok((*start..end).collect())
+            }
+            Self::Points { points: list } => {
+                if list.len() > MAX_TRADE_POINTS {
+                    return Err(ScenarioError::new(
+                        "range.points",
+                        format!("{} points", list.len()),
+                        format!("at most {MAX_TRADE_POINTS}"),
+                        "too many points",
+                    ));
+                }
+                if let Some((i, &p)) = list.iter().enumerate().find(|(_, p)| **p >= points) {
+                    return Err(ScenarioError::new(
+                        format!("range.points[{i}]"),
+                        p.to_string(),
+                        format!("0 ≤ x < {points} (the study's points)"),
+                        "outside the study",
+                    ));
+                }
+                Ok(list.clone())
+            }
+        }
+    }
+}
+
+/// Evaluated points of a study (`trade()`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TradeChunk {
+    /// The points asked for, in that order.
+    pub points: Vec<TradePoint>,
+    /// Star schedules computed for them (the others came from earlier calls).
+    pub schedules_computed: usize,
 }
 
 /// A checked study: the definition, its grid and its groups.
@@ -526,27 +636,59 @@ pub struct GroupWork {
     availability: AvailabilitySummary,
 }
 
-/// Largest number of group results an [`EvalContext`] keeps between calls.
-const CONTEXT_GROUPS: usize = 32;
+/// Largest number of group results a [`TradeCache`] keeps between calls.
+const CACHE_GROUPS: usize = 32;
 
-/// The shared work of evaluations: where catalogs come from, how many threads, and the groups'
-/// schedules and the split's quadrature nodes kept between calls (a page worker asks for a
-/// study in pieces).
-pub struct EvalContext<'a> {
-    catalogs: &'a CatalogProvider<'a>,
-    jobs: usize,
+/// Work kept between evaluations (a page worker asks for a study in pieces): the schedules of
+/// the last groups and the source split's quadrature nodes of the last one. A pure cache.
+#[derive(Debug, Default)]
+pub struct TradeCache {
     groups: Vec<Arc<GroupWork>>,
     memo: (Option<Arc<GroupWork>>, SplitMemo),
     /// Schedules computed so far.
     pub schedules_computed: usize,
 }
 
+impl TradeCache {
+    /// An empty cache.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Forgets everything (a catalog the schedules came from was replaced).
+    pub fn clear(&mut self) {
+        *self = Self {
+            schedules_computed: self.schedules_computed,
+            ..Self::default()
+        };
+    }
+
+    fn cached(&self, key: &ResolvedScenario) -> Option<Arc<GroupWork>> {
+        self.groups.iter().find(|g| g.key == *key).cloned()
+    }
+
+    fn keep(&mut self, g: Arc<GroupWork>) {
+        if self.groups.len() >= CACHE_GROUPS {
+            self.groups.remove(0);
+        }
+        self.groups.push(g);
+    }
+}
+
+/// How an evaluation runs: where prepared catalogs come from, on how many threads, and the
+/// work kept between calls.
+pub struct EvalContext<'a> {
+    catalogs: &'a CatalogProvider<'a>,
+    jobs: usize,
+    /// The work kept between calls.
+    pub cache: TradeCache,
+}
+
 impl std::fmt::Debug for EvalContext<'_> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("EvalContext")
             .field("jobs", &self.jobs)
-            .field("groups", &self.groups.len())
-            .field("schedules_computed", &self.schedules_computed)
+            .field("cache", &self.cache)
             .finish()
     }
 }
@@ -555,12 +697,15 @@ impl<'a> EvalContext<'a> {
     /// A context taking prepared catalogs from `catalogs`, on `jobs` threads (1: this thread;
     /// 0: every core; more than 1 needs the `parallel` feature, else runs on this thread).
     pub fn new(catalogs: &'a CatalogProvider<'a>, jobs: usize) -> Self {
+        Self::with_cache(catalogs, jobs, TradeCache::new())
+    }
+
+    /// [`Self::new`] with the work kept from earlier calls.
+    pub fn with_cache(catalogs: &'a CatalogProvider<'a>, jobs: usize, cache: TradeCache) -> Self {
         Self {
             catalogs,
             jobs,
-            groups: Vec::new(),
-            memo: (None, SplitMemo::new()),
-            schedules_computed: 0,
+            cache,
         }
     }
 
@@ -575,17 +720,6 @@ impl<'a> EvalContext<'a> {
         }
         #[cfg(not(all(feature = "parallel", not(target_arch = "wasm32"))))]
         1
-    }
-
-    fn cached(&self, key: &ResolvedScenario) -> Option<Arc<GroupWork>> {
-        self.groups.iter().find(|g| g.key == *key).cloned()
-    }
-
-    fn keep(&mut self, g: Arc<GroupWork>) {
-        if self.groups.len() >= CONTEXT_GROUPS {
-            self.groups.remove(0);
-        }
-        self.groups.push(g);
     }
 }
 
@@ -625,7 +759,7 @@ fn schedule_prepared_user(r: &ResolvedScenario) -> Schedule {
 
 /// The availability figures: the single gimbal's (`pads availability`), or the schedule's
 /// measurements and largest interval (`pads compare`).
-fn availability_summary(
+pub fn availability_summary(
     a: Option<&AvailabilityResult>,
     schedule: &Schedule,
 ) -> AvailabilitySummary {
@@ -688,46 +822,78 @@ fn analyse_point(
             }
         }
     }
-    let a = &g.availability;
-    let mut m = PointMetrics::default();
-    for metric in metrics {
-        match metric {
-            Metric::SightingsPerOrbit => m.sightings_per_orbit = Some(a.sightings_per_orbit),
-            Metric::MaxGapDeg => m.max_gap_deg = Some(a.max_gap_deg),
-            Metric::MeanGapDeg => m.mean_gap_deg = Some(a.mean_gap_deg),
-            Metric::MeanSigmaArcsec => {
-                m.mean_sigma_arcsec = cov.as_ref().map(|c| c.mean_sigma_arcsec)
+    Ok(PointAnalysis::of(
+        metrics,
+        &g.availability,
+        cov.as_ref(),
+        bud.as_ref(),
+    ))
+}
+
+impl PointAnalysis {
+    /// The analysis of a point from its parts: `metrics` from the availability figures, the
+    /// covariance run and the budget (what a metric needs and is absent stays absent).
+    pub fn of(
+        metrics: &[Metric],
+        availability: &AvailabilitySummary,
+        cov: Option<&CovarianceResult>,
+        bud: Option<&BudgetResult>,
+    ) -> Self {
+        let a = availability;
+        let mut m = PointMetrics::default();
+        for metric in metrics {
+            match metric {
+                Metric::SightingsPerOrbit => m.sightings_per_orbit = Some(a.sightings_per_orbit),
+                Metric::MaxGapDeg => m.max_gap_deg = Some(a.max_gap_deg),
+                Metric::MeanGapDeg => m.mean_gap_deg = Some(a.mean_gap_deg),
+                Metric::MeanSigmaArcsec => m.mean_sigma_arcsec = cov.map(|c| c.mean_sigma_arcsec),
+                Metric::RssMeanSigmaArcsec => {
+                    m.rss_mean_sigma_arcsec = cov.map(|c| {
+                        let s = c.mean_sigma_arcsec;
+                        (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]).sqrt()
+                    })
+                }
+                Metric::WorstSigmaArcsec => {
+                    m.worst_sigma_arcsec = cov.map(|c| c.max_pre_sigma_after_settle_arcsec)
+                }
+                Metric::FinalBiasSigmaDegPerH => {
+                    m.final_bias_sigma_deg_per_h = cov.map(|c| c.final_bias_sigma_deg_per_h)
+                }
+                Metric::BudgetTotalArcsec => m.budget_total_arcsec = bud.map(|b| b.total_arcsec),
+                Metric::Pass => m.pass = bud.map(|b| b.meets_goal.iter().all(|&x| x)),
+                Metric::MarginArcsec => m.margin_arcsec = bud.map(|b| b.margin_arcsec),
             }
-            Metric::RssMeanSigmaArcsec => {
-                m.rss_mean_sigma_arcsec = cov.as_ref().map(|c| {
-                    let s = c.mean_sigma_arcsec;
-                    (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]).sqrt()
-                })
-            }
-            Metric::WorstSigmaArcsec => {
-                m.worst_sigma_arcsec = cov.as_ref().map(|c| c.max_pre_sigma_after_settle_arcsec)
-            }
-            Metric::FinalBiasSigmaDegPerH => {
-                m.final_bias_sigma_deg_per_h = cov.as_ref().map(|c| c.final_bias_sigma_deg_per_h)
-            }
-            Metric::BudgetTotalArcsec => {
-                m.budget_total_arcsec = bud.as_ref().map(|b| b.total_arcsec)
-            }
-            Metric::Pass => m.pass = bud.as_ref().map(|b| b.meets_goal.iter().all(|&x| x)),
-            Metric::MarginArcsec => m.margin_arcsec = bud.as_ref().map(|b| b.margin_arcsec),
+        }
+        Self {
+            metrics: m,
+            availability: a.clone(),
+            covariance: cov.map(CovarianceSummary::of),
+            budget: bud.map(|b| BudgetSummary {
+                total_arcsec: b.total_arcsec,
+                goal_arcsec: b.goal_arcsec,
+                margin_arcsec: b.margin_arcsec,
+                meets_goal: b.meets_goal,
+            }),
         }
     }
-    Ok(PointAnalysis {
-        metrics: m,
-        availability: a.clone(),
-        covariance: cov.as_ref().map(CovarianceSummary::of),
-        budget: bud.as_ref().map(|b| BudgetSummary {
-            total_arcsec: b.total_arcsec,
-            goal_arcsec: b.goal_arcsec,
-            margin_arcsec: b.margin_arcsec,
-            meets_goal: b.meets_goal,
-        }),
+}
+
+/// The full analysis of one scenario (every metric), as a batch line gets it.
+pub fn analyse(
+    resolved: ResolvedScenario,
+    catalogs: &CatalogProvider<'_>,
+) -> Result<PointAnalysis, PointError> {
+    let mut context = EvalContext::new(catalogs, 1);
+    let job = PointJob {
+        resolved: Ok(resolved),
+        group: 0,
+    };
+    evaluate(vec![job], MetricNeeds::Budget, &mut context, &mut |_, _| {
+        true
     })
+    .map_err(|_| PointError::from(PadsError::NoUserCatalog))?
+    .pop()
+    .expect("one job, one result")
 }
 
 /// The metrics a [`MetricNeeds`] level computes (every metric up to it).
@@ -781,24 +947,15 @@ pub fn evaluate_metrics(
     let threads = context.threads();
     let mut done = 0;
     for batch in order.chunks(BATCH_POINTS) {
-        // Units: consecutive points with equal schedule inputs (the hint only orders them).
-        let mut keys: Vec<(usize, ResolvedScenario)> = Vec::new();
+        // Units: consecutive points with equal schedule inputs (the hint only orders them); an
+        // invalid point is a unit of its own (its result is its error).
+        let mut keys: Vec<Option<ResolvedScenario>> = Vec::new();
         let mut units: Vec<Unit> = Vec::new();
         for &i in batch {
-            let r = match &jobs[i].resolved {
-                Ok(r) => r,
-                Err(e) => {
-                    out[i] = Some(Err(e.clone()));
-                    continue;
-                }
-            };
-            let key = schedule_inputs(r);
-            let same = units.last().is_some_and(|u| {
-                u.jobs.len() < UNIT_POINTS
-                    && keys
-                        .last()
-                        .is_some_and(|(first, k)| *first == u.first && *k == key)
-            });
+            let key = jobs[i].resolved.as_ref().ok().map(schedule_inputs);
+            let same = key.is_some()
+                && units.last().is_some_and(|u| u.jobs.len() < UNIT_POINTS)
+                && keys.last().is_some_and(|k| *k == key);
             if same {
                 units.last_mut().expect("a unit").jobs.push(i);
             } else {
@@ -806,10 +963,10 @@ pub fn evaluate_metrics(
                     first: i,
                     jobs: vec![i],
                 });
-                keys.push((i, key));
+                keys.push(key);
             }
         }
-        let works = group_works(&jobs, &keys, context);
+        let works = group_works(&jobs, &units, &keys, context);
         if threads > 1 {
             #[cfg(all(feature = "parallel", not(target_arch = "wasm32")))]
             for (i, r) in parallel_units(&jobs, &units, &works, metrics, threads) {
@@ -821,21 +978,21 @@ pub fn evaluate_metrics(
             }
             continue;
         }
-        let errors = batch.len() - units.iter().map(|u| u.jobs.len()).sum::<usize>();
-        done += errors;
         for (u, work) in units.iter().zip(&works) {
             let shared = work.as_ref().ok();
-            if !context
-                .memo
-                .0
-                .as_ref()
-                .zip(shared)
-                .is_some_and(|(a, b)| Arc::ptr_eq(a, b))
+            if shared.is_some()
+                && !context
+                    .cache
+                    .memo
+                    .0
+                    .as_ref()
+                    .zip(shared)
+                    .is_some_and(|(a, b)| Arc::ptr_eq(a, b))
             {
-                context.memo = (shared.cloned(), SplitMemo::new());
+                context.cache.memo = (shared.cloned(), SplitMemo::new());
             }
             for &i in &u.jobs {
-                out[i] = Some(point(&jobs[i], work, metrics, &mut context.memo.1));
+                out[i] = Some(point(&jobs[i], work, metrics, &mut context.cache.memo.1));
                 done += 1;
                 if !progress(done, total) {
                     return Err(Cancelled { done, total });
@@ -861,30 +1018,36 @@ fn point(
     analyse_point(r, work, metrics, memo).map_err(PointError::from)
 }
 
-/// The work of each unit (given by its first point and key): from the context's cache, or
-/// computed with its prepared catalog (in parallel when running on several threads). A
-/// catalog that cannot be had (no user catalog loaded) is the error of the unit's points.
+/// The work of each unit (`keys`: its schedule inputs; none for an invalid point): from the
+/// context's cache, or computed with its prepared catalog (in parallel when running on several
+/// threads). A catalog that cannot be had (no user catalog loaded) is the error of the unit's
+/// points.
 fn group_works(
     jobs: &[PointJob],
-    keys: &[(usize, ResolvedScenario)],
+    units: &[Unit],
+    keys: &[Option<ResolvedScenario>],
     context: &mut EvalContext<'_>,
 ) -> Vec<Result<Arc<GroupWork>, PadsError>> {
     let mut todo: Vec<(usize, ResolvedScenario, Option<Arc<PreparedCatalog>>)> = Vec::new();
     let mut failed: Vec<(ResolvedScenario, PadsError)> = Vec::new();
-    for (i, key) in keys {
-        if context.cached(key).is_some()
+    for (u, key) in units.iter().zip(keys) {
+        let Some(key) = key else { continue };
+        if context.cache.cached(key).is_some()
             || todo.iter().any(|(_, k, _)| k == key)
             || failed.iter().any(|(k, _)| k == key)
         {
             continue;
         }
-        let r = jobs[*i].resolved.as_ref().expect("a unit's point is valid");
+        let r = jobs[u.first]
+            .resolved
+            .as_ref()
+            .expect("a unit with a key is valid");
         if r.schedule.is_some() {
-            todo.push((*i, key.clone(), None));
+            todo.push((u.first, key.clone(), None));
             continue;
         }
         match (context.catalogs)(r) {
-            Ok(p) => todo.push((*i, key.clone(), Some(p))),
+            Ok(p) => todo.push((u.first, key.clone(), Some(p))),
             Err(e) => failed.push((key.clone(), e)),
         }
     }
@@ -892,27 +1055,27 @@ fn group_works(
         .into_iter()
         .map(Arc::new)
         .collect();
-    context.schedules_computed += computed.len();
-    keys.iter()
-        .map(|(_, key)| {
+    context.cache.schedules_computed += computed.len();
+    let works: Vec<Result<Arc<GroupWork>, PadsError>> = keys
+        .iter()
+        .map(|key| {
+            // An invalid point's unit: never used (the point's own error is its result).
+            let Some(key) = key else {
+                return Err(PadsError::NoUserCatalog);
+            };
             if let Some(g) = computed.iter().find(|g| g.key == *key) {
                 return Ok(g.clone());
             }
             if let Some((_, e)) = failed.iter().find(|(k, _)| k == key) {
                 return Err(e.clone());
             }
-            Ok(context.cached(key).expect("cached or computed above"))
+            Ok(context.cache.cached(key).expect("cached or computed above"))
         })
-        .collect::<Vec<_>>()
-        .into_iter()
-        .inspect(|w| {
-            if let Ok(g) = w {
-                if context.cached(&g.key).is_none() {
-                    context.keep(g.clone());
-                }
-            }
-        })
-        .collect()
+        .collect();
+    for g in computed {
+        context.cache.keep(g);
+    }
+    works
 }
 
 fn compute_groups(

@@ -353,7 +353,7 @@ pub static TRADE_FIELDS: &[TradeField] = &[
         "orbit.altitude_km",
         "Orbit altitude",
         o::ALTITUDE_KM,
-        "500:35786:5000",
+        "1000:36000:5000",
         true,
         &["orbit.preset", "orbit.radius_km"],
         |_, r| num(r.orbit.altitude_km())
