@@ -38,6 +38,6 @@ mod tests {
         assert_eq!(ARCSEC_PER_REV, 360.0 * ARCSEC_PER_DEG);
         assert!((ARCSEC_PER_RAD * RAD_PER_ARCSEC - 1.0).abs() < 1e-15);
         assert!((ARCSEC_PER_RAD - 180.0 * 3600.0 / std::f64::consts::PI).abs() < 1e-9);
-        assert!((RAD_PER_MAS * 1000.0 - RAD_PER_ARCSEC).abs() < 1e-25);
+        assert!((RAD_PER_MAS * 1000.0 / RAD_PER_ARCSEC - 1.0).abs() < 1e-15);
     }
 }

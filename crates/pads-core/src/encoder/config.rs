@@ -568,6 +568,97 @@ impl Default for EncoderConfig {
     }
 }
 
+/// The counter section, resolved (defaults: report §2.2); errors are pushed to `e`.
+fn resolve_counter(c: &CounterInput, e: &mut Vec<ScenarioError>) -> CounterTiming {
+    CounterTiming {
+        clock_hz: check_or_default(&CLOCK_HZ, c.clock_hz, 2.8e6, e),
+        counts_per_clock_period: check_or_default(
+            &COUNTS_PER_CLOCK,
+            c.counts_per_clock_period,
+            4.0,
+            e,
+        ) as u32,
+        excitation_numerator: check_or_default(&EXC_NUM, c.excitation_numerator, 15.0, e) as u32,
+        excitation_denominator: check_or_default(&EXC_DEN, c.excitation_denominator, 4096.0, e)
+            as u32,
+        cycles_per_reading: check_or_default(&CYCLES, c.cycles_per_reading, 15.0, e) as u32,
+        bits: check_or_default(&BITS, c.bits, 14.0, e) as u32,
+        clock_lead_lsb: check_or_default(&CLOCK_LEAD, c.clock_lead_lsb, 0.5, e),
+        quantized: c.quantized.unwrap_or(true),
+    }
+}
+
+/// The noise section, resolved (defaults fitted to the report's figures); errors are pushed to
+/// `e`.
+fn resolve_noise(n: &NoiseInput, e: &mut Vec<ScenarioError>) -> NoiseSettings {
+    let as_built = NoiseModel {
+        front_end_jitter_rms_ns: check_or_default(&FE_JITTER, n.front_end_jitter_rms_ns, 75.0, e),
+        vco_period_jitter_rms_ns: check_or_default(
+            &VCO_JITTER,
+            n.vco_period_jitter_rms_ns,
+            25.0,
+            e,
+        ),
+        vco_period_correlation: check_or_default(&VCO_CORR, n.vco_period_correlation, 0.97, e),
+        pll_correction_per_cycle: check_or_default(&PLL_CORR, n.pll_correction_per_cycle, 0.01, e),
+    };
+    NoiseSettings {
+        as_built,
+        quiet_amplifier_factor: check_or_default(&QUIET_FACTOR, n.quiet_amplifier_factor, 5.0, e),
+        crystal_vco_period_jitter_rms_ns: check_or_default(
+            &CRYSTAL_JITTER,
+            n.crystal_vco_period_jitter_rms_ns,
+            0.0,
+            e,
+        ),
+    }
+}
+
+/// The static-error section, resolved (defaults fitted to Figs. 2-2, 2-3); errors are pushed to
+/// `e`.
+fn resolve_static_errors(s: &StaticInput, e: &mut Vec<ScenarioError>) -> StaticErrorModel {
+    StaticErrorModel {
+        multi_speed: check_or_default(&MULTI_SPEED, s.multi_speed, 256.0, e) as u32,
+        as_found_quadrature_error_deg: check_or_default(
+            &AS_FOUND_QUAD,
+            s.as_found_quadrature_error_deg,
+            4.0,
+            e,
+        ),
+        quadrature_error_deg: check_or_default(&QUAD, s.quadrature_error_deg, 0.0, e),
+        gain_unbalance_percent: check_or_default(
+            &GAIN_UNBALANCE,
+            s.gain_unbalance_percent,
+            -0.35,
+            e,
+        ),
+        coupling_ripple_p_p_deg: check_or_default(&RIPPLE, s.coupling_ripple_p_p_deg, 0.1, e),
+        coupling_phase_deg: check_or_default(&RIPPLE_PHASE, s.coupling_phase_deg, 0.0, e),
+        inductosyn_coarse_error_deg: check_or_default(
+            &IND_COARSE,
+            s.inductosyn_coarse_error_deg,
+            0.2125,
+            e,
+        ),
+        inductosyn_coarse_error_phase_deg: check_or_default(
+            &IND_COARSE_PHASE,
+            s.inductosyn_coarse_error_phase_deg,
+            0.0,
+            e,
+        ),
+        inductosyn_fine_error_arcsec: check_or_default(
+            &IND_FINE,
+            s.inductosyn_fine_error_arcsec,
+            1.0,
+            e,
+        ),
+        electrical_zero_deg: check_or_default(&ELEC_ZERO, s.electrical_zero_deg, 0.0, e),
+        travel_min_deg: check_or_default(&TRAVEL_MIN, s.travel_min_deg, -45.0, e),
+        travel_max_deg: check_or_default(&TRAVEL_MAX, s.travel_max_deg, 45.0, e),
+        curve_points: check_or_default(&CURVE_POINTS, s.curve_points, 901.0, e) as u32,
+    }
+}
+
 impl EncoderInput {
     /// Parses the document; syntax errors, wrong types and unknown fields name the field.
     pub fn from_json(text: &str) -> Result<EncoderInput, ValidationErrors> {
@@ -619,114 +710,9 @@ impl EncoderInput {
         let per_phase =
             check_or_default(&READINGS_PER_PHASE, self.readings_per_phase, 2000.0, &mut e);
 
-        let counter = CounterTiming {
-            clock_hz: check_or_default(&CLOCK_HZ, c.clock_hz, 2.8e6, &mut e),
-            counts_per_clock_period: check_or_default(
-                &COUNTS_PER_CLOCK,
-                c.counts_per_clock_period,
-                4.0,
-                &mut e,
-            ) as u32,
-            excitation_numerator: check_or_default(&EXC_NUM, c.excitation_numerator, 15.0, &mut e)
-                as u32,
-            excitation_denominator: check_or_default(
-                &EXC_DEN,
-                c.excitation_denominator,
-                4096.0,
-                &mut e,
-            ) as u32,
-            cycles_per_reading: check_or_default(&CYCLES, c.cycles_per_reading, 15.0, &mut e)
-                as u32,
-            bits: check_or_default(&BITS, c.bits, 14.0, &mut e) as u32,
-            clock_lead_lsb: check_or_default(&CLOCK_LEAD, c.clock_lead_lsb, 0.5, &mut e),
-            quantized: c.quantized.unwrap_or(true),
-        };
-        let as_built = NoiseModel {
-            front_end_jitter_rms_ns: check_or_default(
-                &FE_JITTER,
-                n.front_end_jitter_rms_ns,
-                75.0,
-                &mut e,
-            ),
-            vco_period_jitter_rms_ns: check_or_default(
-                &VCO_JITTER,
-                n.vco_period_jitter_rms_ns,
-                25.0,
-                &mut e,
-            ),
-            vco_period_correlation: check_or_default(
-                &VCO_CORR,
-                n.vco_period_correlation,
-                0.97,
-                &mut e,
-            ),
-            pll_correction_per_cycle: check_or_default(
-                &PLL_CORR,
-                n.pll_correction_per_cycle,
-                0.01,
-                &mut e,
-            ),
-        };
-        let noise = NoiseSettings {
-            as_built,
-            quiet_amplifier_factor: check_or_default(
-                &QUIET_FACTOR,
-                n.quiet_amplifier_factor,
-                5.0,
-                &mut e,
-            ),
-            crystal_vco_period_jitter_rms_ns: check_or_default(
-                &CRYSTAL_JITTER,
-                n.crystal_vco_period_jitter_rms_ns,
-                0.0,
-                &mut e,
-            ),
-        };
-        let static_errors = StaticErrorModel {
-            multi_speed: check_or_default(&MULTI_SPEED, s.multi_speed, 256.0, &mut e) as u32,
-            as_found_quadrature_error_deg: check_or_default(
-                &AS_FOUND_QUAD,
-                s.as_found_quadrature_error_deg,
-                4.0,
-                &mut e,
-            ),
-            quadrature_error_deg: check_or_default(&QUAD, s.quadrature_error_deg, 0.0, &mut e),
-            gain_unbalance_percent: check_or_default(
-                &GAIN_UNBALANCE,
-                s.gain_unbalance_percent,
-                -0.35,
-                &mut e,
-            ),
-            coupling_ripple_p_p_deg: check_or_default(
-                &RIPPLE,
-                s.coupling_ripple_p_p_deg,
-                0.1,
-                &mut e,
-            ),
-            coupling_phase_deg: check_or_default(&RIPPLE_PHASE, s.coupling_phase_deg, 0.0, &mut e),
-            inductosyn_coarse_error_deg: check_or_default(
-                &IND_COARSE,
-                s.inductosyn_coarse_error_deg,
-                0.2125,
-                &mut e,
-            ),
-            inductosyn_coarse_error_phase_deg: check_or_default(
-                &IND_COARSE_PHASE,
-                s.inductosyn_coarse_error_phase_deg,
-                0.0,
-                &mut e,
-            ),
-            inductosyn_fine_error_arcsec: check_or_default(
-                &IND_FINE,
-                s.inductosyn_fine_error_arcsec,
-                1.0,
-                &mut e,
-            ),
-            electrical_zero_deg: check_or_default(&ELEC_ZERO, s.electrical_zero_deg, 0.0, &mut e),
-            travel_min_deg: check_or_default(&TRAVEL_MIN, s.travel_min_deg, -45.0, &mut e),
-            travel_max_deg: check_or_default(&TRAVEL_MAX, s.travel_max_deg, 45.0, &mut e),
-            curve_points: check_or_default(&CURVE_POINTS, s.curve_points, 901.0, &mut e) as u32,
-        };
+        let counter = resolve_counter(&c, &mut e);
+        let noise = resolve_noise(&n, &mut e);
+        let static_errors = resolve_static_errors(&s, &mut e);
 
         // Cross-field rules (only meaningful when the fields themselves were valid).
         if e.is_empty() {
