@@ -141,6 +141,10 @@ mod tests {
             budget_total_arcsec: sigma,
             meets_goal: [true; 3],
             dense: None,
+            rss_mean_sigma_arcsec: sigma.iter().map(|x| x * x).sum::<f64>().sqrt(),
+            hardware: pads_core::hardware::totals(&[], 0),
+            on_mass_frontier: true,
+            on_power_frontier: true,
             notes: vec![],
         }
     }

@@ -35,7 +35,8 @@
 //!
 //! - **leaf modules**: [`units`], [`rules`] (field validation rules), [`error`], [`fidelity`],
 //!   [`astro`] (time, sun, moon, precession), [`orbit`], [`catalog`], [`gyro`], [`tracker`]
-//!   (single gimbal, two-axis gimbal, fixed heads), [`encoder`] (the gimbal encoder readout);
+//!   (single gimbal, two-axis gimbal, fixed heads), [`encoder`] (the gimbal encoder readout),
+//!   [`hardware`] (mass, power and envelope of each tracker kind);
 //! - **analyses**, on plain typed inputs: [`availability`], [`sweep`], [`covariance`],
 //!   [`montecarlo`], [`calibration`], [`budget`];
 //! - [`scenario`]: the JSON document a user writes — defaults, validation (every error names
@@ -72,6 +73,7 @@ pub mod encoder;
 pub mod error;
 pub mod fidelity;
 pub mod gyro;
+pub mod hardware;
 pub mod montecarlo;
 pub mod orbit;
 pub mod rules;

@@ -22,6 +22,10 @@ pub const SECONDS_PER_HOUR: f64 = 3600.0;
 pub const SQRT_SECONDS_PER_HOUR: f64 = 60.0;
 /// Seconds per day.
 pub const SECONDS_PER_DAY: f64 = 86_400.0;
+/// Kilograms per (international avoirdupois) pound, exactly.
+pub const KG_PER_LB: f64 = 0.453_592_37;
+/// Millimetres per inch, exactly.
+pub const MM_PER_INCH: f64 = 25.4;
 /// One part per million.
 pub const PER_PPM: f64 = 1e-6;
 

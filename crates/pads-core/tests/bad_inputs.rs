@@ -93,6 +93,10 @@ fn context(path: &str) -> Value {
     if path == "filter.initial_attitude_sigma_arcsec[]" {
         doc["filter"] = json!({"initial_attitude_sigma_arcsec": [10, 10, 10]});
     }
+    if path.starts_with("hardware.single_gimbal") {
+        doc["hardware"] =
+            json!({"single_gimbal": [{"name": "x", "mass_kg": 1, "envelope_mm": [1, 1, 1]}]});
+    }
     if path == "tracker.heads[].boresight_body[]" {
         doc["tracker"] = json!({"heads": [{"boresight_body": [0, 0, 1]}]});
     }

@@ -22,6 +22,19 @@ export interface Scenario {
   budget?: BudgetInput;
   /** In-flight calibration states (extended 18-state filter) and calibration manoeuvres. */
   calibration?: CalibrationInput;
+  /** Each tracker kind's assemblies (a given list replaces that kind's default). */
+  hardware?: {
+    single_gimbal?: AssemblyInput[]; two_axis?: AssemblyInput[]; fixed_head?: AssemblyInput[];
+  };
+}
+
+export interface AssemblyInput {
+  name: string;
+  mass_kg: number;
+  power_w?: number;
+  envelope_mm?: [number, number, number];
+  per_head?: boolean;
+  source?: string;
 }
 
 export interface CalibrationInput {
@@ -220,6 +233,30 @@ export interface ResolvedScenario {
   filter: { initial_attitude_sigma_arcsec: [number, number, number]; initial_bias_sigma_deg_per_h: number; duration_s: number; settle_s: number };
   fidelity: "corrected" | "seed1974";
   schedule: { sightings: { t_s: number; gimbal_deg: number }[]; repeat_period_s: number } | null;
+  /** The hardware of each tracker kind (report Table 2-1 for the single gimbal by default). */
+  hardware: { single_gimbal: Assembly[]; two_axis: Assembly[]; fixed_head: Assembly[] };
+}
+
+/** One hardware assembly: mass, power, envelope and where the figures come from. */
+export interface Assembly {
+  name: string;
+  mass_kg: number;
+  power_w: number;
+  /** Length, width, height, mm, when known. */
+  envelope_mm?: [number, number, number];
+  /** Counts once per fixed head. */
+  per_head: boolean;
+  source: string;
+}
+
+/** A hardware configuration's totals. */
+export interface HardwareTotals {
+  mass_kg: number;
+  power_w: number;
+  /** Sum of the known envelopes' volumes, litres. */
+  volume_l: number;
+  /** Assemblies whose envelope is unknown (not in volume_l). */
+  envelope_unknown: string[];
 }
 
 export interface FieldRule {
@@ -564,6 +601,13 @@ export interface KindSummary {
   budget_total_arcsec: Axes;
   meets_goal: [boolean, boolean, boolean];
   dense?: { t_s: number[]; sigma_arcsec: Axes[]; min_sigma_arcsec: Axes[]; max_sigma_arcsec: Axes[] };
+  /** √(Σ mean σ²) over the axes, arcsec. */
+  rss_mean_sigma_arcsec: number;
+  /** Total mass, power and known volume of the kind's hardware. */
+  hardware: HardwareTotals;
+  /** No other kind both lighter (less power) and more accurate. */
+  on_mass_frontier: boolean;
+  on_power_frontier: boolean;
   notes: string[];
 }
 

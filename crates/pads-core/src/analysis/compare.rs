@@ -11,6 +11,7 @@ use crate::catalog::{Catalog, PreparedCatalog};
 use crate::covariance::{self, RunOptions, Schedule};
 use crate::error::PadsError;
 use crate::fidelity::Fidelity;
+use crate::hardware::{self, HardwareTotals};
 use crate::scenario::ResolvedScenario;
 use crate::tracker::kinds::TrackerKind;
 use serde::{Deserialize, Serialize};
@@ -42,6 +43,15 @@ pub struct KindSummary {
     /// σ(t) samples for plotting: times, s, and σ per axis, arcsec.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub dense: Option<covariance::DenseHistory>,
+    /// √(Σ mean σ²) over the three axes, arcsec.
+    pub rss_mean_sigma_arcsec: f64,
+    /// The kind's hardware: total mass, power and known volume (the scenario's `hardware`).
+    pub hardware: HardwareTotals,
+    /// No other kind is both at most as heavy and at most as inaccurate (RSS mean σ), one of
+    /// them strictly: the kind is on the accuracy–mass frontier.
+    pub on_mass_frontier: bool,
+    /// The same for power.
+    pub on_power_frontier: bool,
     /// Remarks (no measurements, tracker-specific budget rows, …).
     pub notes: Vec<String>,
 }
@@ -101,6 +111,16 @@ pub fn summarise(
                 .to_string(),
         );
     }
+    let assemblies = match kind {
+        TrackerKind::SingleGimbal => &s.hardware.single_gimbal,
+        TrackerKind::TwoAxis => &s.hardware.two_axis,
+        TrackerKind::FixedHead => &s.hardware.fixed_head,
+    };
+    let heads = if kind == TrackerKind::FixedHead {
+        s.tracker_kinds.heads.len()
+    } else {
+        0
+    };
     Ok(KindSummary {
         kind,
         sightings_per_orbit: schedule.sightings.len(),
@@ -113,8 +133,43 @@ pub fn summarise(
         budget_total_arcsec: b.total_arcsec,
         meets_goal: b.meets_goal,
         dense: cov.dense,
+        rss_mean_sigma_arcsec: cov
+            .mean_sigma_arcsec
+            .iter()
+            .map(|x| x * x)
+            .sum::<f64>()
+            .sqrt(),
+        hardware: hardware::totals(assemblies, heads),
+        on_mass_frontier: true,
+        on_power_frontier: true,
         notes,
     })
+}
+
+/// Whether `(cost, sigma)` is dominated by another point of `points`: no worse in both and
+/// better in one.
+fn dominated(i: usize, points: &[(f64, f64)]) -> bool {
+    let (c, s) = points[i];
+    points
+        .iter()
+        .enumerate()
+        .any(|(j, &(cj, sj))| j != i && cj <= c && sj <= s && (cj < c || sj < s))
+}
+
+/// Marks the kinds on the accuracy–mass and accuracy–power frontiers.
+fn mark_frontiers(kinds: &mut [KindSummary]) {
+    let mass: Vec<(f64, f64)> = kinds
+        .iter()
+        .map(|k| (k.hardware.mass_kg, k.rss_mean_sigma_arcsec))
+        .collect();
+    let power: Vec<(f64, f64)> = kinds
+        .iter()
+        .map(|k| (k.hardware.power_w, k.rss_mean_sigma_arcsec))
+        .collect();
+    for (i, k) in kinds.iter_mut().enumerate() {
+        k.on_mass_frontier = !dominated(i, &mass);
+        k.on_power_frontier = !dominated(i, &power);
+    }
 }
 
 /// Every kind on `scenario` with `catalog` (prepared here for the scenario's epoch, once for
@@ -137,10 +192,11 @@ pub fn compare_prepared(
     prepared: &PreparedCatalog,
     dense_points: usize,
 ) -> Result<CompareResult, PadsError> {
-    let kinds = TrackerKind::ALL
+    let mut kinds = TrackerKind::ALL
         .iter()
         .map(|&k| summarise(scenario, k, prepared, dense_points))
         .collect::<Result<Vec<_>, _>>()?;
+    mark_frontiers(&mut kinds);
     let mut notes = vec![
         "corrected analysis for every kind; the same orbit, epoch, gyros, filter and budget"
             .to_string(),

@@ -14,6 +14,7 @@ pub mod budget;
 pub mod calibration;
 pub mod filter;
 pub mod gyro;
+pub mod hardware;
 pub mod kinds;
 pub mod orbit;
 mod sightings;
@@ -97,6 +98,10 @@ pub struct Scenario {
     /// budget's alignment and scale-factor rows to the calibration filter.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub calibration: Option<calibration::CalibrationInput>,
+    /// Mass, power and envelope of each tracker kind's assemblies (default: report Table 2-1
+    /// for the single gimbal, estimates and datasheets for the others).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hardware: Option<hardware::HardwareInput>,
 }
 
 /// A scenario with every default applied and every field validated.
@@ -131,6 +136,8 @@ pub struct ResolvedScenario {
     /// The calibration section, when given.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub calibration: Option<crate::calibration::CalibrationConfig>,
+    /// The hardware of each tracker kind.
+    pub hardware: crate::hardware::HardwareConfig,
 }
 
 /// `sun_longitude_deg`.
@@ -155,6 +162,7 @@ pub fn all_rules() -> Vec<&'static FieldRule> {
     v.extend_from_slice(filter::RULES);
     v.extend_from_slice(budget::RULES);
     v.extend_from_slice(calibration::RULES);
+    v.extend_from_slice(hardware::RULES);
     v
 }
 
@@ -287,6 +295,7 @@ impl Scenario {
             repeat_period_s: None,
             budget: None,
             calibration: None,
+            hardware: None,
         }
     }
 
@@ -397,6 +406,11 @@ impl Scenario {
             .clone()
             .unwrap_or_default()
             .resolve_with(calibration.is_some(), &mut errors);
+        let hardware = self
+            .hardware
+            .clone()
+            .unwrap_or_default()
+            .resolve(&mut errors);
 
         if errors.is_empty() {
             Ok(ResolvedScenario {
@@ -414,6 +428,7 @@ impl Scenario {
                 schedule,
                 budget,
                 calibration,
+                hardware,
             })
         } else {
             Err(ValidationErrors(errors))
