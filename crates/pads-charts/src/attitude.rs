@@ -5,17 +5,24 @@
 //! run, whose saw-tooth between sightings is the propagated variance — on a logarithmic σ axis,
 //! with time in hours. Update instants are ticks along the bottom; the goal (when given) is a
 //! dashed line; the settling time (start of the performance window) is a vertical line.
+//! [`AttitudeChart`] takes a [`ChartView`] whose x range (hours) zooms the time axis (the σ
+//! axes then fit the values inside it), gives its layout, and picks the values at the cursor.
 
-use crate::plot::{
-    Area, BLUE, CAPTION_SIZE, DrawResult, FONT, GREEN, INK, LABEL_SIZE, Mark, ORANGE, VERMILLION,
-    fmt_num, legend, render,
+use crate::layout::{
+    AxisSpec, Block, ChartLayout, Figure, FigureSpec, LegendEntry, PanelSpec, RowSpec, layout,
 };
-use crate::{ChartError, ChartSize};
+use crate::pick::{interpolate, nearest_index};
+use crate::plot::{
+    Area, BLUE, DrawResult, GREEN, GREY, INK, Mark, ORANGE, Pen, VERMILLION, draw_over, draw_under,
+    fmt_num, render,
+};
+use crate::{ChartError, ChartSize, ChartView};
 use pads_core::ResolvedScenario;
 use pads_core::covariance::CovarianceResult;
 use pads_core::error::ScenarioError;
 use pads_core::scenario::Fidelity;
 use plotters::prelude::*;
+use serde::Serialize;
 
 /// A σ history to chart. All slices indexed like `t_s`.
 #[derive(Debug, Clone, Copy)]
@@ -75,16 +82,24 @@ fn check(h: &AttitudeHistory<'_>) -> Result<(), ChartError> {
     Ok(())
 }
 
-/// Positive finite range of some series, padded by a factor on the log axis.
-fn log_range<'a>(series: impl Iterator<Item = &'a [f64]>) -> (f64, f64) {
-    let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
-    for s in series {
-        for &v in s {
-            if v.is_finite() && v > 0.0 {
-                lo = lo.min(v);
-                hi = hi.max(v);
+/// Positive finite range of the values at times inside [t0, t1] (all values when none is),
+/// padded by a factor on the log axis.
+fn log_range(t_s: &[f64], series: &[&[f64]], (t0, t1): (f64, f64)) -> (f64, f64) {
+    let scan = |window: bool| {
+        let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
+        for s in series {
+            for (&t, &v) in t_s.iter().zip(s.iter()) {
+                if v.is_finite() && v > 0.0 && (!window || (t >= t0 && t <= t1)) {
+                    lo = lo.min(v);
+                    hi = hi.max(v);
+                }
             }
         }
+        (lo, hi)
+    };
+    let (mut lo, mut hi) = scan(true);
+    if !lo.is_finite() {
+        (lo, hi) = scan(false);
     }
     if !lo.is_finite() || hi <= 0.0 {
         return (0.1, 10.0);
@@ -92,13 +107,280 @@ fn log_range<'a>(series: impl Iterator<Item = &'a [f64]>) -> (f64, f64) {
     (lo / 1.3, (hi * 1.3).max(lo * 2.0))
 }
 
+/// The chart's own copy of the history (it is small: a dense history of ~1000 samples).
+#[derive(Debug, Clone)]
+struct Data {
+    t_h: Vec<f64>,
+    sigma: [Vec<f64>; 3],
+    rss: Vec<f64>,
+    bias_t_h: Vec<f64>,
+    bias: [Vec<f64>; 3],
+    update_t_h: Vec<f64>,
+    goal_arcsec: Option<f64>,
+    settle_h: Option<f64>,
+}
+
+/// What the attitude chart shows under the cursor: the values at the cursor's time
+/// (interpolated as drawn: in log σ between samples) and the nearest update.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct AttitudeReadout {
+    /// The panel under the cursor: "attitude" or "bias".
+    pub panel: &'static str,
+    /// Time at the cursor, h.
+    pub t_h: f64,
+    /// 1σ per axis (roll, pitch, yaw) at that time, arcsec (`None` outside the history).
+    pub sigma_arcsec: Option<[f64; 3]>,
+    /// RSS at that time, arcsec.
+    pub rss_arcsec: Option<f64>,
+    /// Gyro-bias 1σ per axis at that time, deg/h (when the chart has a bias panel).
+    pub bias_sigma_deg_per_h: Option<[f64; 3]>,
+    /// The update nearest in time.
+    pub nearest_update: Option<UpdateReadout>,
+}
+
+/// A measurement update.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct UpdateReadout {
+    /// Index in the update list (the covariance result's `history`).
+    pub index: usize,
+    /// Time, h.
+    pub t_h: f64,
+}
+
+/// The attitude-history chart, laid out; its time axis (hours) follows the view's x range.
+pub struct AttitudeChart {
+    data: Data,
+    fig: Figure,
+}
+
+const AXES: [(&str, RGBColor); 3] = [("roll", BLUE), ("pitch", GREEN), ("yaw", ORANGE)];
+
+fn spec(
+    title: &str,
+    goal_arcsec: Option<f64>,
+    settle: bool,
+    updates: bool,
+    x: (f64, f64),
+    y: (f64, f64),
+    bias_y: Option<(f64, f64)>,
+) -> FigureSpec {
+    let mut entries: Vec<LegendEntry> = AXES
+        .iter()
+        .map(|(n, c)| LegendEntry::new(*n, Mark::Line(*c)))
+        .collect();
+    entries.push(LegendEntry::new("RSS", Mark::Line(INK)));
+    if let Some(g) = goal_arcsec {
+        entries.push(LegendEntry::new(
+            format!("goal {}″", fmt_num(g, 1)),
+            Mark::Dashed(VERMILLION),
+        ));
+    }
+    if settle {
+        entries.push(LegendEntry::new("settled", Mark::Line(GREY)));
+    }
+    if updates {
+        entries.push(LegendEntry::new("updates", Mark::Line(INK)));
+    }
+    let mut top = PanelSpec::new(
+        "attitude",
+        AxisSpec::linear(x.0, x.1),
+        AxisSpec::log(y.0, y.1),
+        "time, h",
+        "attitude 1σ, arcsec",
+    );
+    let mut blocks = vec![Block::Legend(entries)];
+    match bias_y {
+        Some(b) => {
+            top.x_labels = false;
+            top.x_desc.clear();
+            blocks.push(Block::Row(RowSpec {
+                panels: vec![top],
+                weight: 0.64,
+                min_plot_h: 160,
+                plot_aspect: None,
+            }));
+            blocks.push(Block::Row(RowSpec {
+                panels: vec![PanelSpec::new(
+                    "bias",
+                    AxisSpec::linear(x.0, x.1),
+                    AxisSpec::log(b.0, b.1),
+                    "time, h",
+                    "bias 1σ, deg/h",
+                )],
+                weight: 0.36,
+                min_plot_h: 90,
+                plot_aspect: None,
+            }));
+        }
+        None => blocks.push(Block::Row(RowSpec {
+            panels: vec![top],
+            weight: 1.0,
+            min_plot_h: 160,
+            plot_aspect: None,
+        })),
+    }
+    FigureSpec {
+        caption: title.to_string(),
+        blocks,
+    }
+}
+
+/// The layout of a typical covariance chart, for sizing.
+pub(crate) fn sample_spec() -> FigureSpec {
+    spec(
+        "Attitude 1σ (corrected) — mean after 6.0 h: roll 4.72″, pitch 8.53″, yaw 6.61″; final bias 0.0030 °/h",
+        Some(3.6),
+        true,
+        true,
+        (0.0, 24.0),
+        (1.0, 40.0),
+        Some((1e-3, 0.05)),
+    )
+}
+
+impl AttitudeChart {
+    /// The chart of a history in a view (x range in hours).
+    pub fn new(h: &AttitudeHistory<'_>, view: ChartView) -> Result<Self, ChartError> {
+        check(h)?;
+        let hours = |v: &[f64]| v.iter().map(|t| t / 3600.0).collect::<Vec<f64>>();
+        let data = Data {
+            t_h: hours(h.t_s),
+            sigma: h.sigma_arcsec.map(|s| s.to_vec()),
+            rss: h.rss_arcsec.to_vec(),
+            bias_t_h: hours(h.bias_t_s),
+            bias: h.bias_sigma_deg_per_h.map(|s| s.to_vec()),
+            update_t_h: hours(h.update_t_s),
+            goal_arcsec: h.goal_arcsec,
+            settle_h: h.settle_s.map(|s| s / 3600.0),
+        };
+        let t0 = data.t_h[0];
+        let t_end = data.t_h[data.t_h.len() - 1].max(t0 + 1e-6);
+        let x = view.x_or(t0, t_end);
+        let series: Vec<&[f64]> = data
+            .sigma
+            .iter()
+            .map(|v| v.as_slice())
+            .chain([data.rss.as_slice()])
+            .collect();
+        let (mut lo, mut hi) = log_range(&data.t_h, &series, x);
+        if let Some(g) = data.goal_arcsec {
+            lo = lo.min(g / 1.3);
+            hi = hi.max(g * 1.3);
+        }
+        let bias_y = (data.bias_t_h.len() >= 2).then(|| {
+            let b: Vec<&[f64]> = data.bias.iter().map(|v| v.as_slice()).collect();
+            log_range(&data.bias_t_h, &b, x)
+        });
+        let spec = spec(
+            h.title,
+            data.goal_arcsec,
+            data.settle_h.is_some(),
+            !data.update_t_h.is_empty(),
+            x,
+            (lo, hi),
+            bias_y,
+        );
+        Ok(Self {
+            data,
+            fig: layout(&spec, view.size.width_px, view.size.height_px),
+        })
+    }
+
+    /// Where the caption, legend and panels ("attitude": h × arcsec, log; "bias": h × deg/h,
+    /// log) are.
+    pub fn layout(&self) -> &ChartLayout {
+        &self.fig.layout
+    }
+
+    /// The SVG.
+    pub fn svg(&self) -> Result<String, ChartError> {
+        let size = ChartSize {
+            width_px: self.fig.layout.width_px,
+            height_px: self.fig.layout.height_px,
+        };
+        render(size, |root| self.draw(root))
+    }
+
+    /// Time and σ at the cursor, and the nearest update; `None` outside the plots.
+    pub fn pick(&self, x_px: f64, y_px: f64) -> Option<AttitudeReadout> {
+        let p = self.fig.layout.panel_at(x_px, y_px)?;
+        let d = &self.data;
+        let t_h = p.x.from_px(x_px);
+        let at = |s: &[f64], ts: &[f64]| interpolate(ts, s, t_h, true);
+        let three = |s: &[Vec<f64>; 3], ts: &[f64]| -> Option<[f64; 3]> {
+            Some([at(&s[0], ts)?, at(&s[1], ts)?, at(&s[2], ts)?])
+        };
+        Some(AttitudeReadout {
+            panel: p.id,
+            t_h,
+            sigma_arcsec: three(&d.sigma, &d.t_h),
+            rss_arcsec: at(&d.rss, &d.t_h),
+            bias_sigma_deg_per_h: (d.bias_t_h.len() >= 2)
+                .then(|| three(&d.bias, &d.bias_t_h))
+                .flatten(),
+            nearest_update: nearest_index(&d.update_t_h, t_h).map(|index| UpdateReadout {
+                index,
+                t_h: d.update_t_h[index],
+            }),
+        })
+    }
+
+    fn draw(&self, root: &Area<'_>) -> DrawResult {
+        let fig = &self.fig;
+        let d = &self.data;
+        draw_under(root, fig)?;
+        let top = fig.panel("attitude");
+        let pen = Pen {
+            area: root,
+            panel: top,
+        };
+        let (lo, hi) = (top.y.lo, top.y.hi);
+        if let Some(settle) = d.settle_h {
+            pen.line([(settle, lo), (settle, hi)], GREY.stroke_width(1))?;
+        }
+        // Update ticks along the bottom (a short segment each, at 1/40 of the log span).
+        let tick_top = lo * (hi / lo).powf(1.0 / 40.0);
+        for &t in &d.update_t_h {
+            pen.line([(t, lo), (t, tick_top)], INK.mix(0.6).stroke_width(1))?;
+        }
+        if let Some(g) = d.goal_arcsec {
+            pen.dashed((top.x.lo, g), (top.x.hi, g), VERMILLION.stroke_width(2))?;
+        }
+        for (s, (_, c)) in d.sigma.iter().zip(AXES) {
+            pen.line(
+                d.t_h.iter().copied().zip(s.iter().copied()),
+                c.stroke_width(1),
+            )?;
+        }
+        pen.line(
+            d.t_h.iter().copied().zip(d.rss.iter().copied()),
+            INK.stroke_width(2),
+        )?;
+        if let Some(bottom) = fig.layout.panel("bias") {
+            let pen = Pen {
+                area: root,
+                panel: bottom,
+            };
+            for (s, (_, c)) in d.bias.iter().zip(AXES) {
+                pen.line(
+                    d.bias_t_h.iter().copied().zip(s.iter().copied()),
+                    c.stroke_width(1),
+                )?;
+            }
+        }
+        draw_over(root, fig)
+    }
+}
+
 /// The chart of a covariance run: its dense σ(t) history (RSS of the three axes per sample),
-/// the update instants, the post-update bias σ, the scenario's budget goal and settling time.
-pub fn covariance_history_svg(
-    scenario: &ResolvedScenario,
+/// the update instants, the post-update bias σ, the budget goal and settling time (either may
+/// be absent), in a view.
+pub fn covariance_chart(
     c: &CovarianceResult,
-    size: ChartSize,
-) -> Result<String, ChartError> {
+    goal_arcsec: Option<f64>,
+    settle_s: Option<f64>,
+    view: ChartView,
+) -> Result<AttitudeChart, ChartError> {
     let Some(dense) = c.dense.as_ref() else {
         return Err(ChartError::Data(ScenarioError::new(
             "dense",
@@ -129,13 +411,16 @@ pub fn covariance_history_svg(
     };
     let (b0, b1, b2) = (bias(0), bias(1), bias(2));
     let m = &c.performance.mean_sigma_arcsec;
+    let settled = match settle_s {
+        Some(s) => format!("mean after {} h", fmt_num(s / 3600.0, 1)),
+        None => "mean".into(),
+    };
     let title = format!(
-        "Attitude 1σ ({}) — mean after {} h: roll {}″, pitch {}″, yaw {}″; final bias {} °/h",
+        "Attitude 1σ ({}) — {settled}: roll {}″, pitch {}″, yaw {}″; final bias {} °/h",
         match c.fidelity {
             Fidelity::Corrected => "corrected",
             Fidelity::Seed1974 => "1974 arithmetic",
         },
-        fmt_num(scenario.filter.settle_s / 3600.0, 1),
         fmt_num(m[0], 2),
         fmt_num(m[1], 2),
         fmt_num(m[2], 2),
@@ -147,7 +432,7 @@ pub fn covariance_history_svg(
             4
         ),
     );
-    attitude_history_svg(
+    AttitudeChart::new(
         &AttitudeHistory {
             t_s: &dense.t_s,
             sigma_arcsec: [&roll, &pitch, &yaw],
@@ -155,126 +440,35 @@ pub fn covariance_history_svg(
             bias_t_s: &updates,
             bias_sigma_deg_per_h: [&b0, &b1, &b2],
             update_t_s: &updates,
-            goal_arcsec: Some(scenario.budget.goal_arcsec),
-            settle_s: Some(scenario.filter.settle_s),
+            goal_arcsec,
+            settle_s,
             title: &title,
         },
-        size,
+        view,
     )
 }
 
-/// The attitude-history chart.
+/// The chart of a covariance run of a scenario (its budget goal and settling time), whole run.
+pub fn covariance_history_svg(
+    scenario: &ResolvedScenario,
+    c: &CovarianceResult,
+    size: ChartSize,
+) -> Result<String, ChartError> {
+    covariance_chart(
+        c,
+        Some(scenario.budget.goal_arcsec),
+        Some(scenario.filter.settle_s),
+        size.into(),
+    )?
+    .svg()
+}
+
+/// The attitude-history chart, whole history.
 pub fn attitude_history_svg(
     h: &AttitudeHistory<'_>,
     size: ChartSize,
 ) -> Result<String, ChartError> {
-    check(h)?;
-    render(size, |root| draw(root, h))
-}
-
-const AXES: [(&str, RGBColor); 3] = [("roll", BLUE), ("pitch", GREEN), ("yaw", ORANGE)];
-
-fn draw(root: &Area<'_>, h: &AttitudeHistory<'_>) -> DrawResult {
-    let has_bias = h.bias_t_s.len() >= 2;
-    let (_, height) = root.dim_in_pixel();
-    let (top, bottom) = if has_bias {
-        let (a, b) = root.split_vertically((height as f64 * 0.66) as u32);
-        (a, Some(b))
-    } else {
-        (root.clone(), None)
-    };
-    let hours = |t: f64| t / 3600.0;
-    let t_end = hours(*h.t_s.last().unwrap_or(&1.0)).max(1e-6);
-    let t0 = hours(h.t_s[0]);
-    let (mut lo, mut hi) = log_range(h.sigma_arcsec.iter().copied().chain([h.rss_arcsec]));
-    if let Some(g) = h.goal_arcsec {
-        lo = lo.min(g / 1.3);
-        hi = hi.max(g * 1.3);
-    }
-    let mut chart = ChartBuilder::on(&top)
-        .margin(10)
-        .margin_top(30)
-        .caption(h.title, (FONT, CAPTION_SIZE))
-        .x_label_area_size(if has_bias { 20 } else { 36 })
-        .y_label_area_size(56)
-        .build_cartesian_2d(t0..t_end, (lo..hi).log_scale())?;
-    chart
-        .configure_mesh()
-        .y_desc("attitude 1σ, arcsec")
-        .y_labels(6)
-        .x_desc(if has_bias { "" } else { "time, h" })
-        .label_style((FONT, LABEL_SIZE))
-        .y_label_formatter(&|v| fmt_num(*v, if *v < 1.0 { 2 } else { 1 }))
-        .light_line_style(RGBColor(235, 235, 235))
-        .draw()?;
-    if let Some(settle) = h.settle_s {
-        chart.draw_series(std::iter::once(PathElement::new(
-            vec![(hours(settle), lo), (hours(settle), hi)],
-            INK.mix(0.4).stroke_width(1),
-        )))?;
-    }
-    // Update ticks along the bottom (a short segment each, at 1/40 of the log span).
-    let tick_top = lo * (hi / lo).powf(1.0 / 40.0);
-    chart.draw_series(
-        h.update_t_s
-            .iter()
-            .map(|&t| PathElement::new(vec![(hours(t), lo), (hours(t), tick_top)], INK.mix(0.6))),
-    )?;
-    if let Some(g) = h.goal_arcsec {
-        let n = 60;
-        chart.draw_series((0..n).step_by(2).map(|k| {
-            let a = t0 + (t_end - t0) * k as f64 / n as f64;
-            let b = t0 + (t_end - t0) * (k + 1) as f64 / n as f64;
-            PathElement::new(vec![(a, g), (b, g)], VERMILLION.stroke_width(2))
-        }))?;
-    }
-    for (s, (_, c)) in h.sigma_arcsec.iter().zip(AXES) {
-        chart.draw_series(LineSeries::new(
-            h.t_s.iter().zip(s.iter()).map(|(&t, &v)| (hours(t), v)),
-            c.stroke_width(1),
-        ))?;
-    }
-    chart.draw_series(LineSeries::new(
-        h.t_s.iter().zip(h.rss_arcsec).map(|(&t, &v)| (hours(t), v)),
-        INK.stroke_width(2),
-    ))?;
-    let (w, _) = top.dim_in_pixel();
-    let mut entries: Vec<(String, Mark)> = AXES
-        .iter()
-        .map(|(n, c)| (n.to_string(), Mark::Line(*c)))
-        .collect();
-    entries.push(("RSS".into(), Mark::Line(INK)));
-    if let Some(g) = h.goal_arcsec {
-        entries.push((format!("goal {}″", fmt_num(g, 1)), Mark::Dashed(VERMILLION)));
-    }
-    legend(&top, w as i32 - 12, 8, &entries)?;
-
-    if let Some(bottom) = bottom {
-        let (blo, bhi) = log_range(h.bias_sigma_deg_per_h.iter().copied());
-        let mut b = ChartBuilder::on(&bottom)
-            .margin(10)
-            .x_label_area_size(36)
-            .y_label_area_size(56)
-            .build_cartesian_2d(t0..t_end, (blo..bhi).log_scale())?;
-        b.configure_mesh()
-            .x_desc("time, h")
-            .y_desc("bias 1σ, deg/h")
-            .y_labels(4)
-            .label_style((FONT, LABEL_SIZE))
-            .y_label_formatter(&|v| format!("{v:.0e}"))
-            .light_line_style(RGBColor(235, 235, 235))
-            .draw()?;
-        for (s, (_, c)) in h.bias_sigma_deg_per_h.iter().zip(AXES) {
-            b.draw_series(LineSeries::new(
-                h.bias_t_s
-                    .iter()
-                    .zip(s.iter())
-                    .map(|(&t, &v)| (hours(t), v)),
-                c.stroke_width(1),
-            ))?;
-        }
-    }
-    Ok(())
+    AttitudeChart::new(h, size.into())?.svg()
 }
 
 #[cfg(test)]
@@ -305,7 +499,8 @@ mod tests {
         assert!(svg.contains("test history"));
         assert!(svg.contains("goal 3.6″"));
         // Roll (blue), pitch (green), yaw (orange): one attitude and one bias line each; the RSS
-        // line and its legend swatch are the only 2-px dark ones (legend swatches are 2 px).
+        // line and the legend swatches of RSS and the updates are the only 2-px dark ones
+        // (legend swatches are 2 px).
         for colour in ["#0072B2", "#009E73", "#E69F00"] {
             let line = format!(r#"stroke="{colour}" stroke-width="1" points"#);
             assert_eq!(svg.matches(&line).count(), 2, "{colour}");
@@ -313,7 +508,7 @@ mod tests {
         assert_eq!(
             svg.matches(r##"stroke="#282828" stroke-width="2" points"##)
                 .count(),
-            2
+            3
         );
         let short = AttitudeHistory {
             rss_arcsec: &rss[..10],
@@ -321,5 +516,118 @@ mod tests {
         };
         let e = attitude_history_svg(&short, ChartSize::new(900.0, 500.0).unwrap()).unwrap_err();
         assert_eq!(e.field_error().unwrap().field, "rss_arcsec");
+    }
+
+    /// A history σ(t) = 2 exp(t / 20000 s) on every axis (straight on the log axis, so the
+    /// readout's log interpolation between samples is exact): at the pixel of t = 3 h the pick
+    /// gives t = 3 h (from the layout's own mapping, to 1e-9 h) and σ = 2 exp(10800/20000) to
+    /// 1e-9 relative, RSS √3 times that, the bias of the synthetic bias law, and the update
+    /// nearest to 3 h (updates every 3000 s: 12000 s, index 4). Outside the plots: nothing.
+    #[test]
+    fn pick_reads_the_values_at_the_cursor() {
+        let t: Vec<f64> = (0..=100).map(|k| k as f64 * 864.0).collect();
+        let s: Vec<f64> = t.iter().map(|t| 2.0 * (t / 20_000.0).exp()).collect();
+        let rss: Vec<f64> = s.iter().map(|v| v * 3f64.sqrt()).collect();
+        let b: Vec<f64> = t.iter().map(|t| 0.05 * (-t / 40_000.0).exp()).collect();
+        let updates: Vec<f64> = (0..29).map(|k| k as f64 * 3000.0).collect();
+        let h = AttitudeHistory {
+            t_s: &t,
+            sigma_arcsec: [&s, &s, &s],
+            rss_arcsec: &rss,
+            bias_t_s: &t,
+            bias_sigma_deg_per_h: [&b, &b, &b],
+            update_t_s: &updates,
+            goal_arcsec: Some(3.6),
+            settle_s: Some(21_600.0),
+            title: "pick test",
+        };
+        let chart = AttitudeChart::new(&h, ChartSize::new(800.0, 450.0).unwrap().into()).unwrap();
+        let top = chart.layout().panel("attitude").unwrap().clone();
+        let x = top.x.to_px(3.0);
+        let y = (top.plot_px.top + top.plot_px.bottom()) as f64 / 2.0;
+        let r = chart.pick(x, y).unwrap();
+        assert_eq!(r.panel, "attitude");
+        assert!((r.t_h - 3.0).abs() < 1e-9, "{}", r.t_h);
+        let expected = 2.0 * (10_800.0f64 / 20_000.0).exp();
+        for v in r.sigma_arcsec.unwrap() {
+            assert!((v / expected - 1.0).abs() < 1e-9, "{v} {expected}");
+        }
+        assert!((r.rss_arcsec.unwrap() / (expected * 3f64.sqrt()) - 1.0).abs() < 1e-9);
+        let bias = 0.05 * (-10_800.0f64 / 40_000.0).exp();
+        assert!((r.bias_sigma_deg_per_h.unwrap()[0] / bias - 1.0).abs() < 1e-9);
+        let u = r.nearest_update.unwrap();
+        assert_eq!(u.index, 4);
+        assert!((u.t_h - 12_000.0 / 3600.0).abs() < 1e-12);
+        let bottom = chart.layout().panel("bias").unwrap();
+        let r = chart
+            .pick(
+                x,
+                (bottom.plot_px.top + bottom.plot_px.bottom()) as f64 / 2.0,
+            )
+            .unwrap();
+        assert_eq!(r.panel, "bias");
+        assert!(chart.pick(1.0, 1.0).is_none());
+    }
+
+    /// Zoom: a view of 2–5 h maps exactly that range to the plot, labels the time axis inside
+    /// it with the decimals of its step (0.2 h on 730 px: "2.0", "2.2", …, "5.0"), and clips every data line to the plot area (no polyline point of the
+    /// axis colours outside the plot of its panel, 1 px for rounding). The default view is the
+    /// view of the data's own range: identical SVG.
+    #[test]
+    fn zoom_draws_only_the_range() {
+        let t: Vec<f64> = (0..=200).map(|k| k as f64 * 432.0).collect();
+        let s: Vec<f64> = t.iter().map(|t| 2.0 + (t % 3000.0) / 1000.0).collect();
+        let rss: Vec<f64> = s.iter().map(|v| v * 3f64.sqrt()).collect();
+        let b: Vec<f64> = t.iter().map(|t| 0.05 / (1.0 + t / 3600.0)).collect();
+        let h = AttitudeHistory {
+            t_s: &t,
+            sigma_arcsec: [&s, &s, &s],
+            rss_arcsec: &rss,
+            bias_t_s: &t,
+            bias_sigma_deg_per_h: [&b, &b, &b],
+            update_t_s: &[],
+            goal_arcsec: None,
+            settle_s: None,
+            title: "zoom test",
+        };
+        let size = ChartSize::new(800.0, 450.0).unwrap();
+        let zoomed =
+            AttitudeChart::new(&h, ChartView::with_x_range(size, 2.0, 5.0).unwrap()).unwrap();
+        let l = zoomed.layout();
+        for p in &l.panels {
+            assert_eq!((p.x.lo, p.x.hi), (2.0, 5.0));
+        }
+        let svg = zoomed.svg().unwrap();
+        let texts = crate::test_util::texts(&svg);
+        for label in ["2.0", "2.2", "3.0", "4.0", "5.0"] {
+            assert!(texts.iter().any(|t| t == label), "{label}: {texts:?}");
+        }
+        assert!(!texts.iter().any(|t| t == "1.8" || t == "5.2"), "{texts:?}");
+        let panels = [l.panel("attitude").unwrap(), l.panel("bias").unwrap()];
+        for colour in ["#0072B2", "#009E73", "#E69F00"] {
+            let lines = crate::test_util::polylines(&svg, colour);
+            // Data lines (the legend swatch is a two-point line in the legend band).
+            let data: Vec<_> = lines.iter().filter(|l| l.len() > 2).collect();
+            assert!(!data.is_empty(), "{colour}");
+            for line in data {
+                let inside = |r: &crate::layout::RectPx| {
+                    line.iter().all(|&(x, y)| {
+                        x >= r.left - 1
+                            && x <= r.right() + 1
+                            && y >= r.top - 1
+                            && y <= r.bottom() + 1
+                    })
+                };
+                assert!(
+                    panels.iter().any(|p| inside(&p.plot_px)),
+                    "{colour}: {line:?}"
+                );
+            }
+        }
+        let full = AttitudeChart::new(&h, ChartView::with_x_range(size, 0.0, 24.0).unwrap())
+            .unwrap()
+            .svg()
+            .unwrap();
+        assert_eq!(attitude_history_svg(&h, size).unwrap(), full);
     }
 }

@@ -1,19 +1,27 @@
 //! Tracker kinds compared on one scenario (`pads_core::compare`): the time-averaged attitude σ
 //! per axis of each kind as grouped bars, the budget goal as a dashed line, and each kind's
-//! measurements per orbit and largest gap under its group.
+//! measurements per orbit and largest gap under its group (wrapped to the group's width).
+//! [`CompareChart`] picks the kind and bar under the cursor.
 
+use crate::layout::{
+    AxisSpec, Block, ChartLayout, Figure, FigureSpec, LABEL_LINE_PX, LegendEntry, MARGIN_PX,
+    PanelSpec, RowSpec, TICK_PX, layout, wrap_text,
+};
 use crate::plot::{
-    Area, BLUE, CAPTION_SIZE, DrawResult, FONT, GREEN, INK, LABEL_SIZE, Mark, ORANGE, VERMILLION,
-    fmt_num, legend, render,
+    Area, BLUE, DrawResult, GREEN, LABEL_SIZE, Mark, ORANGE, Pen, VERMILLION, draw_over,
+    draw_under, fmt_num, px, render, text,
 };
 use crate::{ChartError, ChartSize};
-use pads_core::compare::CompareResult;
+use pads_core::compare::{CompareResult, KindSummary};
 use pads_core::error::ScenarioError;
 use pads_core::scenario::kinds::TrackerKind;
 use plotters::prelude::*;
-use plotters::style::text_anchor::{HPos, Pos, VPos};
+use plotters::style::text_anchor::{HPos, VPos};
+use serde::Serialize;
 
 const AXES: [(&str, RGBColor); 3] = [("roll", BLUE), ("pitch", GREEN), ("yaw", ORANGE)];
+/// Width of the three bars of a group, as a fraction of the group.
+const BARS: f64 = 0.8;
 
 /// The label of a tracker kind.
 pub fn kind_label(kind: TrackerKind) -> &'static str {
@@ -24,103 +32,200 @@ pub fn kind_label(kind: TrackerKind) -> &'static str {
     }
 }
 
-/// The comparison chart of a result with at least one kind.
-pub fn compare_chart_svg(r: &CompareResult, size: ChartSize) -> Result<String, ChartError> {
-    if r.kinds.is_empty()
-        || !r.goal_arcsec.is_finite()
-        || r.kinds.iter().any(|k| {
-            k.mean_sigma_arcsec
-                .iter()
-                .any(|v| !v.is_finite() || *v < 0.0)
-        })
-    {
-        return Err(ChartError::Data(ScenarioError::new(
-            "kinds",
-            format!("{} kinds", r.kinds.len()),
-            "at least 1 kind with finite, non-negative σ",
-            "nothing to chart",
-        )));
-    }
-    render(size, |root| draw(root, r))
+/// What the comparison chart shows under the cursor: the kind of the group under it (and the
+/// axis of the bar, if over one) with its figures.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CompareReadout {
+    /// σ at the cursor's height, arcsec.
+    pub cursor_sigma_arcsec: f64,
+    /// The kind's label.
+    pub label: &'static str,
+    /// The axis whose bar is under the cursor ("roll", "pitch", "yaw").
+    pub axis: Option<&'static str>,
+    /// The kind's figures.
+    pub kind: KindSummary,
 }
 
-fn draw(root: &Area<'_>, r: &CompareResult) -> DrawResult {
-    let n = r.kinds.len() as f64;
-    let top = r
-        .kinds
+/// The comparison chart, laid out.
+pub struct CompareChart<'a> {
+    r: &'a CompareResult,
+    /// Each group's label lines.
+    labels: Vec<Vec<String>>,
+    fig: Figure,
+}
+
+fn group_lines(k: &KindSummary, width_px: i32) -> Vec<String> {
+    let mut lines = wrap_text(kind_label(k.kind), width_px, LABEL_SIZE);
+    lines.extend(wrap_text(
+        &format!(
+            "{} per orbit, gap ≤ {}°",
+            k.sightings_per_orbit,
+            fmt_num(k.max_gap_deg, 1)
+        ),
+        width_px,
+        LABEL_SIZE,
+    ));
+    lines
+}
+
+fn spec(goal_arcsec: f64, groups: usize, top: f64, label_lines: i32) -> FigureSpec {
+    let mut entries: Vec<LegendEntry> = AXES
         .iter()
-        .flat_map(|k| k.mean_sigma_arcsec)
-        .fold(r.goal_arcsec, f64::max)
-        .max(1e-6)
-        * 1.2;
-    let mut c = ChartBuilder::on(root)
-        .margin(10)
-        .margin_top(30)
-        .caption(
-            format!(
-                "Tracker kinds on this scenario — mean attitude 1σ after settling, goal {}″",
-                fmt_num(r.goal_arcsec, 2)
-            ),
-            (FONT, CAPTION_SIZE),
-        )
-        .x_label_area_size(44)
-        .y_label_area_size(56)
-        .build_cartesian_2d(0f64..n, 0f64..top)?;
-    c.configure_mesh()
-        .disable_x_mesh()
-        .disable_x_axis()
-        .y_desc("mean 1σ, arcsec")
-        .y_labels(6)
-        .label_style((FONT, LABEL_SIZE))
-        .y_label_formatter(&|v| fmt_num(*v, if *v < 1.0 { 2 } else { 1 }))
-        .light_line_style(RGBColor(235, 235, 235))
-        .draw()?;
-    let width = 0.8 / 3.0;
-    for (i, k) in r.kinds.iter().enumerate() {
-        for (a, (_, colour)) in AXES.iter().enumerate() {
-            let x0 = i as f64 + 0.1 + a as f64 * width;
-            c.draw_series(std::iter::once(Rectangle::new(
-                [(x0, 0.0), (x0 + width * 0.9, k.mean_sigma_arcsec[a])],
-                colour.filled(),
-            )))?;
-        }
-        let style = (FONT, LABEL_SIZE)
-            .into_font()
-            .color(&INK)
-            .pos(Pos::new(HPos::Center, VPos::Top));
-        let (px, py) = c.backend_coord(&(i as f64 + 0.5, 0.0));
-        root.draw(&Text::new(
-            kind_label(k.kind).to_string(),
-            (px, py + 6),
-            style.clone(),
-        ))?;
-        root.draw(&Text::new(
-            format!(
-                "{} per orbit, gap ≤ {}°",
-                k.sightings_per_orbit,
-                fmt_num(k.max_gap_deg, 1)
-            ),
-            (px, py + 24),
-            style,
-        ))?;
-    }
-    let segments = 60;
-    c.draw_series((0..segments).step_by(2).map(|s| {
-        let a = n * s as f64 / segments as f64;
-        let b = n * (s + 1) as f64 / segments as f64;
-        PathElement::new(
-            vec![(a, r.goal_arcsec), (b, r.goal_arcsec)],
-            VERMILLION.stroke_width(2),
-        )
-    }))?;
-    let (w, _) = root.dim_in_pixel();
-    let mut entries: Vec<(String, Mark)> = AXES
-        .iter()
-        .map(|(name, colour)| (name.to_string(), Mark::Region(*colour, 1.0)))
+        .map(|(name, colour)| LegendEntry::new(*name, Mark::Region(*colour, 1.0)))
         .collect();
-    entries.push(("goal".into(), Mark::Dashed(VERMILLION)));
-    legend(root, w as i32 - 22, 36, &entries)?;
-    Ok(())
+    entries.push(LegendEntry::new("goal", Mark::Dashed(VERMILLION)));
+    let mut panel = PanelSpec::new(
+        "kinds",
+        AxisSpec::bare(0.0, groups as f64),
+        AxisSpec::linear(0.0, top),
+        "",
+        "mean 1σ, arcsec",
+    );
+    panel.extra_bottom_lines = label_lines;
+    FigureSpec {
+        caption: format!(
+            "Tracker kinds on this scenario — mean attitude 1σ after settling, goal {}″",
+            fmt_num(goal_arcsec, 2)
+        ),
+        blocks: vec![
+            Block::Legend(entries),
+            Block::Row(RowSpec {
+                panels: vec![panel],
+                weight: 1.0,
+                min_plot_h: 180,
+                plot_aspect: None,
+            }),
+        ],
+    }
+}
+
+/// The layout of a typical comparison chart, for sizing.
+pub(crate) fn sample_spec() -> FigureSpec {
+    spec(3.6, 3, 10.0, 4)
+}
+
+/// Estimated width of a group's labels on a chart `width_px` wide with `groups` groups.
+fn group_width_px(width_px: u32, groups: usize) -> i32 {
+    ((width_px as i32 - 2 * MARGIN_PX - 80) / groups.max(1) as i32 - 6).max(40)
+}
+
+impl<'a> CompareChart<'a> {
+    /// The chart of a result with at least one kind.
+    pub fn new(r: &'a CompareResult, size: ChartSize) -> Result<Self, ChartError> {
+        if r.kinds.is_empty()
+            || !r.goal_arcsec.is_finite()
+            || r.kinds.iter().any(|k| {
+                k.mean_sigma_arcsec
+                    .iter()
+                    .any(|v| !v.is_finite() || *v < 0.0)
+            })
+        {
+            return Err(ChartError::Data(ScenarioError::new(
+                "kinds",
+                format!("{} kinds", r.kinds.len()),
+                "at least 1 kind with finite, non-negative σ",
+                "nothing to chart",
+            )));
+        }
+        let top = r
+            .kinds
+            .iter()
+            .flat_map(|k| k.mean_sigma_arcsec)
+            .fold(r.goal_arcsec, f64::max)
+            .max(1e-6)
+            * 1.2;
+        let gw = group_width_px(size.width_px, r.kinds.len());
+        let labels: Vec<Vec<String>> = r.kinds.iter().map(|k| group_lines(k, gw)).collect();
+        let lines = labels.iter().map(Vec::len).max().unwrap_or(2) as i32;
+        let spec = spec(r.goal_arcsec, r.kinds.len(), top, lines);
+        Ok(Self {
+            r,
+            labels,
+            fig: layout(&spec, size.width_px, size.height_px),
+        })
+    }
+
+    /// Where the caption, legend and the panel ("kinds": group index 0…n × arcsec) are; group i
+    /// spans x ∈ [i, i + 1].
+    pub fn layout(&self) -> &ChartLayout {
+        &self.fig.layout
+    }
+
+    /// The SVG.
+    pub fn svg(&self) -> Result<String, ChartError> {
+        let size = ChartSize {
+            width_px: self.fig.layout.width_px,
+            height_px: self.fig.layout.height_px,
+        };
+        render(size, |root| self.draw(root))
+    }
+
+    /// The kind (and bar) under the cursor; `None` outside the plot.
+    pub fn pick(&self, x_px: f64, y_px: f64) -> Option<CompareReadout> {
+        let p = self.fig.layout.panel_at(x_px, y_px)?;
+        let (x, y) = (p.x.from_px(x_px), p.y.from_px(y_px));
+        let i = (x.floor().max(0.0) as usize).min(self.r.kinds.len() - 1);
+        let k = &self.r.kinds[i];
+        let f = (x - i as f64 - (1.0 - BARS) / 2.0) / (BARS / 3.0);
+        let axis = (0.0..3.0)
+            .contains(&f)
+            .then(|| f.floor() as usize)
+            .filter(|&a| y <= k.mean_sigma_arcsec[a])
+            .map(|a| AXES[a].0);
+        Some(CompareReadout {
+            cursor_sigma_arcsec: y,
+            label: kind_label(k.kind),
+            axis,
+            kind: k.clone(),
+        })
+    }
+
+    fn draw(&self, root: &Area<'_>) -> DrawResult {
+        let fig = &self.fig;
+        draw_under(root, fig)?;
+        let p = fig.panel("kinds");
+        let pen = Pen {
+            area: root,
+            panel: p,
+        };
+        let width = BARS / 3.0;
+        for (i, k) in self.r.kinds.iter().enumerate() {
+            for (a, (_, colour)) in AXES.iter().enumerate() {
+                let x0 = i as f64 + (1.0 - BARS) / 2.0 + a as f64 * width;
+                pen.rect(
+                    (x0, 0.0),
+                    (x0 + width * 0.9, k.mean_sigma_arcsec[a]),
+                    colour.filled(),
+                )?;
+            }
+            let (cx, _) = p.to_px(i as f64 + 0.5, 0.0);
+            for (j, line) in self.labels[i].iter().enumerate() {
+                text(
+                    root,
+                    line,
+                    (
+                        px(cx),
+                        p.plot_px.bottom() + TICK_PX + j as i32 * LABEL_LINE_PX,
+                    ),
+                    LABEL_SIZE,
+                    HPos::Center,
+                    VPos::Top,
+                )?;
+            }
+        }
+        let n = self.r.kinds.len() as f64;
+        pen.dashed(
+            (0.0, self.r.goal_arcsec),
+            (n, self.r.goal_arcsec),
+            VERMILLION.stroke_width(2),
+        )?;
+        draw_over(root, fig)
+    }
+}
+
+/// The comparison chart of a result with at least one kind.
+pub fn compare_chart_svg(r: &CompareResult, size: ChartSize) -> Result<String, ChartError> {
+    CompareChart::new(r, size)?.svg()
 }
 
 #[cfg(test)]
@@ -173,5 +278,34 @@ mod tests {
         let empty = CompareResult { kinds: vec![], ..r };
         let e = compare_chart_svg(&empty, size).unwrap_err();
         assert_eq!(e.field_error().unwrap().field, "kinds");
+    }
+
+    /// Pick: over the pitch bar of the second kind, its kind, axis and figures; above the bar
+    /// the kind without an axis; at 320 px the group labels wrap and are all drawn.
+    #[test]
+    fn pick_gives_kind_and_bar() {
+        let r = CompareResult {
+            kinds: vec![
+                kind(TrackerKind::SingleGimbal, [2.0, 3.0, 2.5]),
+                kind(TrackerKind::TwoAxis, [1.5, 1.6, 1.7]),
+                kind(TrackerKind::FixedHead, [0.8, 0.9, 1.0]),
+            ],
+            goal_arcsec: 3.6,
+            notes: vec![],
+        };
+        let chart = CompareChart::new(&r, ChartSize::new(900.0, 450.0).unwrap()).unwrap();
+        let p = chart.layout().panels[0].clone();
+        // Pitch bar of kind 1: x from 1 + 0.1 + 0.8/3 to + 0.9·0.8/3.
+        let x = p.x.to_px(1.0 + 0.1 + 0.8 / 3.0 + 0.1);
+        let pick = chart.pick(x, p.y.to_px(0.5)).unwrap();
+        assert_eq!((pick.label, pick.axis), ("two-axis gimbal", Some("pitch")));
+        assert_eq!(pick.kind, r.kinds[1]);
+        let above = chart.pick(x, p.y.to_px(3.0)).unwrap();
+        assert_eq!(above.axis, None);
+        let narrow = compare_chart_svg(&r, ChartSize::new(320.0, 330.0).unwrap()).unwrap();
+        let texts = crate::test_util::texts(&narrow);
+        for word in ["single-axis", "two-axis", "fixed", "heads"] {
+            assert!(texts.iter().any(|t| t.contains(word)), "{word}: {texts:?}");
+        }
     }
 }

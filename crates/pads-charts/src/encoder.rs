@@ -5,12 +5,14 @@
 //! The charts draw what the core's [`EncoderResult`] holds: the histograms' bin centres (offset
 //! from the exact phase, counts) and fractions, the static curves' samples (gimbal angle, deg;
 //! coarse error, deg). Histograms are drawn as outlines (steps one count wide), so five overlaid
-//! distributions stay readable; the legend is a column at the top right.
+//! distributions stay readable; the legend is above the plot, one entry per row when they do
+//! not fit side by side.
 
-use crate::backend::{text_height_px, text_width_px};
+use crate::layout::{
+    AxisSpec, Block, ChartLayout, Figure, FigureSpec, LegendEntry, PanelSpec, RowSpec, layout,
+};
 use crate::plot::{
-    Area, BLUE, CAPTION_SIZE, DrawResult, FONT, GREEN, INK, LABEL_SIZE, ORANGE, PURPLE, VERMILLION,
-    fmt_num, legend, render,
+    BLUE, GREEN, Mark, ORANGE, PURPLE, Pen, VERMILLION, draw_over, draw_under, fmt_num, render,
 };
 use crate::{ChartError, ChartSize};
 use pads_core::encoder::{EncoderResult, HistogramBin, StaticCurve};
@@ -47,6 +49,14 @@ fn display_name(name: &str) -> String {
 /// The histogram chart of an encoder run: every configuration's histogram of all readings at
 /// the fixed angle, labelled with its std and 100-sample peak-to-peak.
 pub fn encoder_histogram_svg(r: &EncoderResult, size: ChartSize) -> Result<String, ChartError> {
+    encoder_histogram_chart(r, size)?.svg()
+}
+
+/// [`encoder_histogram_svg`], laid out.
+pub fn encoder_histogram_chart(
+    r: &EncoderResult,
+    size: ChartSize,
+) -> Result<EncoderChart, ChartError> {
     let labels: Vec<String> = r
         .configurations
         .iter()
@@ -74,12 +84,20 @@ pub fn encoder_histogram_svg(r: &EncoderResult, size: ChartSize) -> Result<Strin
         r.config.readings,
         r.fixed_angle.channel_speed
     );
-    histogram_svg(&series, &title, size)
+    histogram_chart(&series, &title, size)
 }
 
 /// The error-vs-angle chart of an encoder run: the coarse channel's error over the travel in
 /// each hardware state, labelled with its peak-to-peak.
 pub fn encoder_error_curve_svg(r: &EncoderResult, size: ChartSize) -> Result<String, ChartError> {
+    encoder_error_curve_chart(r, size)?.svg()
+}
+
+/// [`encoder_error_curve_svg`], laid out.
+pub fn encoder_error_curve_chart(
+    r: &EncoderResult,
+    size: ChartSize,
+) -> Result<EncoderChart, ChartError> {
     let data: Vec<(String, Vec<f64>, Vec<f64>)> = r
         .static_errors
         .iter()
@@ -103,20 +121,126 @@ pub fn encoder_error_curve_svg(r: &EncoderResult, size: ChartSize) -> Result<Str
             error_deg: y,
         })
         .collect();
-    error_curve_svg(
+    error_curve_chart(
         &curves,
         "Coarse-channel error vs gimbal angle (as found: report Fig. 2-2; capacitor fixed: Fig. 2-3)",
         size,
     )
 }
 
+/// A laid-out encoder chart (histograms or error curves): its layout and SVG.
+pub struct EncoderChart {
+    fig: Figure,
+    /// Each series' polyline (data coordinates) and colour.
+    lines: Vec<(Vec<(f64, f64)>, RGBColor)>,
+}
+
+impl EncoderChart {
+    /// Where the caption, legend and the panel ("histogram" or "error") are.
+    pub fn layout(&self) -> &ChartLayout {
+        &self.fig.layout
+    }
+
+    /// The SVG.
+    pub fn svg(&self) -> Result<String, ChartError> {
+        let size = ChartSize {
+            width_px: self.fig.layout.width_px,
+            height_px: self.fig.layout.height_px,
+        };
+        render(size, |root| {
+            draw_under(root, &self.fig)?;
+            let pen = Pen {
+                area: root,
+                panel: &self.fig.layout.panels[0],
+            };
+            for (points, colour) in &self.lines {
+                pen.line(points.iter().copied(), colour.stroke_width(2))?;
+            }
+            draw_over(root, &self.fig)
+        })
+    }
+}
+
+fn spec(title: &str, labels: Vec<String>, panel: PanelSpec) -> FigureSpec {
+    FigureSpec {
+        caption: title.to_string(),
+        blocks: vec![
+            Block::Legend(
+                labels
+                    .into_iter()
+                    .zip(COLOURS.iter().cycle())
+                    .map(|(l, c)| LegendEntry::new(l, Mark::Line(*c)))
+                    .collect(),
+            ),
+            Block::Row(RowSpec {
+                panels: vec![panel],
+                weight: 1.0,
+                min_plot_h: 180,
+                plot_aspect: None,
+            }),
+        ],
+    }
+}
+
+fn histogram_panel(x: (f64, f64), y_hi: f64) -> PanelSpec {
+    PanelSpec::new(
+        "histogram",
+        AxisSpec::linear(x.0, x.1),
+        AxisSpec::linear(0.0, y_hi),
+        "reading − exact phase, counts (1 count = 1 LSB)",
+        "readings, %",
+    )
+}
+
+fn error_panel(x: (f64, f64), y: (f64, f64)) -> PanelSpec {
+    PanelSpec::new(
+        "error",
+        AxisSpec::linear(x.0, x.1),
+        AxisSpec::linear(y.0, y.1),
+        "gimbal angle, deg",
+        "coarse error, deg",
+    )
+}
+
+/// The layout of a typical histogram chart, for sizing.
+pub(crate) fn sample_histogram_spec() -> FigureSpec {
+    spec(
+        "Encoder readings at 7.50° (100000 per configuration, 64-speed channel; report Fig. 2-4)",
+        [
+            "as built: σ 1.92 counts, p-p 11.0",
+            "passive phase shifter: σ 0.52 counts, p-p 3.0",
+            "VCO: σ 0.50 counts, p-p 3.0",
+            "digital filter: σ 0.33 counts, p-p 2.0",
+            "all corrections: σ 0.29 counts, p-p 2.0",
+        ]
+        .map(String::from)
+        .to_vec(),
+        histogram_panel((-8.0, 8.0), 40.0),
+    )
+}
+
+/// The layout of a typical error-curve chart, for sizing.
+pub(crate) fn sample_error_spec() -> FigureSpec {
+    spec(
+        "Coarse-channel error vs gimbal angle (as found: report Fig. 2-2; capacitor fixed: Fig. 2-3)",
+        [
+            "as found: 0.80° p-p",
+            "capacitor fixed: 0.12° p-p",
+            "shielded: 0.05° p-p",
+        ]
+        .map(String::from)
+        .to_vec(),
+        error_panel((-45.0, 45.0), (-0.5, 0.5)),
+    )
+}
+
 /// Overlaid histograms (outlines), fraction of readings in % against the offset from the exact
-/// phase in counts.
-pub fn histogram_svg(
+/// phase in counts, laid out.
+pub fn histogram_chart(
     series: &[HistogramSeries<'_>],
     title: &str,
     size: ChartSize,
-) -> Result<String, ChartError> {
+) -> Result<EncoderChart, ChartError> {
     for (i, s) in series.iter().enumerate() {
         let ok = !s.bins.is_empty()
             && s.bins.iter().all(|b| {
@@ -153,38 +277,29 @@ pub fn histogram_svg(
         .fold(0.0, f64::max)
         .max(1e-9)
         * 1.15;
-    render(size, |root| {
-        let root = root.titled(title, (FONT, CAPTION_SIZE))?;
-        let mut chart = ChartBuilder::on(&root)
-            .margin(10)
-            .margin_right(20)
-            .x_label_area_size(36)
-            .y_label_area_size(56)
-            .build_cartesian_2d(x_lo..x_hi, 0.0..y_hi)?;
-        chart
-            .configure_mesh()
-            .x_desc("reading − exact phase, counts (1 count = 1 LSB)")
-            .y_desc("readings, %")
-            .x_labels(12)
-            .y_labels(6)
-            .label_style((FONT, LABEL_SIZE))
-            .x_label_formatter(&|v| fmt_num(*v, 0))
-            .y_label_formatter(&|v| fmt_num(*v, if y_hi < 5.0 { 1 } else { 0 }))
-            .light_line_style(RGBColor(235, 235, 235))
-            .draw()?;
-        for (s, colour) in series.iter().zip(COLOURS.iter().cycle()) {
-            chart.draw_series(LineSeries::new(steps(s.bins), colour.stroke_width(2)))?;
-        }
-        // The plotting area's top-right corner: the root's width less the right margin, the top
-        // margin (the builder's margins above).
-        let (w, _) = root.dim_in_pixel();
-        let entries: Vec<(&str, RGBColor)> = series
+    let spec = spec(
+        title,
+        series.iter().map(|s| s.label.to_string()).collect(),
+        histogram_panel((x_lo, x_hi), y_hi),
+    );
+    Ok(EncoderChart {
+        fig: layout(&spec, size.width_px, size.height_px),
+        lines: series
             .iter()
             .zip(COLOURS.iter().cycle())
-            .map(|(s, c)| (s.label, *c))
-            .collect();
-        legend_column(&root, w as i32 - 28, 16, &entries)
+            .map(|(s, c)| (steps(s.bins), *c))
+            .collect(),
     })
+}
+
+/// Overlaid histograms (outlines), fraction of readings in % against the offset from the exact
+/// phase in counts.
+pub fn histogram_svg(
+    series: &[HistogramSeries<'_>],
+    title: &str,
+    size: ChartSize,
+) -> Result<String, ChartError> {
+    histogram_chart(series, title, size)?.svg()
 }
 
 /// The outline of a histogram of one-count-wide bins: a step path from zero to zero.
@@ -204,63 +319,12 @@ fn steps(bins: &[HistogramBin]) -> Vec<(f64, f64)> {
     p
 }
 
-/// A legend of lines in a column, its top-right corner at `(right_px, top_px)` of `area`, on a
-/// white box so that it stays readable over the curves.
-fn legend_column(
-    area: &Area<'_>,
-    right_px: i32,
-    top_px: i32,
-    entries: &[(&str, RGBColor)],
-) -> DrawResult {
-    const SWATCH: i32 = 18;
-    const GAP: i32 = 6;
-    const PAD: i32 = 6;
-    let h = text_height_px(LABEL_SIZE) as i32;
-    let line = h + 4;
-    // The fixed metrics are a typical face's; leave 15 % for a wider one.
-    let width = entries
-        .iter()
-        .map(|(l, _)| text_width_px(l, LABEL_SIZE) as i32 * 115 / 100)
-        .max()
-        .unwrap_or(0)
-        + SWATCH
-        + GAP;
-    let left = right_px - width - 2 * PAD;
-    let bottom = top_px + line * entries.len() as i32 + 2 * PAD - 4;
-    area.draw(&Rectangle::new(
-        [(left, top_px), (right_px, bottom)],
-        WHITE.mix(0.85).filled(),
-    ))?;
-    area.draw(&Rectangle::new(
-        [(left, top_px), (right_px, bottom)],
-        RGBColor(200, 200, 200).stroke_width(1),
-    ))?;
-    let style = (FONT, LABEL_SIZE).into_font().color(&INK);
-    for (i, (label, colour)) in entries.iter().enumerate() {
-        let y = top_px + PAD + line * i as i32;
-        let x = left + PAD;
-        area.draw(&PathElement::new(
-            vec![(x, y + h / 2), (x + SWATCH, y + h / 2)],
-            colour.stroke_width(2),
-        ))?;
-        area.draw(&Text::new(
-            label.to_string(),
-            (x + SWATCH + GAP, y),
-            style.clone().pos(plotters::style::text_anchor::Pos::new(
-                plotters::style::text_anchor::HPos::Left,
-                plotters::style::text_anchor::VPos::Top,
-            )),
-        ))?;
-    }
-    Ok(())
-}
-
-/// Error-vs-angle curves, error in deg against gimbal angle in deg.
-pub fn error_curve_svg(
+/// Error-vs-angle curves, error in deg against gimbal angle in deg, laid out.
+pub fn error_curve_chart(
     curves: &[ErrorCurve<'_>],
     title: &str,
     size: ChartSize,
-) -> Result<String, ChartError> {
+) -> Result<EncoderChart, ChartError> {
     for (i, c) in curves.iter().enumerate() {
         let ok = c.gimbal_deg.len() == c.error_deg.len()
             && c.gimbal_deg.len() >= 2
@@ -294,46 +358,37 @@ pub fn error_curve_svg(
     let (y0, y1) = min_max(&mut curves.iter().flat_map(|c| c.error_deg.iter().copied()));
     let x1 = if x1 > x0 { x1 } else { x0 + 1.0 };
     let pad = ((y1 - y0) * 0.08).max(1e-3);
-    // Room above the curves for the legend row.
-    let (y0, y1) = (y0 - pad, y1 + 2.0 * pad);
-    render(size, |root| {
-        let root = root.titled(title, (FONT, CAPTION_SIZE))?;
-        let (w, _) = root.dim_in_pixel();
-        let mut chart = ChartBuilder::on(&root)
-            .margin(10)
-            .margin_top(28)
-            .margin_right(20)
-            .x_label_area_size(36)
-            .y_label_area_size(56)
-            .build_cartesian_2d(x0..x1, y0..y1)?;
-        let decimals = if y1 - y0 < 0.5 { 2 } else { 1 };
-        chart
-            .configure_mesh()
-            .x_desc("gimbal angle, deg")
-            .y_desc("coarse error, deg")
-            .x_labels(10)
-            .y_labels(8)
-            .label_style((FONT, LABEL_SIZE))
-            .x_label_formatter(&|v| fmt_num(*v, 0))
-            .y_label_formatter(&|v| fmt_num(*v, decimals))
-            .light_line_style(RGBColor(235, 235, 235))
-            .draw()?;
-        for (c, colour) in curves.iter().zip(COLOURS.iter().cycle()) {
-            chart.draw_series(LineSeries::new(
-                c.gimbal_deg
-                    .iter()
-                    .copied()
-                    .zip(c.error_deg.iter().copied()),
-                colour.stroke_width(2),
-            ))?;
-        }
-        let entries: Vec<(String, crate::plot::Mark)> = curves
+    let spec = spec(
+        title,
+        curves.iter().map(|c| c.label.to_string()).collect(),
+        error_panel((x0, x1), (y0 - pad, y1 + pad)),
+    );
+    Ok(EncoderChart {
+        fig: layout(&spec, size.width_px, size.height_px),
+        lines: curves
             .iter()
             .zip(COLOURS.iter().cycle())
-            .map(|(c, col)| (c.label.to_string(), crate::plot::Mark::Line(*col)))
-            .collect();
-        legend(&root, w as i32 - 60, 4, &entries)
+            .map(|(c, colour)| {
+                (
+                    c.gimbal_deg
+                        .iter()
+                        .copied()
+                        .zip(c.error_deg.iter().copied())
+                        .collect(),
+                    *colour,
+                )
+            })
+            .collect(),
     })
+}
+
+/// Error-vs-angle curves, error in deg against gimbal angle in deg.
+pub fn error_curve_svg(
+    curves: &[ErrorCurve<'_>],
+    title: &str,
+    size: ChartSize,
+) -> Result<String, ChartError> {
+    error_curve_chart(curves, title, size)?.svg()
 }
 
 #[cfg(test)]

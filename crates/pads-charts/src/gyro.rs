@@ -3,16 +3,22 @@
 //!
 //! The chart draws the curves it is given (normally the core gyro model's σ_θ(t) =
 //! √(σ_sg² + σ_v² t + σ_b² t² + σ_u² t³/3) and σ_A(τ) = √(σ_v²/τ + σ_u² τ/3) for one or several
-//! gyros), each with its label.
+//! gyros), each with its label. Charts narrower than [`SIDE_BY_SIDE_MIN_WIDTH_PX`] stack the
+//! panels. [`GyroChart`] gives the layout and picks τ and σ at the cursor.
 
+use crate::layout::{
+    AxisSpec, Block, ChartLayout, Figure, FigureSpec, LegendEntry, PanelSpec, RowSpec, layout,
+};
+use crate::pick::interpolate;
 use crate::plot::{
-    Area, BLUE, CAPTION_SIZE, DrawResult, FONT, GREEN, LABEL_SIZE, Mark, ORANGE, PURPLE,
-    VERMILLION, fmt_num, legend, render,
+    Area, BLUE, DrawResult, GREEN, Mark, ORANGE, PURPLE, Pen, VERMILLION, draw_over, draw_under,
+    render,
 };
 use crate::{ChartError, ChartSize};
 use pads_core::error::ScenarioError;
 use pads_core::gyro::GyroModel;
 use plotters::prelude::*;
+use serde::Serialize;
 
 /// One curve.
 #[derive(Debug, Clone, Copy)]
@@ -38,6 +44,9 @@ pub struct GyroCurves<'a> {
 
 const COLOURS: [RGBColor; 5] = [BLUE, VERMILLION, GREEN, ORANGE, PURPLE];
 
+/// Charts at least this wide put the two panels side by side; narrower ones stack them.
+pub const SIDE_BY_SIDE_MIN_WIDTH_PX: i32 = 660;
+
 fn check(curves: &[Curve<'_>], panel: &str) -> Result<(), ChartError> {
     for (i, c) in curves.iter().enumerate() {
         let ok = c.x_s.len() == c.y.len()
@@ -60,9 +69,221 @@ pub const MODEL_CURVE_T_S: (f64, f64) = (1.0, 1e5);
 /// Points of each curve of [`gyro_model_svg`].
 pub const MODEL_CURVE_POINTS: usize = 121;
 
+/// A curve's value under the cursor.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CurveValue {
+    /// The curve's label.
+    pub label: String,
+    /// Its value at the cursor's abscissa (interpolated as drawn, in log–log), `None` outside
+    /// the curve.
+    pub value: Option<f64>,
+}
+
+/// What the gyro chart shows under the cursor.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GyroReadout {
+    /// "sigma_theta" (σ_θ, arcsec, against t) or "allan" (Allan deviation, deg/h, against τ).
+    pub panel: &'static str,
+    /// t or τ at the cursor, s.
+    pub x_s: f64,
+    /// Each curve's value there.
+    pub curves: Vec<CurveValue>,
+}
+
+#[derive(Debug, Clone)]
+struct OwnedCurve {
+    label: String,
+    x_s: Vec<f64>,
+    y: Vec<f64>,
+}
+
+/// The gyro chart, laid out.
+pub struct GyroChart {
+    theta: Vec<OwnedCurve>,
+    allan: Vec<OwnedCurve>,
+    fig: Figure,
+}
+
+/// Range of a panel's curves: (x range, padded y range).
+fn ranges(curves: &[(&[f64], &[f64])]) -> ((f64, f64), (f64, f64)) {
+    let range = |values: &mut dyn Iterator<Item = f64>| {
+        let (lo, hi) = values.fold((f64::INFINITY, 0.0f64), |(a, b), v| (a.min(v), b.max(v)));
+        if lo.is_finite() && hi > lo {
+            (lo, hi)
+        } else {
+            (1.0, 10.0)
+        }
+    };
+    let x = range(&mut curves.iter().flat_map(|c| c.0.iter().copied()));
+    let y = range(&mut curves.iter().flat_map(|c| c.1.iter().copied()));
+    (x, (y.0 / 1.2, y.1 * 1.2))
+}
+
+fn spec(
+    title: &str,
+    labels: Vec<String>,
+    theta: ((f64, f64), (f64, f64)),
+    allan: ((f64, f64), (f64, f64)),
+    width_px: i32,
+) -> FigureSpec {
+    let entries = labels
+        .into_iter()
+        .zip(COLOURS.iter().cycle())
+        .map(|(l, c)| LegendEntry::new(l, Mark::Line(*c)))
+        .collect();
+    let left = PanelSpec::new(
+        "sigma_theta",
+        AxisSpec::log(theta.0.0, theta.0.1),
+        AxisSpec::log(theta.1.0, theta.1.1),
+        "sampling time t, s",
+        "σ_θ, arcsec",
+    );
+    let right = PanelSpec::new(
+        "allan",
+        AxisSpec::log(allan.0.0, allan.0.1),
+        AxisSpec::log(allan.1.0, allan.1.1),
+        "averaging time τ, s",
+        "Allan deviation, deg/h",
+    );
+    let row = |panels: Vec<PanelSpec>| {
+        Block::Row(RowSpec {
+            panels,
+            weight: 1.0,
+            min_plot_h: 150,
+            plot_aspect: None,
+        })
+    };
+    let mut blocks = vec![Block::Legend(entries)];
+    if width_px >= SIDE_BY_SIDE_MIN_WIDTH_PX {
+        blocks.push(row(vec![left, right]));
+    } else {
+        blocks.push(row(vec![left]));
+        blocks.push(row(vec![right]));
+    }
+    FigureSpec {
+        caption: title.to_string(),
+        blocks,
+    }
+}
+
+/// The layout of a typical gyro chart, for sizing.
+pub(crate) fn sample_spec(width_px: i32) -> FigureSpec {
+    spec(
+        "Gyro: integrated-angle error σ_θ(t) and Allan deviation (report Fig. 3-3)",
+        vec!["σ_v 0.05 ″/√s, σ_u 1.600e-5 ″/s^1.5".into()],
+        ((1.0, 1e5), (0.04, 3000.0)),
+        ((1.0, 1e5), (0.002, 0.06)),
+        width_px,
+    )
+}
+
+impl GyroChart {
+    /// The chart of the curves at `size`.
+    pub fn new(g: &GyroCurves<'_>, size: ChartSize) -> Result<Self, ChartError> {
+        check(g.sigma_theta_arcsec, "sigma_theta_arcsec")?;
+        check(g.allan_deg_per_h, "allan_deg_per_h")?;
+        let own = |c: &[Curve<'_>]| -> Vec<OwnedCurve> {
+            c.iter()
+                .map(|c| OwnedCurve {
+                    label: c.label.to_string(),
+                    x_s: c.x_s.to_vec(),
+                    y: c.y.to_vec(),
+                })
+                .collect()
+        };
+        let (theta, allan) = (own(g.sigma_theta_arcsec), own(g.allan_deg_per_h));
+        let pairs = |c: &[OwnedCurve]| -> ((f64, f64), (f64, f64)) {
+            ranges(
+                &c.iter()
+                    .map(|c| (c.x_s.as_slice(), c.y.as_slice()))
+                    .collect::<Vec<_>>(),
+            )
+        };
+        // One legend entry per curve index (both panels draw curve i in colour i); a label that
+        // differs between the panels gets its own entry.
+        let mut labels: Vec<String> = Vec::new();
+        for i in 0..theta.len().max(allan.len()) {
+            for c in [theta.get(i), allan.get(i)].into_iter().flatten() {
+                if labels.last() != Some(&c.label) {
+                    labels.push(c.label.clone());
+                }
+            }
+        }
+        let spec = spec(
+            g.title,
+            labels,
+            pairs(&theta),
+            pairs(&allan),
+            size.width_px as i32,
+        );
+        Ok(Self {
+            theta,
+            allan,
+            fig: layout(&spec, size.width_px, size.height_px),
+        })
+    }
+
+    /// Where the caption, legend and panels ("sigma_theta", "allan"; log–log) are.
+    pub fn layout(&self) -> &ChartLayout {
+        &self.fig.layout
+    }
+
+    /// The SVG.
+    pub fn svg(&self) -> Result<String, ChartError> {
+        let size = ChartSize {
+            width_px: self.fig.layout.width_px,
+            height_px: self.fig.layout.height_px,
+        };
+        render(size, |root| self.draw(root))
+    }
+
+    /// t (or τ) at the cursor and each curve's value there; `None` outside the plots.
+    pub fn pick(&self, x_px: f64, y_px: f64) -> Option<GyroReadout> {
+        let p = self.fig.layout.panel_at(x_px, y_px)?;
+        let x_s = p.x.from_px(x_px);
+        let curves = if p.id == "allan" {
+            &self.allan
+        } else {
+            &self.theta
+        };
+        Some(GyroReadout {
+            panel: p.id,
+            x_s,
+            curves: curves
+                .iter()
+                .map(|c| {
+                    let ln_x: Vec<f64> = c.x_s.iter().map(|v| v.ln()).collect();
+                    CurveValue {
+                        label: c.label.clone(),
+                        value: interpolate(&ln_x, &c.y, x_s.ln(), true),
+                    }
+                })
+                .collect(),
+        })
+    }
+
+    fn draw(&self, root: &Area<'_>) -> DrawResult {
+        let fig = &self.fig;
+        draw_under(root, fig)?;
+        for (id, curves) in [("sigma_theta", &self.theta), ("allan", &self.allan)] {
+            let pen = Pen {
+                area: root,
+                panel: fig.panel(id),
+            };
+            for (c, colour) in curves.iter().zip(COLOURS.iter().cycle()) {
+                pen.line(
+                    c.x_s.iter().copied().zip(c.y.iter().copied()),
+                    colour.stroke_width(2),
+                )?;
+            }
+        }
+        draw_over(root, fig)
+    }
+}
+
 /// The chart of one gyro model: σ_θ(t) without initial bias uncertainty (as report Fig. 3-3)
 /// and the Allan deviation, from the core's model curves.
-pub fn gyro_model_svg(g: &GyroModel, size: ChartSize) -> Result<String, ChartError> {
+pub fn gyro_model_chart(g: &GyroModel, size: ChartSize) -> Result<GyroChart, ChartError> {
     let curves = g
         .curves(
             MODEL_CURVE_T_S.0,
@@ -85,7 +306,7 @@ pub fn gyro_model_svg(g: &GyroModel, size: ChartSize) -> Result<String, ChartErr
         x_s: &curves.t_s,
         y: &curves.allan_deviation_arcsec_per_s,
     }];
-    gyro_curve_svg(
+    GyroChart::new(
         &GyroCurves {
             sigma_theta_arcsec: &theta,
             allan_deg_per_h: &allan,
@@ -95,78 +316,14 @@ pub fn gyro_model_svg(g: &GyroModel, size: ChartSize) -> Result<String, ChartErr
     )
 }
 
-/// The gyro chart.
-pub fn gyro_curve_svg(g: &GyroCurves<'_>, size: ChartSize) -> Result<String, ChartError> {
-    check(g.sigma_theta_arcsec, "sigma_theta_arcsec")?;
-    check(g.allan_deg_per_h, "allan_deg_per_h")?;
-    render(size, |root| {
-        let root = root.titled(g.title, (FONT, CAPTION_SIZE))?;
-        let (w, _) = root.dim_in_pixel();
-        let (left, right) = root.split_horizontally(w / 2);
-        panel(
-            &left,
-            g.sigma_theta_arcsec,
-            "sampling time t, s",
-            "σ_θ, arcsec",
-        )?;
-        panel(
-            &right,
-            g.allan_deg_per_h,
-            "averaging time τ, s",
-            "Allan deviation, deg/h",
-        )
-    })
+/// The SVG of [`gyro_model_chart`].
+pub fn gyro_model_svg(g: &GyroModel, size: ChartSize) -> Result<String, ChartError> {
+    gyro_model_chart(g, size)?.svg()
 }
 
-fn panel(area: &Area<'_>, curves: &[Curve<'_>], x_desc: &str, y_desc: &str) -> DrawResult {
-    let range = |values: Vec<f64>| {
-        let lo = values.iter().cloned().fold(f64::INFINITY, f64::min);
-        let hi = values.iter().cloned().fold(0.0, f64::max);
-        if lo.is_finite() && hi > lo {
-            (lo, hi)
-        } else {
-            (1.0, 10.0)
-        }
-    };
-    let (x0, x1) = range(curves.iter().flat_map(|c| c.x_s.iter().cloned()).collect());
-    let (y0, y1) = range(curves.iter().flat_map(|c| c.y.iter().cloned()).collect());
-    let mut chart = ChartBuilder::on(area)
-        .margin(10)
-        .margin_top(28)
-        .x_label_area_size(36)
-        .y_label_area_size(56)
-        .build_cartesian_2d((x0..x1).log_scale(), ((y0 / 1.2)..(y1 * 1.2)).log_scale())?;
-    chart
-        .configure_mesh()
-        .x_desc(x_desc)
-        .y_desc(y_desc)
-        .x_labels(6)
-        .y_labels(6)
-        .label_style((FONT, LABEL_SIZE))
-        .x_label_formatter(&|v| format!("{v:.0e}"))
-        .y_label_formatter(&|v| {
-            if *v >= 0.01 && *v < 1000.0 {
-                fmt_num(*v, if *v < 1.0 { 2 } else { 0 })
-            } else {
-                format!("{v:.0e}")
-            }
-        })
-        .light_line_style(RGBColor(235, 235, 235))
-        .draw()?;
-    for (c, colour) in curves.iter().zip(COLOURS.iter().cycle()) {
-        chart.draw_series(LineSeries::new(
-            c.x_s.iter().cloned().zip(c.y.iter().cloned()),
-            colour.stroke_width(2),
-        ))?;
-    }
-    let (w, _) = area.dim_in_pixel();
-    let entries: Vec<(String, Mark)> = curves
-        .iter()
-        .zip(COLOURS.iter().cycle())
-        .map(|(c, col)| (c.label.to_string(), Mark::Line(*col)))
-        .collect();
-    legend(area, w as i32 - 12, 6, &entries)?;
-    Ok(())
+/// The gyro chart.
+pub fn gyro_curve_svg(g: &GyroCurves<'_>, size: ChartSize) -> Result<String, ChartError> {
+    GyroChart::new(g, size)?.svg()
 }
 
 #[cfg(test)]
@@ -203,7 +360,8 @@ mod tests {
         };
         let svg = gyro_curve_svg(&g, ChartSize::new(900.0, 400.0).unwrap()).unwrap();
         assert!(svg.contains("gyro test"));
-        assert_eq!(svg.matches("Fig. 3-3 fit").count(), 2);
+        // One legend entry for the curve both panels draw.
+        assert_eq!(svg.matches("Fig. 3-3 fit").count(), 1);
         let mut bad = allan.clone();
         bad[3] = 0.0;
         let b = [Curve {
@@ -217,5 +375,34 @@ mod tests {
         };
         let e = gyro_curve_svg(&g, ChartSize::new(900.0, 400.0).unwrap()).unwrap_err();
         assert_eq!(e.field_error().unwrap().field, "allan_deg_per_h[0]");
+    }
+
+    /// A gyro without angle noise (σ_v = 0.05 ″/√s, σ_u = 1.6e-5 ″/s^1.5): on the Allan
+    /// panel, the pick at the pixel of τ = 100 s (a sample of the log grid, 24 per decade) gives
+    /// τ = 100 s and σ_A = √(σ_v²/τ + σ_u²τ/3) to 1e-9; at τ = 150 s (between samples, a chord
+    /// of the log–log curve 0.04 decade long) to 1e-3 relative. Outside the plots: nothing.
+    #[test]
+    fn pick_reads_tau_and_sigma() {
+        let g = GyroModel {
+            sigma_v_arcsec_per_sqrt_s: 0.05,
+            sigma_u_arcsec_per_s3_2: 1.6e-5,
+            angle_white_noise_arcsec: 0.0,
+            quantization_arcsec: 0.0,
+        };
+        let chart = gyro_model_chart(&g, ChartSize::new(800.0, 340.0).unwrap()).unwrap();
+        let p = chart.layout().panel("allan").unwrap().clone();
+        let y = (p.plot_px.top + p.plot_px.bottom()) as f64 / 2.0;
+        for (tau, tol) in [(100.0, 1e-9), (150.0, 1e-3)] {
+            let r = chart.pick(p.x.to_px(tau), y).unwrap();
+            assert_eq!(r.panel, "allan");
+            assert!((r.x_s / tau - 1.0).abs() < 1e-9);
+            let expected = (0.05f64.powi(2) / tau + 1.6e-5f64.powi(2) * tau / 3.0).sqrt();
+            let v = r.curves[0].value.unwrap();
+            assert!((v / expected - 1.0).abs() < tol, "{tau}: {v} {expected}");
+        }
+        let left = chart.layout().panel("sigma_theta").unwrap();
+        let r = chart.pick(left.x.to_px(10.0), y).unwrap();
+        assert_eq!(r.panel, "sigma_theta");
+        assert!(chart.pick(1.0, 1.0).is_none());
     }
 }

@@ -1,10 +1,15 @@
 //! # pads-charts
 //!
-//! SVG charts of pads results, rendered with plotters. One module per chart; each is a plain
-//! function from results to an SVG string, sized by the caller in pixels:
+//! SVG charts of pads results, rendered with plotters. One module per chart; each has a plain
+//! function from results to an SVG string, sized by the caller in pixels, and a chart type
+//! (`SkyChart`, `AttitudeChart`, …) built from the same inputs and a size or [`ChartView`] that
+//! gives its [`layout::ChartLayout`] (plot rectangles and axis mappings, for a crosshair), its
+//! SVG, and `pick(x_px, y_px)`: a small serialisable readout of what is under the cursor.
 //!
 //! - [`sky`]: the sky in the orbit frame — stars by magnitude, the band the gimbal scans over one
 //!   orbit, the sun (and moon, earth) exclusion regions, the sighted stars.
+//! - [`celestial`]: the whole sky in right ascension and declination (Hammer–Aitoff) — stars,
+//!   the band of lines of sight swept over the orbit, the exclusions, the sighted stars.
 //! - [`gaps`]: sightings along the orbit with the largest gap marked, and the gap histogram
 //!   (report Fig. 3-1).
 //! - [`attitude`]: attitude σ per axis and RSS over time with the update instants
@@ -18,19 +23,66 @@
 //!   against its χ² interval.
 //!
 //! Text is laid out with fixed metrics ([`backend`]), so the same inputs give byte-identical SVG
-//! natively (CLI, tests) and in WebAssembly (page, Web Worker). Charts draw numbers they are
-//! given; they compute nothing but projections and pixel positions.
+//! natively (CLI, tests) and in WebAssembly (page, Web Worker); tick values and labels are exact
+//! decimals ([`ticks`]). Every chart renders at every width ≥ 320 px; [`size_for_width`] gives
+//! the height at which its plots are not cramped. Captions wrap; legends wrap into rows in their
+//! own band, never over a caption or a plot ([`layout`]). The time-axis charts (attitude, gaps
+//! along the orbit, sweep) take a [`ChartView`] with an optional x range (zoom/pan); the default
+//! view draws the whole range. Charts draw numbers they are given; they compute nothing but
+//! projections, interpolation for readouts and pixel positions.
 
 pub mod attitude;
 pub mod backend;
+pub mod celestial;
 pub mod compare;
 pub mod encoder;
 pub mod gaps;
 pub mod gyro;
+pub mod layout;
 pub mod montecarlo;
+pub mod pick;
 mod plot;
 pub mod sky;
+pub mod sphere;
 pub mod sweep;
+pub mod ticks;
+
+/// Helpers of the unit tests: reading drawn elements back from an SVG.
+#[cfg(test)]
+pub(crate) mod test_util {
+    /// The points of every `<polyline>` whose stroke is `stroke` ("#0072B2").
+    pub fn polylines(svg: &str, stroke: &str) -> Vec<Vec<(i32, i32)>> {
+        svg.split("<polyline")
+            .skip(1)
+            .filter(|e| e.contains(&format!(r#"stroke="{stroke}""#)))
+            .filter_map(|e| {
+                let start = e.find(r#"points=""#)? + 8;
+                let end = start + e[start..].find('"')?;
+                Some(
+                    e[start..end]
+                        .split_whitespace()
+                        .filter_map(|p| {
+                            let (x, y) = p.split_once(',')?;
+                            Some((x.parse().ok()?, y.parse().ok()?))
+                        })
+                        .collect(),
+                )
+            })
+            .collect()
+    }
+
+    /// The texts of every `<text>` element.
+    pub fn texts(svg: &str) -> Vec<String> {
+        svg.split("<text")
+            .skip(1)
+            .filter_map(|e| {
+                let start = e.find('>')? + 1;
+                let end = start + e[start..].find("</text>")?;
+                Some(e[start..end].trim().to_string())
+            })
+            .collect()
+    }
+}
 
 use pads_core::error::ScenarioError;
 use pads_core::scenario::rules::FieldRule;
@@ -39,7 +91,7 @@ use pads_core::scenario::rules::FieldRule;
 pub const WIDTH_RULE: FieldRule = FieldRule::range(
     "chart.width_px",
     "px",
-    200.0,
+    320.0,
     4000.0,
     "800",
     "chart width in pixels",
@@ -49,7 +101,7 @@ pub const WIDTH_RULE: FieldRule = FieldRule::range(
 pub const HEIGHT_RULE: FieldRule = FieldRule::range(
     "chart.height_px",
     "px",
-    150.0,
+    120.0,
     4000.0,
     "450",
     "chart height in pixels",
@@ -75,6 +127,218 @@ impl ChartSize {
             height_px: h as u32,
         })
     }
+}
+
+/// A chart size with an optional range of the x axis (zoom and pan of the time-axis charts).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ChartView {
+    /// The size.
+    pub size: ChartSize,
+    /// The x range drawn (data units of the chart's x axis); `None`: the whole data range.
+    pub x_range: Option<XRange>,
+}
+
+impl ChartView {
+    /// The whole data range at `size`.
+    pub fn new(size: ChartSize) -> Self {
+        Self {
+            size,
+            x_range: None,
+        }
+    }
+    /// The view of `x_min`…`x_max` at `size` (see [`XRange::new`]).
+    pub fn with_x_range(size: ChartSize, x_min: f64, x_max: f64) -> Result<Self, ChartError> {
+        Ok(Self {
+            size,
+            x_range: Some(XRange::new(x_min, x_max)?),
+        })
+    }
+    /// The x range of the view, or the data range `lo`…`hi`.
+    pub fn x_or(&self, lo: f64, hi: f64) -> (f64, f64) {
+        self.x_range.map_or((lo, hi), |r| (r.lo(), r.hi()))
+    }
+}
+
+impl From<ChartSize> for ChartView {
+    fn from(size: ChartSize) -> Self {
+        Self::new(size)
+    }
+}
+
+/// Largest magnitude of an x-range end (far beyond any chart's data: hours, days, degrees).
+pub const X_RANGE_MAX_ABS: f64 = 1e9;
+
+/// A validated x range: finite, |x| ≤ [`X_RANGE_MAX_ABS`], `lo` < `hi` with a span of at least
+/// 10⁻⁶ of the larger end (and 10⁻⁹ absolute), so that ticks can be labelled.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct XRange {
+    lo: f64,
+    hi: f64,
+}
+
+impl XRange {
+    /// Checks a range; the error names `view.x_min` or `view.x_max`.
+    pub fn new(x_min: f64, x_max: f64) -> Result<Self, ChartError> {
+        let bound = |field: &str, v: f64| {
+            if v.is_finite() && v.abs() <= X_RANGE_MAX_ABS {
+                Ok(())
+            } else {
+                Err(ChartError::Size(ScenarioError::new(
+                    field,
+                    json_number(v),
+                    format!("-{X_RANGE_MAX_ABS:e} ≤ x ≤ {X_RANGE_MAX_ABS:e}"),
+                    "x range of the chart view",
+                )))
+            }
+        };
+        bound("view.x_min", x_min)?;
+        bound("view.x_max", x_max)?;
+        let min_span = (x_min.abs().max(x_max.abs()) * 1e-6).max(1e-9);
+        if x_max - x_min < min_span {
+            return Err(ChartError::Size(ScenarioError::new(
+                "view.x_max",
+                json_number(x_max),
+                format!("x ≥ view.x_min + {min_span:e}"),
+                "the x range must be increasing and not vanishingly small",
+            )));
+        }
+        Ok(Self {
+            lo: x_min,
+            hi: x_max,
+        })
+    }
+    /// Start of the range.
+    pub fn lo(&self) -> f64 {
+        self.lo
+    }
+    /// End of the range.
+    pub fn hi(&self) -> f64 {
+        self.hi
+    }
+}
+
+fn json_number(v: f64) -> String {
+    if v.is_finite() {
+        format!("{v}")
+    } else {
+        "non-finite".into()
+    }
+}
+
+/// The charts, by name (for [`size_for_width`] and the page's and CLI's chart selectors).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ChartKind {
+    /// [`sky`].
+    Sky,
+    /// [`celestial`].
+    Celestial,
+    /// [`gaps`].
+    Gaps,
+    /// [`attitude`].
+    Attitude,
+    /// [`gyro`].
+    Gyro,
+    /// [`sweep`].
+    Sweep,
+    /// [`compare`].
+    Compare,
+    /// [`montecarlo`].
+    Montecarlo,
+    /// [`encoder`] histograms.
+    EncoderHistogram,
+    /// [`encoder`] error curves.
+    EncoderError,
+}
+
+impl ChartKind {
+    /// Every chart.
+    pub const ALL: [ChartKind; 10] = [
+        Self::Sky,
+        Self::Celestial,
+        Self::Gaps,
+        Self::Attitude,
+        Self::Gyro,
+        Self::Sweep,
+        Self::Compare,
+        Self::Montecarlo,
+        Self::EncoderHistogram,
+        Self::EncoderError,
+    ];
+
+    /// The name ("sky", "encoder-histogram", …).
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Sky => "sky",
+            Self::Celestial => "celestial",
+            Self::Gaps => "gaps",
+            Self::Attitude => "attitude",
+            Self::Gyro => "gyro",
+            Self::Sweep => "sweep",
+            Self::Compare => "compare",
+            Self::Montecarlo => "montecarlo",
+            Self::EncoderHistogram => "encoder-histogram",
+            Self::EncoderError => "encoder-error",
+        }
+    }
+
+    /// The chart of a name; the error lists the names.
+    pub fn from_name(name: &str) -> Result<Self, ChartError> {
+        Self::ALL
+            .into_iter()
+            .find(|k| k.name() == name)
+            .ok_or_else(|| {
+                ChartError::Data(ScenarioError::new(
+                    "chart",
+                    name,
+                    Self::ALL.map(|k| k.name()).join(", "),
+                    "unknown chart",
+                ))
+            })
+    }
+
+    /// Height / width at desktop widths.
+    fn aspect(self) -> f64 {
+        match self {
+            Self::Sky => 0.52,
+            Self::Celestial => 0.58,
+            Self::Gaps | Self::Attitude => 0.55,
+            Self::Gyro => 0.42,
+            Self::Sweep | Self::Compare => 0.5,
+            Self::Montecarlo | Self::EncoderHistogram | Self::EncoderError => 0.5625,
+        }
+    }
+
+    /// The chart's caption, legends and panels with representative texts, for sizing.
+    fn sample_spec(self, width_px: i32) -> layout::FigureSpec {
+        match self {
+            Self::Sky => sky::sample_spec(),
+            Self::Celestial => celestial::sample_spec(),
+            Self::Gaps => gaps::sample_spec(),
+            Self::Attitude => attitude::sample_spec(),
+            Self::Gyro => gyro::sample_spec(width_px),
+            Self::Sweep => sweep::sample_spec(),
+            Self::Compare => compare::sample_spec(),
+            Self::Montecarlo => montecarlo::sample_spec(),
+            Self::EncoderHistogram => encoder::sample_histogram_spec(),
+            Self::EncoderError => encoder::sample_error_spec(),
+        }
+    }
+}
+
+/// A size for `kind` at `width_px` (checked against [`WIDTH_RULE`]): the chart's desktop
+/// aspect, or taller at narrow widths where its wrapped caption and legend rows would leave its
+/// plots cramped (each plot keeps its minimum height, a map its shape). Always within
+/// [`HEIGHT_RULE`]; the page and the CLI size charts with it.
+pub fn size_for_width(kind: ChartKind, width_px: f64) -> Result<ChartSize, ChartError> {
+    let w = WIDTH_RULE.check(width_px).map_err(ChartError::Size)?;
+    let wi = w as i32;
+    let by_aspect = (kind.aspect() * w).round() as i32;
+    let needed = layout::required_height_px(&kind.sample_spec(wi), wi);
+    let h = by_aspect
+        .max(needed)
+        .clamp(HEIGHT_RULE.min as i32, HEIGHT_RULE.max as i32);
+    ChartSize::new(w, h as f64)
 }
 
 /// Why a chart could not be drawn.
@@ -123,10 +387,45 @@ mod tests {
                 height_px: 450
             })
         );
-        let e = ChartSize::new(50.0, 450.0).unwrap_err();
+        let e = ChartSize::new(319.0, 450.0).unwrap_err();
         assert_eq!(e.field_error().unwrap().field, "chart.width_px");
         let e = ChartSize::new(800.0, 450.5).unwrap_err();
         assert_eq!(e.field_error().unwrap().field, "chart.height_px");
         assert!(ChartSize::new(f64::NAN, 450.0).is_err());
+        assert!(ChartSize::new(320.0, 120.0).is_ok());
+    }
+
+    /// The page's request of the issue (a 390 px wide gyro chart) and every width from 320 to
+    /// 4000 px give valid sizes, never shorter than the desktop aspect.
+    #[test]
+    fn every_width_has_a_valid_size() {
+        for kind in ChartKind::ALL {
+            assert_eq!(ChartKind::from_name(kind.name()), Ok(kind));
+            for w in (320..=4000).step_by(37) {
+                let s = size_for_width(kind, w as f64).unwrap();
+                assert_eq!(s.width_px, w);
+                assert!(s.height_px as f64 >= (kind.aspect() * w as f64).round().min(4000.0));
+            }
+        }
+        assert!(size_for_width(ChartKind::Gyro, 300.0).is_err());
+        assert!(ChartKind::from_name("pie").is_err());
+    }
+
+    /// View ranges: increasing and finite, with the field named.
+    #[test]
+    fn views_are_validated() {
+        let size = ChartSize::new(800.0, 450.0).unwrap();
+        let v = ChartView::with_x_range(size, 2.0, 5.0).unwrap();
+        assert_eq!(v.x_or(0.0, 24.0), (2.0, 5.0));
+        assert_eq!(ChartView::new(size).x_or(0.0, 24.0), (0.0, 24.0));
+        for (lo, hi, field) in [
+            (5.0, 2.0, "view.x_max"),
+            (1.0, 1.0, "view.x_max"),
+            (f64::NAN, 1.0, "view.x_min"),
+            (0.0, 2e9, "view.x_max"),
+        ] {
+            let e = ChartView::with_x_range(size, lo, hi).unwrap_err();
+            assert_eq!(e.field_error().unwrap().field, field);
+        }
     }
 }

@@ -1,0 +1,282 @@
+//! Every chart at the widths of a small phone (320 px), a phone (390 px), a laptop window
+//! (800 px) and a desktop (1440 px), sized by `size_for_width`: the SVG renders, and — from the
+//! chart's own layout, not by eye — no legend box intersects the caption, a plot or another
+//! legend, the caption does not reach into a plot, everything lies inside the chart, and no plot
+//! is cramped (at least 90 px high; the gap scatter at least 150 px, and on a phone never
+//! flatter than a third of its width).
+//!
+//! Data: the default scenario's availability, covariance and gyro (the real results the page
+//! shows); small synthetic results for the sweep, Monte-Carlo and comparison (these charts draw
+//! numbers they are given; their captions and legends are the real formats); a small encoder
+//! run.
+//!
+//! With `PADS_CHART_DIR=dir` the SVGs are written there (`<chart>-<width>.svg`) to be looked at.
+
+use pads_charts::layout::{ChartLayout, RectPx};
+use pads_charts::{ChartKind, ChartSize, size_for_width};
+use pads_core::Scenario;
+use pads_core::availability;
+use pads_core::catalog::Catalog;
+use pads_core::compare::{CompareResult, KindSummary};
+use pads_core::covariance::{self, Schedule};
+use pads_core::montecarlo::{McUpdate, MonteCarloResult};
+use pads_core::scenario::Fidelity;
+use pads_core::scenario::kinds::TrackerKind;
+
+const WIDTHS: [u32; 4] = [320, 390, 800, 1440];
+
+fn check_layout(name: &str, l: &ChartLayout) {
+    let chart = RectPx {
+        left: 0,
+        top: 0,
+        width: l.width_px as i32,
+        height: l.height_px as i32,
+    };
+    let inside = |r: &RectPx| {
+        r.left >= chart.left
+            && r.top >= chart.top
+            && r.right() <= chart.right()
+            && r.bottom() <= chart.bottom()
+    };
+    let caption = l.caption_px.expect("every chart has a caption");
+    assert!(inside(&caption), "{name}: caption {caption:?} outside");
+    for (i, g) in l.legends_px.iter().enumerate() {
+        assert!(inside(g), "{name}: legend {g:?} outside");
+        assert!(
+            !g.intersects(&caption),
+            "{name}: legend {g:?} on caption {caption:?}"
+        );
+        for p in &l.panels {
+            assert!(
+                !g.intersects(&p.plot_px),
+                "{name}: legend {g:?} on plot {} {:?}",
+                p.id,
+                p.plot_px
+            );
+        }
+        for h in &l.legends_px[i + 1..] {
+            assert!(!g.intersects(h), "{name}: legends {g:?} {h:?}");
+        }
+    }
+    for p in &l.panels {
+        assert!(
+            inside(&p.plot_px),
+            "{name}: plot {} {:?} outside",
+            p.id,
+            p.plot_px
+        );
+        assert!(
+            !caption.intersects(&p.plot_px),
+            "{name}: caption on plot {}",
+            p.id
+        );
+        assert!(
+            p.plot_px.height >= 90,
+            "{name}: plot {} {:?} cramped",
+            p.id,
+            p.plot_px
+        );
+        assert!(
+            p.plot_px.width >= 200,
+            "{name}: plot {} {:?} narrow",
+            p.id,
+            p.plot_px
+        );
+        if p.id == "sightings" {
+            let phone = l.width_px < 640;
+            assert!(
+                p.plot_px.height >= 150 && (!phone || p.plot_px.height * 3 >= p.plot_px.width),
+                "{name}: gap scatter {:?} squashed",
+                p.plot_px
+            );
+        }
+    }
+    for (i, a) in l.panels.iter().enumerate() {
+        for b in &l.panels[i + 1..] {
+            assert!(!a.plot_px.intersects(&b.plot_px), "{name}: plots overlap");
+        }
+    }
+}
+
+fn emit(name: &str, width: u32, svg: &str) {
+    assert!(svg.starts_with("<svg"), "{name}");
+    assert!(svg.contains(&format!(r#"width="{width}""#)), "{name}");
+    if let Ok(dir) = std::env::var("PADS_CHART_DIR") {
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(format!("{dir}/{name}.svg"), svg).unwrap();
+    }
+}
+
+fn kind(kind: TrackerKind, sigma: [f64; 3]) -> KindSummary {
+    KindSummary {
+        kind,
+        sightings_per_orbit: 104,
+        max_gap_deg: 12.5,
+        max_gap_s: 3000.0,
+        mean_sigma_arcsec: sigma,
+        rms_sigma_arcsec: sigma,
+        max_pre_sigma_after_settle_arcsec: sigma,
+        final_bias_sigma_deg_per_h: [0.001; 3],
+        budget_total_arcsec: sigma,
+        meets_goal: [true; 3],
+        dense: None,
+        notes: vec![],
+    }
+}
+
+fn montecarlo() -> MonteCarloResult {
+    let updates = (0..60)
+        .map(|k| {
+            let s = 2.0 + 10.0 / (1.0 + k as f64);
+            McUpdate {
+                t_s: k as f64 * 1400.0,
+                covariance_pre_sigma_arcsec: [s * 1.1; 3],
+                sample_pre_rms_arcsec: [s * 1.1; 3],
+                covariance_post_sigma_arcsec: [s, s * 1.3, s * 0.8],
+                sample_post_rms_arcsec: [s * 1.02, s * 1.25, s * 0.85],
+                covariance_post_bias_sigma_deg_per_h: [0.01; 3],
+                sample_post_bias_rms_deg_per_h: [0.01; 3],
+                nees_pre: 6.1 + 0.3 * (k as f64).sin(),
+                nees_post: 5.9 + 0.3 * (k as f64).cos(),
+            }
+        })
+        .collect();
+    MonteCarloResult {
+        fidelity: Fidelity::Corrected,
+        runs: 200,
+        seed: 7,
+        updates,
+        nees_dof: 6,
+        nees_interval_95: [5.25, 6.81],
+        fraction_pre_nees_inside_95: 0.9,
+        fraction_post_nees_inside_95: 0.95,
+        mean_nees: 6.02,
+        variance_ratio_bounds_99_family: [0.7, 1.4],
+        all_variance_ratios_within_bounds: true,
+        max_variance_ratio_deviation: 0.2,
+        notes: vec![],
+    }
+}
+
+#[test]
+fn every_chart_at_phone_and_desktop_widths() {
+    let s = Scenario::default().resolve().unwrap();
+    let prepared = Catalog::hipparcos().prepare(s.epoch.as_ref());
+    let input = s.availability_input();
+    let a = availability::compute(&input, &prepared);
+    let c = covariance::run(&s, &Schedule::from_availability(&a)).unwrap();
+    let days: Vec<pads_charts::sweep::SweepDay> = (0..365)
+        .map(|d| pads_charts::sweep::SweepDay {
+            day: d as f64,
+            count: 100 + (d % 29),
+            max_gap_deg: 12.0 + (d % 17) as f64,
+        })
+        .collect();
+    let compare = CompareResult {
+        kinds: vec![
+            kind(TrackerKind::SingleGimbal, [4.7, 8.5, 6.6]),
+            kind(TrackerKind::TwoAxis, [1.5, 1.6, 1.7]),
+            kind(TrackerKind::FixedHead, [0.8, 0.9, 1.0]),
+        ],
+        goal_arcsec: 3.6,
+        notes: vec![],
+    };
+    let mc = montecarlo();
+    let encoder = pads_core::encoder::simulate(
+        &pads_core::encoder::EncoderInput::from_json(
+            r#"{"readings": 2000, "phase_sweep_points": 3, "readings_per_phase": 200,
+                "static_errors": {"curve_points": 181}}"#,
+        )
+        .unwrap()
+        .resolve()
+        .unwrap(),
+    );
+    for width in WIDTHS {
+        for k in ChartKind::ALL {
+            let size: ChartSize = size_for_width(k, width as f64).unwrap();
+            let name = format!("{}-{width}", k.name());
+            let (layout, svg) = match k {
+                ChartKind::Sky => {
+                    let ch = pads_charts::sky::SkyChart::new(&input, &prepared, &a, size);
+                    (ch.layout().clone(), ch.svg().unwrap())
+                }
+                ChartKind::Celestial => {
+                    let ch =
+                        pads_charts::celestial::CelestialChart::new(&input, &prepared, &a, size);
+                    (ch.layout().clone(), ch.svg().unwrap())
+                }
+                ChartKind::Gaps => {
+                    let ch = pads_charts::gaps::GapChart::new(&a, &s.tracker, size.into());
+                    (ch.layout().clone(), ch.svg().unwrap())
+                }
+                ChartKind::Attitude => {
+                    let ch = pads_charts::attitude::covariance_chart(
+                        &c,
+                        Some(s.budget.goal_arcsec),
+                        Some(s.filter.settle_s),
+                        size.into(),
+                    )
+                    .unwrap();
+                    (ch.layout().clone(), ch.svg().unwrap())
+                }
+                ChartKind::Gyro => {
+                    let ch = pads_charts::gyro::gyro_model_chart(&s.gyro, size).unwrap();
+                    (ch.layout().clone(), ch.svg().unwrap())
+                }
+                ChartKind::Sweep => {
+                    let ch = pads_charts::sweep::SweepChart::new(
+                        &days,
+                        "Season sweep, 365 days",
+                        size.into(),
+                    )
+                    .unwrap();
+                    (ch.layout().clone(), ch.svg().unwrap())
+                }
+                ChartKind::Compare => {
+                    let ch = pads_charts::compare::CompareChart::new(&compare, size).unwrap();
+                    (ch.layout().clone(), ch.svg().unwrap())
+                }
+                ChartKind::Montecarlo => {
+                    let ch = pads_charts::montecarlo::MonteCarloChart::new(&mc, size).unwrap();
+                    (ch.layout().clone(), ch.svg().unwrap())
+                }
+                ChartKind::EncoderHistogram => {
+                    let ch = pads_charts::encoder::encoder_histogram_chart(&encoder, size).unwrap();
+                    (ch.layout().clone(), ch.svg().unwrap())
+                }
+                ChartKind::EncoderError => {
+                    let ch =
+                        pads_charts::encoder::encoder_error_curve_chart(&encoder, size).unwrap();
+                    (ch.layout().clone(), ch.svg().unwrap())
+                }
+            };
+            assert_eq!(
+                (layout.width_px, layout.height_px),
+                (size.width_px, size.height_px)
+            );
+            check_layout(&name, &layout);
+            emit(&name, width, &svg);
+        }
+    }
+}
+
+/// The smallest and largest sizes the engine accepts still draw every chart (cramped, not an
+/// error): 320 × 120, 4000 × 120 and 320 × 4000.
+#[test]
+fn extreme_sizes_render() {
+    let s = Scenario::default().resolve().unwrap();
+    let prepared = Catalog::seed1974().prepare(s.epoch.as_ref());
+    let input = s.availability_input();
+    let a = availability::compute(&input, &prepared);
+    for (w, h) in [(320.0, 120.0), (4000.0, 120.0), (320.0, 4000.0)] {
+        let size = ChartSize::new(w, h).unwrap();
+        for svg in [
+            pads_charts::sky::SkyChart::new(&input, &prepared, &a, size).svg(),
+            pads_charts::celestial::CelestialChart::new(&input, &prepared, &a, size).svg(),
+            pads_charts::gaps::gap_chart_svg(&a, &s.tracker, size),
+            pads_charts::gyro::gyro_model_svg(&s.gyro, size),
+        ] {
+            assert!(svg.unwrap().starts_with("<svg"));
+        }
+    }
+}
