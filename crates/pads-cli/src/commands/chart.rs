@@ -1,28 +1,37 @@
 //! `pads chart KIND`: a chart of a scenario as SVG on standard output — the same function, and so
 //! the same bytes, as the page's (`pads-charts`).
 //!
-//! `sky` (sky map in the orbit frame) and `gaps` (sightings along the orbit and the gap histogram,
-//! report Fig. 3-1) draw the availability result, `sweep` a season sweep of `--days` days,
-//! `attitude` the covariance run (report Fig. 3-5), `gyro` the gyro model (report Fig. 3-3).
+//! `sky` (sky map in the orbit frame), `celestial` (the whole sky in RA/Dec, Hammer–Aitoff) and
+//! `gaps` (sightings along the orbit and the gap histogram, report Fig. 3-1) draw the
+//! availability result, `sweep` a season sweep of `--days` days, `attitude` the covariance run
+//! (report Fig. 3-5), `gyro` the gyro model (report Fig. 3-3).
 //! `encoder-histogram` (reading histograms of the five configurations, report Fig. 2-4) and
 //! `encoder-error` (coarse error vs gimbal angle, Figs. 2-2/2-3) draw the encoder simulator's
 //! result for the encoder document `--config FILE` (absent or `-`: standard input; `{}` or
 //! empty: the defaults), as `pads encoder` reads it.
+//!
+//! `--width` is 320–4000 px; without `--height` the chart takes the height `size_for_width`
+//! gives it (its desktop aspect, taller on narrow widths where its caption and legend wrap).
+//! `--x-range LO HI` zooms the time-axis charts: `attitude` (hours), `gaps` (orbit angle of the
+//! sightings panel, deg) and `sweep` (days).
 
 use crate::commands::io_args::ScenarioArgs;
 use crate::io::{CliError, catalog_for, read_resolved, read_text, read_user_catalog};
 use pads_charts::sweep::SweepDay;
-use pads_charts::{ChartError, ChartSize};
+use pads_charts::{ChartError, ChartKind, ChartSize, ChartView, size_for_width};
 use pads_core::covariance::{self, Schedule};
 use pads_core::encoder::{self, EncoderInput};
 use pads_core::error::PadsError;
+use pads_core::error::ScenarioError;
 use pads_core::{availability, sweep};
 
 /// Which chart.
 #[derive(clap::ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Kind {
-    /// Sky map: stars, scanned band, exclusions, sightings.
+    /// Sky map in the orbit frame: stars, scanned band, exclusions, sightings.
     Sky,
+    /// The whole sky in RA/Dec (Hammer–Aitoff): stars, swept band, exclusions, sightings.
+    Celestial,
     /// Sightings along the orbit, largest gap, gap histogram (report Fig. 3-1).
     Gaps,
     /// Attitude σ over time (report Fig. 3-5).
@@ -45,12 +54,15 @@ pub struct Args {
     pub kind: Kind,
     #[command(flatten)]
     pub input: ScenarioArgs,
-    /// Width, pixels (200–4000).
+    /// Width, pixels (320–4000).
     #[arg(long, default_value_t = 800.0)]
     pub width: f64,
-    /// Height, pixels (150–4000).
-    #[arg(long, default_value_t = 450.0)]
-    pub height: f64,
+    /// Height, pixels (120–4000; default: the chart's height for the width).
+    #[arg(long)]
+    pub height: Option<f64>,
+    /// The x range drawn by `attitude` (hours), `gaps` (orbit angle, deg) and `sweep` (days).
+    #[arg(long, num_args = 2, value_names = ["LO", "HI"], allow_negative_numbers = true)]
+    pub x_range: Option<Vec<f64>>,
     /// Days of a `sweep` chart (1–3660).
     #[arg(long, default_value_t = 365)]
     pub days: u32,
@@ -66,9 +78,54 @@ fn chart_error(e: ChartError) -> CliError {
     }
 }
 
+impl Kind {
+    /// The chart of the kind.
+    fn chart(self) -> ChartKind {
+        match self {
+            Self::Sky => ChartKind::Sky,
+            Self::Celestial => ChartKind::Celestial,
+            Self::Gaps => ChartKind::Gaps,
+            Self::Attitude => ChartKind::Attitude,
+            Self::Gyro => ChartKind::Gyro,
+            Self::Sweep => ChartKind::Sweep,
+            Self::EncoderHistogram => ChartKind::EncoderHistogram,
+            Self::EncoderError => ChartKind::EncoderError,
+        }
+    }
+}
+
+/// The view of the arguments: size (derived from the width when no height is given) and x range.
+fn view_of(args: &Args) -> Result<ChartView, CliError> {
+    let size = match args.height {
+        Some(h) => ChartSize::new(args.width, h),
+        None => size_for_width(args.kind.chart(), args.width),
+    }
+    .map_err(chart_error)?;
+    match args.x_range.as_deref() {
+        None => Ok(ChartView::new(size)),
+        Some(&[lo, hi]) => {
+            if !matches!(args.kind, Kind::Attitude | Kind::Gaps | Kind::Sweep) {
+                return Err(CliError::Input(
+                    ScenarioError::new(
+                        "view.x_range",
+                        format!("{lo} {hi} for a {} chart", args.kind.chart().name()),
+                        "only with attitude, gaps or sweep",
+                        "the chart has no time axis to zoom",
+                    )
+                    .into(),
+                ));
+            }
+            ChartView::with_x_range(size, lo, hi).map_err(chart_error)
+        }
+        // clap takes exactly two values.
+        Some(_) => Err(CliError::Io("--x-range takes two numbers".into())),
+    }
+}
+
 /// Runs the command.
 pub fn run(args: Args) -> Result<(), CliError> {
-    let size = ChartSize::new(args.width, args.height).map_err(chart_error)?;
+    let view = view_of(&args)?;
+    let size = view.size;
     if matches!(args.kind, Kind::EncoderHistogram | Kind::EncoderError) {
         let text = read_text(args.config.as_deref())?;
         let config = EncoderInput::from_json(&text)
@@ -90,7 +147,13 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let result = availability::compute(&scenario.availability_input(), &prepared);
     let svg = match args.kind {
         Kind::Sky => pads_charts::sky::sky_map_svg(&scenario, &prepared, &result, size),
-        Kind::Gaps => pads_charts::gaps::gap_chart_svg(&result, &scenario.tracker, size),
+        Kind::Celestial => pads_charts::celestial::celestial_map_svg(
+            &scenario.availability_input(),
+            &prepared,
+            &result,
+            size,
+        ),
+        Kind::Gaps => pads_charts::gaps::GapChart::new(&result, &scenario.tracker, view).svg(),
         Kind::Sweep => {
             let days = sweep::check_days(args.days).map_err(|e| CliError::Input(e.into()))?;
             let r = sweep::season_sweep(&scenario, &prepared, days);
@@ -104,7 +167,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
                 })
                 .collect();
             let title = format!("Season sweep, {} days", r.days.len());
-            pads_charts::sweep::sweep_chart_svg(&points, &title, size)
+            pads_charts::sweep::SweepChart::new(&points, &title, view).and_then(|c| c.svg())
         }
         Kind::Attitude => {
             let schedule = match &scenario.schedule {
@@ -112,7 +175,13 @@ pub fn run(args: Args) -> Result<(), CliError> {
                 None => Schedule::from_availability(&result),
             };
             let c = covariance::run(&scenario, &schedule)?;
-            pads_charts::attitude::covariance_history_svg(&scenario, &c, size)
+            pads_charts::attitude::covariance_chart(
+                &c,
+                Some(scenario.budget.goal_arcsec),
+                Some(scenario.filter.settle_s),
+                view,
+            )
+            .and_then(|c| c.svg())
         }
         Kind::Gyro => pads_charts::gyro::gyro_model_svg(&scenario.gyro, size),
         // Drawn from the encoder document, above.
