@@ -28,9 +28,7 @@ use crate::plot::{
     Area, BLUE, DrawResult, GREY, INK, LABEL_SIZE, Mark, ORANGE, PURPLE, SKY, VERMILLION,
     draw_under, fmt_num, px, render, text,
 };
-use crate::sky::{
-    distinct_stars, moon_from_spacecraft, orbit_frame, ring_offsets_px, scanned_bands,
-};
+use crate::sky::{distinct_stars, draw_stars, moon_from_spacecraft, orbit_frame, scanned_bands};
 use crate::sphere::{
     HAMMER_HALF_HEIGHT, HAMMER_HALF_WIDTH, SphereFrame, cone_boundary, hammer, inverse_hammer,
     merge_intervals, region_polygons, sector_boundary,
@@ -230,13 +228,20 @@ impl<'a> CelestialChart<'a> {
             ellipse_w = 2.0 * HAMMER_HALF_WIDTH * scale;
         }
         let scale = marker_scale(ellipse_w);
+        let mut stars = drawn_stars(catalog, t.mag_limit, result, scale);
+        if let Some(p) = fig.layout.panels.first() {
+            for s in &mut stars {
+                let (x, y) = project(&s.u);
+                s.pos = p.to_px(x, y);
+            }
+        }
         Self {
             input: *input,
             catalog,
             result,
             orbit_angle_deg,
             fig,
-            stars: drawn_stars(catalog, t.mag_limit, result, scale),
+            stars,
             scale,
         }
     }
@@ -260,15 +265,8 @@ impl<'a> CelestialChart<'a> {
     pub fn pick(&self, x_px: f64, y_px: f64) -> Option<CelestialReadout> {
         let p = self.fig.layout.panels.first()?;
         let (ra_deg, dec_deg) = unproject(p.x.from_px(x_px), p.y.from_px(y_px))?;
-        let star = nearest(
-            self.stars.iter().map(|s| {
-                let (x, y) = project(&s.u);
-                p.to_px(x, y)
-            }),
-            x_px,
-            y_px,
-        )
-        .map(|(i, d)| star_readout(self.catalog, self.stars[i].k, self.result, d));
+        let star = nearest(self.stars.iter().map(|s| s.pos), x_px, y_px)
+            .map(|(i, d)| star_readout(self.catalog, self.stars[i].k, self.result, d));
         Some(CelestialReadout {
             ra_deg,
             dec_deg,
@@ -389,28 +387,7 @@ impl<'a> CelestialChart<'a> {
                 ))?;
             }
         }
-        for s in &self.stars {
-            let colour = if s.bright { INK } else { GREY };
-            root.draw(&Circle::new(
-                to_px(project(&s.u)),
-                s.radius_px,
-                colour.filled(),
-            ))?;
-        }
-        let (ring1, ring2) = ring_offsets_px(self.scale);
-        for s in &self.stars {
-            let c = to_px(project(&s.u));
-            if s.first {
-                root.draw(&Circle::new(c, s.radius_px + ring1, BLUE.stroke_width(2)))?;
-            }
-            if s.second {
-                root.draw(&Circle::new(
-                    c,
-                    s.radius_px + ring2,
-                    VERMILLION.stroke_width(2),
-                ))?;
-            }
-        }
+        draw_stars(root, &self.stars, &p.plot_px, self.scale)?;
         let big = (7.0 * self.scale).round() as u32;
         root.draw(&Circle::new(
             to_px(project(&self.input.sun)),

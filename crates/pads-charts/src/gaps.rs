@@ -102,8 +102,8 @@ fn spec(caption: String, x: (f64, f64), gimbal: (f64, f64), hist: (f64, f64)) ->
             Block::Row(RowSpec {
                 panels: vec![PanelSpec::new(
                     "sightings",
-                    AxisSpec::linear(x.0, x.1),
-                    AxisSpec::linear(gimbal.0, gimbal.1),
+                    AxisSpec::degrees(x.0, x.1),
+                    AxisSpec::degrees(gimbal.0, gimbal.1),
                     "orbit angle from the ascending node, deg",
                     "gimbal angle, deg",
                 )],

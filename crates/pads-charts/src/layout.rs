@@ -15,7 +15,7 @@
 
 use crate::backend::{text_height_px, text_width_px};
 use crate::plot::{CAPTION_SIZE, LABEL_SIZE, Mark};
-use crate::ticks::{Tick, linear_ticks, log_ticks};
+use crate::ticks::{Tick, degree_ticks, linear_ticks, log_ticks};
 use serde::Serialize;
 
 /// Margin around the chart, pixels.
@@ -223,6 +223,8 @@ impl LegendEntry {
 pub(crate) enum TickMode {
     /// Linear or log ticks from [`crate::ticks`].
     Auto,
+    /// Angle ticks (10°, 15°, 30°, 45°, … steps) on a linear axis.
+    Degrees,
     /// No ticks, labels or grid (the chart draws its own).
     None,
 }
@@ -253,6 +255,14 @@ impl AxisSpec {
             ticks: TickMode::Auto,
         }
     }
+    pub fn degrees(lo: f64, hi: f64) -> Self {
+        Self {
+            lo,
+            hi,
+            scale: Scale::Linear,
+            ticks: TickMode::Degrees,
+        }
+    }
     pub fn bare(lo: f64, hi: f64) -> Self {
         Self {
             lo,
@@ -264,6 +274,7 @@ impl AxisSpec {
     fn ticks(&self, max_labels: usize) -> Vec<Tick> {
         match (&self.ticks, self.scale) {
             (TickMode::None, _) => vec![],
+            (TickMode::Degrees, _) => degree_ticks(self.lo, self.hi, max_labels),
             (TickMode::Auto, Scale::Linear) => linear_ticks(self.lo, self.hi, max_labels),
             (TickMode::Auto, Scale::Log10) => log_ticks(self.lo, self.hi, max_labels),
         }

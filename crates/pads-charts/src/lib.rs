@@ -411,6 +411,55 @@ mod tests {
         assert!(ChartKind::from_name("pie").is_err());
     }
 
+    /// Tick labels never collide: for every chart's typical layout at 320–1440 px, neighbouring
+    /// x labels (with the 15 % text margin of the layout) are apart, y labels at least a line
+    /// apart, and every labelled tick lies on its axis.
+    #[test]
+    fn tick_labels_do_not_collide() {
+        use crate::layout::{LABEL_LINE_PX, layout, safe_width};
+        for kind in ChartKind::ALL {
+            for w in [320, 390, 512, 800, 1024, 1440] {
+                let size = size_for_width(kind, w as f64).unwrap();
+                let fig = layout(&kind.sample_spec(w), size.width_px, size.height_px);
+                for (p, f) in fig.layout.panels.iter().zip(&fig.frames) {
+                    let xs: Vec<(f64, f64)> = f
+                        .x_ticks
+                        .iter()
+                        .filter_map(|t| {
+                            let l = t.label.as_deref()?;
+                            Some((p.x.to_px(t.value), safe_width(l, plot::LABEL_SIZE) as f64))
+                        })
+                        .collect();
+                    for pair in xs.windows(2) {
+                        assert!(
+                            pair[1].0 - pair[0].0 >= 0.5 * (pair[0].1 + pair[1].1),
+                            "{} {w}: x labels {pair:?}",
+                            kind.name()
+                        );
+                    }
+                    let ys: Vec<f64> = f
+                        .y_ticks
+                        .iter()
+                        .filter(|t| t.label.is_some())
+                        .map(|t| p.y.to_px(t.value))
+                        .collect();
+                    for pair in ys.windows(2) {
+                        assert!(
+                            (pair[0] - pair[1]).abs() >= LABEL_LINE_PX as f64,
+                            "{} {w}: y labels {pair:?}",
+                            kind.name()
+                        );
+                    }
+                    for x in xs.iter().map(|x| x.0) {
+                        assert!(
+                            x >= p.plot_px.left as f64 - 0.5 && x <= p.plot_px.right() as f64 + 0.5
+                        );
+                    }
+                }
+            }
+        }
+    }
+
     /// View ranges: increasing and finite, with the field named.
     #[test]
     fn views_are_validated() {

@@ -110,6 +110,8 @@ pub(crate) struct DrawnStar {
     pub first: bool,
     /// Sighted at the second crossing.
     pub second: bool,
+    /// Marker centre, pixels (set by the chart from its layout).
+    pub pos: (f64, f64),
 }
 
 /// Marker radius of a star of magnitude `mag` on a map drawn at `scale` (1 on a map 720 px
@@ -156,6 +158,7 @@ pub(crate) fn drawn_stars(
                 bright: catalog.mag[k] <= mag_limit,
                 first: f & 1 != 0,
                 second: f & 2 != 0,
+                pos: (f64::NAN, f64::NAN),
             }
         })
         .collect()

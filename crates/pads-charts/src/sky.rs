@@ -20,7 +20,7 @@ use crate::layout::{
 use crate::pick::{DrawnStar, StarReadout, drawn_stars, marker_scale, nearest, star_readout};
 use crate::plot::{
     BLUE, GREY, INK, Mark, ORANGE, PURPLE, Pen, SKY, VERMILLION, draw_over, draw_under, fmt_num,
-    render,
+    px, render,
 };
 use crate::sphere::{SphereFrame, cone_boundary, region_polygons};
 use crate::{ChartError, ChartSize};
@@ -118,11 +118,44 @@ pub(crate) fn moon_from_spacecraft(
 }
 
 /// Radius of the first- and second-crossing rings beyond a star's marker at a marker scale.
-pub(crate) fn ring_offsets_px(scale: f64) -> (u32, u32) {
+fn ring_offsets_px(scale: f64) -> (u32, u32) {
     (
         (3.0 * scale).round().max(2.0) as u32,
         (6.0 * scale).round().max(4.0) as u32,
     )
+}
+
+/// The stars' markers inside `clip` (dots by brightness), then the sighted stars' rings.
+pub(crate) fn draw_stars(
+    root: &crate::plot::Area<'_>,
+    stars: &[DrawnStar],
+    clip: &crate::layout::RectPx,
+    scale: f64,
+) -> crate::plot::DrawResult {
+    let inside = |s: &&DrawnStar| clip.contains(s.pos.0, s.pos.1);
+    let at = |s: &DrawnStar| (px(s.pos.0), px(s.pos.1));
+    for s in stars.iter().filter(inside) {
+        let colour = if s.bright { INK } else { GREY };
+        root.draw(&Circle::new(at(s), s.radius_px, colour.filled()))?;
+    }
+    let (ring1, ring2) = ring_offsets_px(scale);
+    for s in stars.iter().filter(inside) {
+        if s.first {
+            root.draw(&Circle::new(
+                at(s),
+                s.radius_px + ring1,
+                BLUE.stroke_width(2),
+            ))?;
+        }
+        if s.second {
+            root.draw(&Circle::new(
+                at(s),
+                s.radius_px + ring2,
+                VERMILLION.stroke_width(2),
+            ))?;
+        }
+    }
+    Ok(())
 }
 
 /// Number of distinct stars among the sightings.
@@ -193,8 +226,8 @@ fn spec(caption: String, sun_exclusion_deg: f64, moon: bool) -> FigureSpec {
             Block::Row(RowSpec {
                 panels: vec![PanelSpec::new(
                     "sky",
-                    AxisSpec::linear(0.0, 360.0),
-                    AxisSpec::linear(-90.0, 90.0),
+                    AxisSpec::degrees(0.0, 360.0),
+                    AxisSpec::degrees(-90.0, 90.0),
                     "orbit longitude from the ascending node, deg (RA for an equatorial orbit, Ω = 0)",
                     "latitude above the orbit plane, deg",
                 )],
@@ -230,14 +263,21 @@ impl<'a> SkyChart<'a> {
             moon_from_spacecraft(input, 0.0).is_some(),
         );
         let fig = layout(&spec, size.width_px, size.height_px);
-        let scale = marker_scale(fig.panel("sky").plot_px.width as f64);
+        let p = fig.panel("sky");
+        let scale = marker_scale(p.plot_px.width as f64);
+        let frame = orbit_frame(input.orbit);
+        let mut stars = drawn_stars(catalog, t.mag_limit, result, scale);
+        for s in &mut stars {
+            let (lon, lat) = frame.lon_lat(&s.u);
+            s.pos = p.to_px(lon, lat);
+        }
         Self {
             input: *input,
             catalog,
             result,
-            frame: orbit_frame(input.orbit),
+            frame,
             fig,
-            stars: drawn_stars(catalog, t.mag_limit, result, scale),
+            stars,
             scale,
         }
     }
@@ -261,15 +301,8 @@ impl<'a> SkyChart<'a> {
     /// the plot.
     pub fn pick(&self, x_px: f64, y_px: f64) -> Option<SkyReadout> {
         let p = self.fig.layout.panel_at(x_px, y_px)?;
-        let star = nearest(
-            self.stars.iter().map(|s| {
-                let (lon, lat) = self.frame.lon_lat(&s.u);
-                p.to_px(lon, lat)
-            }),
-            x_px,
-            y_px,
-        )
-        .map(|(i, d)| star_readout(self.catalog, self.stars[i].k, self.result, d));
+        let star = nearest(self.stars.iter().map(|s| s.pos), x_px, y_px)
+            .map(|(i, d)| star_readout(self.catalog, self.stars[i].k, self.result, d));
         Some(SkyReadout {
             orbit_lon_deg: p.x.from_px(x_px),
             orbit_lat_deg: p.y.from_px(y_px),
@@ -308,19 +341,7 @@ impl<'a> SkyChart<'a> {
             }
         }
         let at = |u: &Vector3<f64>| frame.lon_lat(u);
-        for s in &self.stars {
-            let colour = if s.bright { INK } else { GREY };
-            pen.dots([at(&s.u)], s.radius_px, colour.filled())?;
-        }
-        let (ring1, ring2) = ring_offsets_px(self.scale);
-        for s in &self.stars {
-            if s.first {
-                pen.dots([at(&s.u)], s.radius_px + ring1, BLUE.stroke_width(2))?;
-            }
-            if s.second {
-                pen.dots([at(&s.u)], s.radius_px + ring2, VERMILLION.stroke_width(2))?;
-            }
-        }
+        draw_stars(root, &self.stars, &pen.panel.plot_px, self.scale)?;
         let big = (7.0 * self.scale).round() as u32;
         pen.dots([at(&self.input.sun)], big, ORANGE.filled())?;
         if let Some(m) = moon {

@@ -159,6 +159,48 @@ pub fn linear_ticks(lo: f64, hi: f64, max_labels: usize) -> Vec<Tick> {
         .collect()
 }
 
+/// Ticks of an axis in degrees over [lo, hi]: steps of 10°, 15°, 30°, 45°, 60°, 90° or 180°
+/// (the divisions of a circle an engineer reads angles in) with minor ticks between; below a
+/// 10° step, as [`linear_ticks`].
+pub fn degree_ticks(lo: f64, hi: f64, max_labels: usize) -> Vec<Tick> {
+    if !(lo.is_finite() && hi.is_finite() && hi > lo) {
+        return vec![];
+    }
+    let n = max_labels.clamp(2, 50) as f64;
+    const STEPS: [(i64, i64); 7] = [
+        (10, 5),
+        (15, 5),
+        (30, 10),
+        (45, 15),
+        (60, 20),
+        (90, 30),
+        (180, 60),
+    ];
+    let count = |step: i64| {
+        let s = step as f64;
+        (hi / s + 1e-9).floor() - (lo / s - 1e-9).ceil() + 1.0
+    };
+    if (hi - lo) / n <= 10.0 {
+        return linear_ticks(lo, hi, max_labels);
+    }
+    let Some(&(step, minor)) = STEPS.iter().find(|&&(s, _)| count(s) <= n) else {
+        return linear_ticks(lo, hi, max_labels);
+    };
+    let first = (lo / minor as f64 - 1e-9).ceil() as i64;
+    let last = (hi / minor as f64 + 1e-9).floor() as i64;
+    (first..=last)
+        .map(|k| {
+            let v = k * minor;
+            let major = v.rem_euclid(step) == 0;
+            Tick {
+                value: v as f64,
+                label: major.then(|| v.to_string()),
+                major,
+            }
+        })
+        .collect()
+}
+
 /// Label of the log tick m·10^e: decimals between 10⁻³ and 10⁴ ("0.002", "5000"), else "me±e"
 /// ("2e-4", "1e5").
 fn log_label(m: i64, e: i32) -> String {
@@ -276,6 +318,35 @@ mod tests {
         assert_eq!(t.iter().filter(|t| t.major).count(), 3);
         assert!(linear_ticks(1.0, 1.0, 5).is_empty());
         assert!(linear_ticks(f64::NAN, 1.0, 5).is_empty());
+    }
+
+    /// Angles: 0–360° in steps of 30° or 45° or 90° by the room; −90…90° in 30°; a small
+    /// range falls back to the 1/2/5 steps.
+    #[test]
+    fn degree_labels_divide_the_circle() {
+        assert_eq!(
+            labels(&degree_ticks(0.0, 360.0, 13)),
+            [
+                "0", "30", "60", "90", "120", "150", "180", "210", "240", "270", "300", "330",
+                "360"
+            ]
+        );
+        assert_eq!(
+            labels(&degree_ticks(0.0, 360.0, 9)),
+            ["0", "45", "90", "135", "180", "225", "270", "315", "360"]
+        );
+        assert_eq!(
+            labels(&degree_ticks(0.0, 360.0, 5)),
+            ["0", "90", "180", "270", "360"]
+        );
+        assert_eq!(
+            labels(&degree_ticks(-90.0, 90.0, 7)),
+            ["-90", "-60", "-30", "0", "30", "60", "90"]
+        );
+        assert_eq!(
+            labels(&degree_ticks(90.0, 100.0, 6)),
+            ["90", "92", "94", "96", "98", "100"]
+        );
     }
 
     /// The attitude axis of the issue (about 2–40″) was labelled "10.0" alone: it gets the
