@@ -14,7 +14,7 @@ use crate::layout::{
 use crate::pick::{interpolate, nearest_index};
 use crate::plot::{
     Area, BLUE, DrawResult, GREEN, GREY, INK, Mark, ORANGE, Pen, VERMILLION, draw_over, draw_under,
-    fmt_num, render,
+    fmt_num, render_figure,
 };
 use crate::{ChartError, ChartSize, ChartView};
 use pads_core::ResolvedScenario;
@@ -294,11 +294,7 @@ impl AttitudeChart {
 
     /// The SVG.
     pub fn svg(&self) -> Result<String, ChartError> {
-        let size = ChartSize {
-            width_px: self.fig.layout.width_px,
-            height_px: self.fig.layout.height_px,
-        };
-        render(size, |root| self.draw(root))
+        render_figure(&self.fig, |root| self.draw(root))
     }
 
     /// Time and σ at the cursor, and the nearest update; `None` outside the plots.
@@ -475,26 +471,55 @@ pub fn attitude_history_svg(
 mod tests {
     use super::*;
 
+    /// Series of a synthetic history: times (`n` + 1 samples `step_s` apart), σ and bias laws,
+    /// the RSS of three equal axes.
+    struct Series {
+        t: Vec<f64>,
+        s: Vec<f64>,
+        rss: Vec<f64>,
+        b: Vec<f64>,
+    }
+
+    fn series(
+        n: usize,
+        step_s: f64,
+        sigma: impl Fn(f64) -> f64,
+        bias: impl Fn(f64) -> f64,
+    ) -> Series {
+        let t: Vec<f64> = (0..=n).map(|k| k as f64 * step_s).collect();
+        let s: Vec<f64> = t.iter().map(|&t| sigma(t)).collect();
+        let rss = s.iter().map(|v| v * 3f64.sqrt()).collect();
+        let b = t.iter().map(|&t| bias(t)).collect();
+        Series { t, s, rss, b }
+    }
+
+    /// The history of `x` with every axis equal, the report's goal and a 6 h settling time.
+    fn history<'a>(x: &'a Series, updates: &'a [f64], title: &'a str) -> AttitudeHistory<'a> {
+        AttitudeHistory {
+            t_s: &x.t,
+            sigma_arcsec: [&x.s, &x.s, &x.s],
+            rss_arcsec: &x.rss,
+            bias_t_s: &x.t,
+            bias_sigma_deg_per_h: [&x.b, &x.b, &x.b],
+            update_t_s: updates,
+            goal_arcsec: Some(3.6),
+            settle_s: Some(21_600.0),
+            title,
+        }
+    }
+
     /// Synthetic saw-tooth history: the chart names its title, draws one polyline per axis plus
     /// RSS (and three bias lines), one tick per update, and rejects histories of unequal length.
     #[test]
     fn draws_every_series_and_checks_lengths() {
-        let t: Vec<f64> = (0..=100).map(|k| k as f64 * 864.0).collect();
-        let s: Vec<f64> = t.iter().map(|t| 2.0 + (t % 3000.0) / 1000.0).collect();
-        let rss: Vec<f64> = s.iter().map(|v| v * 3f64.sqrt()).collect();
-        let b: Vec<f64> = t.iter().map(|t| 0.05 / (1.0 + t / 3600.0)).collect();
+        let x = series(
+            100,
+            864.0,
+            |t| 2.0 + (t % 3000.0) / 1000.0,
+            |t| 0.05 / (1.0 + t / 3600.0),
+        );
         let updates: Vec<f64> = (0..29).map(|k| k as f64 * 3000.0).collect();
-        let h = AttitudeHistory {
-            t_s: &t,
-            sigma_arcsec: [&s, &s, &s],
-            rss_arcsec: &rss,
-            bias_t_s: &t,
-            bias_sigma_deg_per_h: [&b, &b, &b],
-            update_t_s: &updates,
-            goal_arcsec: Some(3.6),
-            settle_s: Some(21_600.0),
-            title: "test history",
-        };
+        let h = history(&x, &updates, "test history");
         let svg = attitude_history_svg(&h, ChartSize::new(900.0, 500.0).unwrap()).unwrap();
         assert!(svg.contains("test history"));
         assert!(svg.contains("goal 3.6″"));
@@ -511,7 +536,7 @@ mod tests {
             3
         );
         let short = AttitudeHistory {
-            rss_arcsec: &rss[..10],
+            rss_arcsec: &x.rss[..10],
             ..h
         };
         let e = attitude_history_svg(&short, ChartSize::new(900.0, 500.0).unwrap()).unwrap_err();
@@ -525,22 +550,14 @@ mod tests {
     /// nearest to 3 h (updates every 3000 s: 12000 s, index 4). Outside the plots: nothing.
     #[test]
     fn pick_reads_the_values_at_the_cursor() {
-        let t: Vec<f64> = (0..=100).map(|k| k as f64 * 864.0).collect();
-        let s: Vec<f64> = t.iter().map(|t| 2.0 * (t / 20_000.0).exp()).collect();
-        let rss: Vec<f64> = s.iter().map(|v| v * 3f64.sqrt()).collect();
-        let b: Vec<f64> = t.iter().map(|t| 0.05 * (-t / 40_000.0).exp()).collect();
+        let x = series(
+            100,
+            864.0,
+            |t| 2.0 * (t / 20_000.0).exp(),
+            |t| 0.05 * (-t / 40_000.0).exp(),
+        );
         let updates: Vec<f64> = (0..29).map(|k| k as f64 * 3000.0).collect();
-        let h = AttitudeHistory {
-            t_s: &t,
-            sigma_arcsec: [&s, &s, &s],
-            rss_arcsec: &rss,
-            bias_t_s: &t,
-            bias_sigma_deg_per_h: [&b, &b, &b],
-            update_t_s: &updates,
-            goal_arcsec: Some(3.6),
-            settle_s: Some(21_600.0),
-            title: "pick test",
-        };
+        let h = history(&x, &updates, "pick test");
         let chart = AttitudeChart::new(&h, ChartSize::new(800.0, 450.0).unwrap().into()).unwrap();
         let top = chart.layout().panel("attitude").unwrap().clone();
         let x = top.x.to_px(3.0);
@@ -575,20 +592,17 @@ mod tests {
     /// view of the data's own range: identical SVG.
     #[test]
     fn zoom_draws_only_the_range() {
-        let t: Vec<f64> = (0..=200).map(|k| k as f64 * 432.0).collect();
-        let s: Vec<f64> = t.iter().map(|t| 2.0 + (t % 3000.0) / 1000.0).collect();
-        let rss: Vec<f64> = s.iter().map(|v| v * 3f64.sqrt()).collect();
-        let b: Vec<f64> = t.iter().map(|t| 0.05 / (1.0 + t / 3600.0)).collect();
+        let x = series(
+            200,
+            432.0,
+            |t| 2.0 + (t % 3000.0) / 1000.0,
+            |t| 0.05 / (1.0 + t / 3600.0),
+        );
         let h = AttitudeHistory {
-            t_s: &t,
-            sigma_arcsec: [&s, &s, &s],
-            rss_arcsec: &rss,
-            bias_t_s: &t,
-            bias_sigma_deg_per_h: [&b, &b, &b],
             update_t_s: &[],
             goal_arcsec: None,
             settle_s: None,
-            title: "zoom test",
+            ..history(&x, &[], "zoom test")
         };
         let size = ChartSize::new(800.0, 450.0).unwrap();
         let zoomed =

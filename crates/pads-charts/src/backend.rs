@@ -9,8 +9,9 @@
 //! answers it from a fixed width table for a generic sans-serif face, and forwards everything else
 //! to the SVG backend (which writes `<text>` elements and never measures).
 //!
-//! Charts must not use plotters elements that measure through the font directly
-//! (`MultiLineText`, `configure_series_labels`): they draw their legends with [`text_width_px`].
+//! The charts lay themselves out ([`crate::layout`]) with [`text_width_px`] and draw only
+//! elements that never measure (paths, circles, rectangles, polygons, `Text` at a position):
+//! no plotters `ChartBuilder`, mesh, `MultiLineText` or `configure_series_labels`.
 
 use plotters::prelude::*;
 use plotters_backend::{

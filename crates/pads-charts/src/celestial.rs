@@ -26,9 +26,9 @@ use crate::layout::{
 use crate::pick::{DrawnStar, StarReadout, drawn_stars, marker_scale, nearest, star_readout};
 use crate::plot::{
     Area, BLUE, DrawResult, GREY, INK, LABEL_SIZE, Mark, ORANGE, PURPLE, SKY, VERMILLION,
-    draw_under, fmt_num, px, render, text,
+    draw_under, fmt_num, px, render_figure, text,
 };
-use crate::sky::{distinct_stars, draw_stars, moon_from_spacecraft, orbit_frame, scanned_bands};
+use crate::sky::{caption, draw_stars, moon_from_spacecraft, orbit_frame, scanned_bands};
 use crate::sphere::{
     HAMMER_HALF_HEIGHT, HAMMER_HALF_WIDTH, SphereFrame, cone_boundary, hammer, inverse_hammer,
     merge_intervals, region_polygons, sector_boundary,
@@ -48,6 +48,8 @@ use serde::Serialize;
 const SIDE_PX: f64 = 30.0;
 /// Below this plot width the map is "narrow": declination labels inside, RA labelled every 90°.
 const NARROW_PX: i32 = 560;
+/// The view's name in the caption.
+const VIEW: &str = "equatorial (RA/Dec, Hammer–Aitoff)";
 /// Orbit-longitude width of the sectors a band is drawn in, degrees.
 const SECTOR_DEG: f64 = 45.0;
 
@@ -138,17 +140,6 @@ fn spec(caption: String, sun_exclusion_deg: f64, moon: bool, at: &str) -> Figure
     }
 }
 
-fn caption(mag_limit: f64, result: &AvailabilityResult) -> String {
-    format!(
-        "Sky, equatorial (RA/Dec, Hammer–Aitoff) — {} sightings of {} stars ≤ {} {} ({})",
-        result.sightings.len(),
-        distinct_stars(result),
-        fmt_num(mag_limit, 1),
-        result.catalog.magnitude_system.label(),
-        result.catalog.name,
-    )
-}
-
 /// The layout of a typical celestial map, for sizing.
 pub(crate) fn sample_spec() -> FigureSpec {
     spec(
@@ -206,7 +197,7 @@ impl<'a> CelestialChart<'a> {
             format!("α = {}°", fmt_num(orbit_angle_deg, 1))
         };
         let spec = spec(
-            caption(t.mag_limit, result),
+            caption(VIEW, t.mag_limit, result),
             t.sun_exclusion_deg,
             moon_from_spacecraft(input, 0.0).is_some(),
             &at,
@@ -254,11 +245,7 @@ impl<'a> CelestialChart<'a> {
 
     /// The SVG.
     pub fn svg(&self) -> Result<String, ChartError> {
-        let size = ChartSize {
-            width_px: self.fig.layout.width_px,
-            height_px: self.fig.layout.height_px,
-        };
-        render(size, |root| self.draw(root))
+        render_figure(&self.fig, |root| self.draw(root))
     }
 
     /// RA/Dec under the cursor and the nearest drawn star; `None` outside the sky ellipse.

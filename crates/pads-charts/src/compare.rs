@@ -9,7 +9,7 @@ use crate::layout::{
 };
 use crate::plot::{
     Area, BLUE, DrawResult, GREEN, LABEL_SIZE, Mark, ORANGE, Pen, VERMILLION, draw_over,
-    draw_under, fmt_num, px, render, text,
+    draw_under, fmt_num, px, render_figure, text,
 };
 use crate::{ChartError, ChartSize};
 use pads_core::compare::{CompareResult, KindSummary};
@@ -153,11 +153,7 @@ impl<'a> CompareChart<'a> {
 
     /// The SVG.
     pub fn svg(&self) -> Result<String, ChartError> {
-        let size = ChartSize {
-            width_px: self.fig.layout.width_px,
-            height_px: self.fig.layout.height_px,
-        };
-        render(size, |root| self.draw(root))
+        render_figure(&self.fig, |root| self.draw(root))
     }
 
     /// The kind (and bar) under the cursor; `None` outside the plot.
@@ -250,12 +246,8 @@ mod tests {
         }
     }
 
-    /// Three kinds: one bar per kind and axis (nine filled rectangles of the axis colours, plus
-    /// the three legend swatches), each kind's label and figures, the goal in the caption; no
-    /// kind is refused with the field name.
-    #[test]
-    fn draws_a_bar_per_kind_and_axis() {
-        let r = CompareResult {
+    fn three_kinds() -> CompareResult {
+        CompareResult {
             kinds: vec![
                 kind(TrackerKind::SingleGimbal, [2.0, 3.0, 2.5]),
                 kind(TrackerKind::TwoAxis, [1.5, 1.6, 1.7]),
@@ -263,7 +255,15 @@ mod tests {
             ],
             goal_arcsec: 3.6,
             notes: vec![],
-        };
+        }
+    }
+
+    /// Three kinds: one bar per kind and axis (nine filled rectangles of the axis colours, plus
+    /// the three legend swatches), each kind's label and figures, the goal in the caption; no
+    /// kind is refused with the field name.
+    #[test]
+    fn draws_a_bar_per_kind_and_axis() {
+        let r = three_kinds();
         let size = ChartSize::new(900.0, 450.0).unwrap();
         let svg = compare_chart_svg(&r, size).unwrap();
         assert!(svg.contains("goal 3.60″"), "{svg}");
@@ -284,15 +284,7 @@ mod tests {
     /// the kind without an axis; at 320 px the group labels wrap and are all drawn.
     #[test]
     fn pick_gives_kind_and_bar() {
-        let r = CompareResult {
-            kinds: vec![
-                kind(TrackerKind::SingleGimbal, [2.0, 3.0, 2.5]),
-                kind(TrackerKind::TwoAxis, [1.5, 1.6, 1.7]),
-                kind(TrackerKind::FixedHead, [0.8, 0.9, 1.0]),
-            ],
-            goal_arcsec: 3.6,
-            notes: vec![],
-        };
+        let r = three_kinds();
         let chart = CompareChart::new(&r, ChartSize::new(900.0, 450.0).unwrap()).unwrap();
         let p = chart.layout().panels[0].clone();
         // Pitch bar of kind 1: x from 1 + 0.1 + 0.8/3 to + 0.9·0.8/3.

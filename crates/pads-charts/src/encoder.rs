@@ -12,7 +12,8 @@ use crate::layout::{
     AxisSpec, Block, ChartLayout, Figure, FigureSpec, LegendEntry, PanelSpec, RowSpec, layout,
 };
 use crate::plot::{
-    BLUE, GREEN, Mark, ORANGE, PURPLE, Pen, VERMILLION, draw_over, draw_under, fmt_num, render,
+    BLUE, GREEN, Mark, ORANGE, PURPLE, Pen, VERMILLION, draw_over, draw_under, fmt_num,
+    render_figure,
 };
 use crate::{ChartError, ChartSize};
 use pads_core::encoder::{EncoderResult, HistogramBin, StaticCurve};
@@ -143,11 +144,7 @@ impl EncoderChart {
 
     /// The SVG.
     pub fn svg(&self) -> Result<String, ChartError> {
-        let size = ChartSize {
-            width_px: self.fig.layout.width_px,
-            height_px: self.fig.layout.height_px,
-        };
-        render(size, |root| {
+        render_figure(&self.fig, |root| {
             draw_under(root, &self.fig)?;
             let pen = Pen {
                 area: root,

@@ -11,7 +11,8 @@ use crate::layout::{
 };
 use crate::pick::{SightingReadout, nearest};
 use crate::plot::{
-    Area, BLUE, DrawResult, INK, Mark, Pen, VERMILLION, draw_over, draw_under, fmt_num, render,
+    Area, BLUE, DrawResult, INK, Mark, Pen, VERMILLION, draw_over, draw_under, fmt_num,
+    render_figure,
 };
 use crate::{ChartError, ChartSize, ChartView};
 use pads_core::availability::{AvailabilityResult, Crossing};
@@ -182,11 +183,7 @@ impl<'a> GapChart<'a> {
 
     /// The SVG.
     pub fn svg(&self) -> Result<String, ChartError> {
-        let size = ChartSize {
-            width_px: self.fig.layout.width_px,
-            height_px: self.fig.layout.height_px,
-        };
-        render(size, |root| self.draw(root))
+        render_figure(&self.fig, |root| self.draw(root))
     }
 
     /// The sighting nearest to the cursor, or the histogram bin under it; `None` outside both

@@ -12,7 +12,7 @@ use crate::layout::{
 use crate::pick::interpolate;
 use crate::plot::{
     Area, BLUE, DrawResult, GREEN, Mark, ORANGE, PURPLE, Pen, VERMILLION, draw_over, draw_under,
-    render,
+    render_figure,
 };
 use crate::{ChartError, ChartSize};
 use pads_core::error::ScenarioError;
@@ -230,11 +230,7 @@ impl GyroChart {
 
     /// The SVG.
     pub fn svg(&self) -> Result<String, ChartError> {
-        let size = ChartSize {
-            width_px: self.fig.layout.width_px,
-            height_px: self.fig.layout.height_px,
-        };
-        render(size, |root| self.draw(root))
+        render_figure(&self.fig, |root| self.draw(root))
     }
 
     /// t (or τ) at the cursor and each curve's value there; `None` outside the plots.

@@ -14,7 +14,7 @@ use crate::layout::{
 use crate::pick::nearest_index;
 use crate::plot::{
     Area, BLUE, DrawResult, GREEN, GREY, INK, Mark, ORANGE, PURPLE, Pen, VERMILLION, draw_over,
-    draw_under, fmt_num, render,
+    draw_under, fmt_num, render_figure,
 };
 use crate::{ChartError, ChartSize};
 use pads_core::error::ScenarioError;
@@ -201,11 +201,7 @@ impl<'a> MonteCarloChart<'a> {
 
     /// The SVG.
     pub fn svg(&self) -> Result<String, ChartError> {
-        let size = ChartSize {
-            width_px: self.fig.layout.width_px,
-            height_px: self.fig.layout.height_px,
-        };
-        render(size, |root| self.draw(root))
+        render_figure(&self.fig, |root| self.draw(root))
     }
 
     /// The update nearest in time to the cursor; `None` outside the plots.

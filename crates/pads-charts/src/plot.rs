@@ -65,6 +65,18 @@ pub fn render(
     Ok(buf)
 }
 
+/// Draws a laid-out figure into a fresh SVG of its size.
+pub(crate) fn render_figure(
+    fig: &Figure,
+    draw: impl FnOnce(&Area<'_>) -> DrawResult,
+) -> Result<String, ChartError> {
+    let size = ChartSize {
+        width_px: fig.layout.width_px,
+        height_px: fig.layout.height_px,
+    };
+    render(size, draw)
+}
+
 /// What a legend entry shows.
 #[derive(Debug, Clone, Copy)]
 pub enum Mark {

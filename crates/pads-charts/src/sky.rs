@@ -20,7 +20,7 @@ use crate::layout::{
 use crate::pick::{DrawnStar, StarReadout, drawn_stars, marker_scale, nearest, star_readout};
 use crate::plot::{
     BLUE, GREY, INK, Mark, ORANGE, PURPLE, Pen, SKY, VERMILLION, draw_over, draw_under, fmt_num,
-    px, render,
+    px, render_figure,
 };
 use crate::sphere::{SphereFrame, cone_boundary, region_polygons};
 use crate::{ChartError, ChartSize};
@@ -193,9 +193,10 @@ pub struct SkyChart<'a> {
     scale: f64,
 }
 
-fn caption(mag_limit: f64, result: &AvailabilityResult) -> String {
+/// The caption of a sky map: "Sky, `view` — N sightings of M stars ≤ limit (catalog)".
+pub(crate) fn caption(view: &str, mag_limit: f64, result: &AvailabilityResult) -> String {
     format!(
-        "Sky, orbit frame — {} sightings of {} stars ≤ {} {} ({})",
+        "Sky, {view} — {} sightings of {} stars ≤ {} {} ({})",
         result.sightings.len(),
         distinct_stars(result),
         fmt_num(mag_limit, 1),
@@ -258,7 +259,7 @@ impl<'a> SkyChart<'a> {
     ) -> Self {
         let t = input.tracker;
         let spec = spec(
-            caption(t.mag_limit, result),
+            caption("orbit frame", t.mag_limit, result),
             t.sun_exclusion_deg,
             moon_from_spacecraft(input, 0.0).is_some(),
         );
@@ -290,11 +291,7 @@ impl<'a> SkyChart<'a> {
 
     /// The SVG.
     pub fn svg(&self) -> Result<String, ChartError> {
-        let size = ChartSize {
-            width_px: self.fig.layout.width_px,
-            height_px: self.fig.layout.height_px,
-        };
-        render(size, |root| self.draw(root))
+        render_figure(&self.fig, |root| self.draw(root))
     }
 
     /// The orbit-frame position under the cursor and the nearest drawn star; `None` outside

@@ -5,7 +5,7 @@
 use crate::layout::{AxisSpec, Block, ChartLayout, Figure, FigureSpec, PanelSpec, RowSpec, layout};
 use crate::pick::nearest_index;
 use crate::plot::{
-    Area, BLUE, DrawResult, Pen, VERMILLION, draw_over, draw_under, fmt_num, render,
+    Area, BLUE, DrawResult, Pen, VERMILLION, draw_over, draw_under, fmt_num, render_figure,
 };
 use crate::{ChartError, ChartSize, ChartView};
 use pads_core::error::ScenarioError;
@@ -131,11 +131,7 @@ impl SweepChart {
 
     /// The SVG.
     pub fn svg(&self) -> Result<String, ChartError> {
-        let size = ChartSize {
-            width_px: self.fig.layout.width_px,
-            height_px: self.fig.layout.height_px,
-        };
-        render(size, |root| self.draw(root))
+        render_figure(&self.fig, |root| self.draw(root))
     }
 
     /// The day nearest to the cursor's; `None` outside the plots.
