@@ -9,7 +9,8 @@
 //!   every gimbal angle inside the freedom that clear the earth limb plus margin. In the orbit
 //!   frame these are latitude bands (the first- and second-crossing bands of
 //!   [`crate::sky::scanned_bands`], united); here each band is drawn as eight 45° sectors of
-//!   orbit longitude whose sides (small circles about the orbit pole, meridians of the orbit
+//!   orbit longitude (edges at 22.5° + k·45°, so that no edge runs through a celestial pole)
+//!   whose sides (small circles about the orbit pole, meridians of the orbit
 //!   frame) are sampled every 2° and transformed to RA/Dec;
 //! - the sun exclusion cone (the sun is held fixed over the orbit, as availability does);
 //! - the earth: light, the directions the earth disc (limb plus margin) blocks at some time
@@ -52,6 +53,8 @@ const NARROW_PX: i32 = 560;
 const VIEW: &str = "equatorial (RA/Dec, Hammer–Aitoff)";
 /// Orbit-longitude width of the sectors a band is drawn in, degrees.
 const SECTOR_DEG: f64 = 45.0;
+/// Orbit longitude of the first sector's edge, degrees.
+const SECTOR_OFFSET_DEG: f64 = 22.5;
 
 /// The projection plane point of a direction: x grows to the right (RA decreasing).
 pub fn project(u: &Vector3<f64>) -> (f64, f64) {
@@ -282,12 +285,14 @@ impl<'a> CelestialChart<'a> {
         for &(lo, hi) in bands {
             let sectors = (360.0 / SECTOR_DEG).round() as usize;
             for k in 0..sectors {
-                let (a, b) = (k as f64 * SECTOR_DEG, (k + 1) as f64 * SECTOR_DEG);
+                // Sector edges at 22.5° + k·45°: the celestial poles lie at orbit longitude 90°
+                // and 270° of every inclined orbit, inside a sector, never on an edge.
+                let a = SECTOR_OFFSET_DEG + k as f64 * SECTOR_DEG;
+                let b = a + SECTOR_DEG;
                 let boundary = sector_boundary(&orbit, (a, b), (lo, hi), 2.0);
                 let contains_pole = pole_lat > lo.max(-89.99)
                     && pole_lat < hi.min(89.99)
-                    && pole_lon >= a
-                    && pole_lon < b;
+                    && (pole_lon - a).rem_euclid(360.0) < SECTOR_DEG;
                 for poly in region_polygons(&eq, &boundary, contains_pole, -180.0) {
                     out.push(
                         poly.iter()
@@ -519,9 +524,11 @@ mod tests {
     }
 
     /// Every sighted star lies inside the drawn band (the union of the swept-band polygons, in
-    /// the projection plane), for the default scenario (GEO, equatorial: the band holds the
+    /// the projection plane), and a grid of directions is inside it exactly when its orbit-frame
+    /// latitude is in a band, for the default scenario (GEO, equatorial: the band holds the
     /// south celestial pole, closed along the pole edge) and an inclined, dated LEO run with a
-    /// zenith gimbal (the band is tilted against RA/Dec). Stars within 0.01° of a band edge
+    /// zenith gimbal (the band is tilted against RA/Dec and holds the north celestial pole).
+    /// Stars within 0.01° of a band edge
     /// (orbit-frame latitude) are skipped: the sides are chords of small circles sampled every
     /// 2°, off the true edge by less than 0.01°.
     #[test]
@@ -575,14 +582,30 @@ mod tests {
                 "{checked} of {}",
                 r.sightings.len()
             );
-            // And a direction well outside the band (the north celestial pole for the default
-            // scenario's southern band) is outside every polygon.
-            if json == "{}" {
-                assert!(
-                    !polys
+            // A grid of directions (orbit frame, every 10° of longitude and 5° of latitude):
+            // inside a drawn polygon exactly when inside a band. Skipped: within 1° of a band
+            // edge (chords), of the RA 180° seam (both ellipse ends) or of a celestial pole.
+            let merged = merge_intervals(bands.clone());
+            for lon in (0..36).map(|k| k as f64 * 10.0 + 3.0) {
+                for lat in (-17..=17).map(|k| k as f64 * 5.0 + 1.5) {
+                    if merged
                         .iter()
-                        .any(|poly| inside(poly, project_ra_dec(0.0, 80.0)))
-                );
+                        .any(|&(lo, hi)| (lat - lo).abs() < 1.0 || (lat - hi).abs() < 1.0)
+                    {
+                        continue;
+                    }
+                    let u = frame.unit(lon, lat);
+                    let (ra, dec) = pads_core::catalog::ra_dec_deg(&u);
+                    if (ra - 180.0).abs() < 1.0 || dec.abs() > 89.0 {
+                        continue;
+                    }
+                    let in_band = merged.iter().any(|&(lo, hi)| lat > lo && lat < hi);
+                    let drawn = polys.iter().any(|poly| inside(poly, project(&u)));
+                    assert_eq!(
+                        drawn, in_band,
+                        "{json}: orbit ({lon}, {lat}) = RA/Dec ({ra}, {dec})"
+                    );
+                }
             }
         }
     }
