@@ -144,6 +144,24 @@ impl AxisMap {
         }
         self.px_at_lo + self.unit(v) * (self.px_at_hi - self.px_at_lo)
     }
+    /// [`AxisMap::to_px`] as a function with the range's logarithms taken once (the same
+    /// arithmetic, for mapping many points).
+    pub(crate) fn mapper(&self) -> impl Fn(f64) -> f64 + use<> {
+        let (px0, span) = (self.px_at_lo, self.px_at_hi - self.px_at_lo);
+        let log = self.scale == Scale::Log10;
+        let (lo, hi) = if log {
+            (self.lo.log10(), self.hi.log10())
+        } else {
+            (self.lo, self.hi)
+        };
+        move |v: f64| {
+            if log && v <= 0.0 {
+                return f64::NAN;
+            }
+            let x = if log { v.log10() } else { v };
+            px0 + (x - lo) / (hi - lo) * span
+        }
+    }
     /// Data value at a pixel (the inverse of [`AxisMap::to_px`]).
     pub fn from_px(&self, px: f64) -> f64 {
         let u = (px - self.px_at_lo) / (self.px_at_hi - self.px_at_lo);

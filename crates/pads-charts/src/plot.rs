@@ -455,7 +455,8 @@ impl Pen<'_, '_> {
         points: impl IntoIterator<Item = (f64, f64)>,
         style: ShapeStyle,
     ) -> DrawResult {
-        let pts = points.into_iter().map(|(x, y)| self.at(x, y));
+        let (fx, fy) = (self.panel.x.mapper(), self.panel.y.mapper());
+        let pts = points.into_iter().map(|(x, y)| (fx(x), fy(y)));
         for piece in clip_polyline(pts, &self.panel.plot_px) {
             self.area.draw(&PathElement::new(piece, style))?;
         }
