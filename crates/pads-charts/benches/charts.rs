@@ -21,7 +21,8 @@ fn charts(c: &mut Criterion) {
     let prepared = Catalog::hipparcos().prepare(s.epoch.as_ref());
     let input = s.availability_input();
     let a = availability::compute(&input, &prepared);
-    let cov = covariance::run(&s, &Schedule::from_availability(&a)).expect("covariance");
+    let cov = covariance::run(&s.covariance_config(), &Schedule::from_availability(&a))
+        .expect("covariance");
     for width in [800.0, 390.0] {
         let size = |k| size_for_width(k, width).expect("size");
         c.bench_function(&format!("sky svg {width}"), |b| {

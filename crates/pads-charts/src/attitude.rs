@@ -20,7 +20,7 @@ use crate::{ChartError, ChartSize, ChartView};
 use pads_core::ResolvedScenario;
 use pads_core::covariance::CovarianceResult;
 use pads_core::error::ScenarioError;
-use pads_core::scenario::Fidelity;
+use pads_core::fidelity::Fidelity;
 use plotters::prelude::*;
 use serde::Serialize;
 

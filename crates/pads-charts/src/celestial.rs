@@ -93,7 +93,7 @@ pub struct CelestialReadout {
 /// The celestial map of one availability run, laid out.
 pub struct CelestialChart<'a> {
     input: AvailabilityInput<'a>,
-    catalog: &'a PreparedCatalog<'a>,
+    catalog: &'a PreparedCatalog,
     result: &'a AvailabilityResult,
     orbit_angle_deg: f64,
     fig: Figure,
@@ -159,7 +159,7 @@ impl<'a> CelestialChart<'a> {
     /// angle 0.
     pub fn new(
         input: &AvailabilityInput<'a>,
-        catalog: &'a PreparedCatalog<'a>,
+        catalog: &'a PreparedCatalog,
         result: &'a AvailabilityResult,
         size: ChartSize,
     ) -> Self {
@@ -170,7 +170,7 @@ impl<'a> CelestialChart<'a> {
     /// degrees from the ascending node; t = α/ω₀).
     pub fn at_orbit_angle(
         input: &AvailabilityInput<'a>,
-        catalog: &'a PreparedCatalog<'a>,
+        catalog: &'a PreparedCatalog,
         result: &'a AvailabilityResult,
         size: ChartSize,
         orbit_angle_deg: f64,
@@ -188,7 +188,7 @@ impl<'a> CelestialChart<'a> {
 
     fn build(
         input: &AvailabilityInput<'a>,
-        catalog: &'a PreparedCatalog<'a>,
+        catalog: &'a PreparedCatalog,
         result: &'a AvailabilityResult,
         size: ChartSize,
         orbit_angle_deg: f64,
@@ -481,7 +481,7 @@ impl<'a> CelestialChart<'a> {
 /// the prepared catalog `result` was computed from.
 pub fn celestial_map_svg(
     input: &AvailabilityInput<'_>,
-    catalog: &PreparedCatalog<'_>,
+    catalog: &PreparedCatalog,
     result: &AvailabilityResult,
     size: ChartSize,
 ) -> Result<String, ChartError> {

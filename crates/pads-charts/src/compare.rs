@@ -1,4 +1,4 @@
-//! Tracker kinds compared on one scenario (`pads_core::compare`): the time-averaged attitude σ
+//! Tracker kinds compared on one scenario (`pads_core::analysis::compare`): the time-averaged attitude σ
 //! per axis of each kind as grouped bars, the budget goal as a dashed line, and each kind's
 //! measurements per orbit and largest gap under its group (wrapped to the group's width).
 //! [`CompareChart`] picks the kind and bar under the cursor.
@@ -12,9 +12,9 @@ use crate::plot::{
     draw_under, fmt_num, px, render_figure, text,
 };
 use crate::{ChartError, ChartSize};
-use pads_core::compare::{CompareResult, KindSummary};
+use pads_core::analysis::compare::{CompareResult, KindSummary};
 use pads_core::error::ScenarioError;
-use pads_core::scenario::kinds::TrackerKind;
+use pads_core::tracker::kinds::TrackerKind;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, VPos};
 use serde::Serialize;
@@ -227,7 +227,7 @@ pub fn compare_chart_svg(r: &CompareResult, size: ChartSize) -> Result<String, C
 #[cfg(test)]
 mod tests {
     use super::*;
-    use pads_core::compare::KindSummary;
+    use pads_core::analysis::compare::KindSummary;
 
     fn kind(kind: TrackerKind, sigma: [f64; 3]) -> KindSummary {
         KindSummary {

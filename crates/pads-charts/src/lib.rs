@@ -85,7 +85,7 @@ pub(crate) mod test_util {
 }
 
 use pads_core::error::ScenarioError;
-use pads_core::scenario::rules::FieldRule;
+use pads_core::rules::FieldRule;
 
 /// `width_px` of a chart.
 pub const WIDTH_RULE: FieldRule = FieldRule::range(

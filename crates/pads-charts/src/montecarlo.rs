@@ -273,8 +273,8 @@ pub fn montecarlo_chart_svg(r: &MonteCarloResult, size: ChartSize) -> Result<Str
 #[cfg(test)]
 mod tests {
     use super::*;
+    use pads_core::fidelity::Fidelity;
     use pads_core::montecarlo::McUpdate;
-    use pads_core::scenario::Fidelity;
 
     fn result(updates: Vec<McUpdate>) -> MonteCarloResult {
         MonteCarloResult {

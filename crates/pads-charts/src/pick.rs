@@ -67,7 +67,7 @@ pub struct StarReadout {
 
 /// The readout of entry `k` of a prepared catalog.
 pub(crate) fn star_readout(
-    catalog: &PreparedCatalog<'_>,
+    catalog: &PreparedCatalog,
     k: usize,
     result: &AvailabilityResult,
     distance_px: f64,
@@ -128,7 +128,7 @@ pub(crate) fn marker_scale(width_px: f64) -> f64 {
 /// The stars drawn: the brightest down to the limit + [`FAINTER_THAN_LIMIT_MAG`] (at most
 /// [`MAX_BACKGROUND_STARS`]), and every sighted star.
 pub(crate) fn drawn_stars(
-    catalog: &PreparedCatalog<'_>,
+    catalog: &PreparedCatalog,
     mag_limit: f64,
     result: &AvailabilityResult,
     scale: f64,

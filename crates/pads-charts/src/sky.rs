@@ -184,7 +184,7 @@ pub struct SkyReadout {
 /// The sky map of one availability run, laid out.
 pub struct SkyChart<'a> {
     input: AvailabilityInput<'a>,
-    catalog: &'a PreparedCatalog<'a>,
+    catalog: &'a PreparedCatalog,
     result: &'a AvailabilityResult,
     frame: SphereFrame,
     fig: Figure,
@@ -253,7 +253,7 @@ impl<'a> SkyChart<'a> {
     /// The chart of `result`, computed with `input` from `catalog`.
     pub fn new(
         input: &AvailabilityInput<'a>,
-        catalog: &'a PreparedCatalog<'a>,
+        catalog: &'a PreparedCatalog,
         result: &'a AvailabilityResult,
         size: ChartSize,
     ) -> Self {
@@ -353,7 +353,7 @@ impl<'a> SkyChart<'a> {
 /// `catalog` must be the prepared catalog `result` was computed from.
 pub fn sky_map_svg(
     scenario: &ResolvedScenario,
-    catalog: &PreparedCatalog<'_>,
+    catalog: &PreparedCatalog,
     result: &AvailabilityResult,
     size: ChartSize,
 ) -> Result<String, ChartError> {

@@ -15,13 +15,13 @@
 use pads_charts::layout::{ChartLayout, RectPx};
 use pads_charts::{ChartKind, ChartSize, size_for_width};
 use pads_core::Scenario;
+use pads_core::analysis::compare::{CompareResult, KindSummary};
 use pads_core::availability;
 use pads_core::catalog::Catalog;
-use pads_core::compare::{CompareResult, KindSummary};
 use pads_core::covariance::{self, Schedule};
+use pads_core::fidelity::Fidelity;
 use pads_core::montecarlo::{McUpdate, MonteCarloResult};
-use pads_core::scenario::Fidelity;
-use pads_core::scenario::kinds::TrackerKind;
+use pads_core::tracker::kinds::TrackerKind;
 
 const WIDTHS: [u32; 4] = [320, 390, 800, 1440];
 
@@ -164,7 +164,7 @@ fn every_chart_at_phone_and_desktop_widths() {
     let prepared = Catalog::hipparcos().prepare(s.epoch.as_ref());
     let input = s.availability_input();
     let a = availability::compute(&input, &prepared);
-    let c = covariance::run(&s, &Schedule::from_availability(&a)).unwrap();
+    let c = covariance::run(&s.covariance_config(), &Schedule::from_availability(&a)).unwrap();
     let days: Vec<pads_charts::sweep::SweepDay> = (0..365)
         .map(|d| pads_charts::sweep::SweepDay {
             day: d as f64,

@@ -78,7 +78,7 @@ fn x_range_zooms_the_attitude_chart() {
     let s = Scenario::from_json(SCENARIO).unwrap().resolve().unwrap();
     let prepared = Catalog::seed1974().prepare(s.epoch.as_ref());
     let a = availability::compute(&s.availability_input(), &prepared);
-    let c = covariance::run(&s, &Schedule::from_availability(&a)).unwrap();
+    let c = covariance::run(&s.covariance_config(), &Schedule::from_availability(&a)).unwrap();
     let size = size_for_width(ChartKind::Attitude, 800.0).unwrap();
     let view = ChartView::with_x_range(size, 6.0, 12.0).unwrap();
     let expected = pads_charts::attitude::covariance_chart(
