@@ -6,7 +6,7 @@
 SHELL := /bin/bash
 .DEFAULT_GOAL := help
 
-.PHONY: help serve wasm test fmt-check clippy doc-check test-native test-wasm test-e2e fuzz-smoke fuzz-long catalog-check
+.PHONY: help serve wasm test fmt-check clippy doc-check test-native test-wasm typecheck test-e2e fuzz-smoke fuzz-long catalog-check
 
 help:
 	@echo "make serve   build the wasm and serve the page on http://127.0.0.1:8080"
@@ -20,7 +20,7 @@ serve: wasm
 wasm:
 	bash scripts/build-wasm.sh
 
-test: fmt-check clippy doc-check test-native catalog-check fuzz-smoke test-wasm test-e2e
+test: fmt-check clippy doc-check test-native catalog-check fuzz-smoke test-wasm typecheck test-e2e
 
 fmt-check:
 	cargo fmt --all -- --check
@@ -38,6 +38,10 @@ test-native:
 # wasm-bindgen-test suites of pads-web in headless Chromium (crates/pads-web/tests/web.rs).
 test-wasm:
 	bash scripts/test-wasm.sh
+
+# The page's ES modules type-checked against the wasm declarations (tsc --noEmit; seconds).
+typecheck: wasm
+	bash scripts/typecheck.sh
 
 # The page end to end: playwright-core drives Debian's Chromium against scripts/serve.py.
 test-e2e: wasm

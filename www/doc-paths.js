@@ -1,12 +1,14 @@
+// @ts-check
 // Dotted paths ("tracker.gimbal_max_deg") into JSON documents, shared by the page's sections
-// (app.js: the scenario; encoder.js: the encoder document).
+// (controls.js: the scenario; encoder.js: the encoder document).
 
-/** The value at `path`, or undefined. */
+/** The value at `path`, or undefined. @param {any} obj @param {string} path @returns {any} */
 export function getPath(obj, path) {
   return path.split('.').reduce((o, k) => (o == null ? undefined : o[k]), obj);
 }
 
-/** Sets the value at `path`, creating the objects on the way. */
+/** Sets the value at `path`, creating the objects on the way.
+ * @param {any} obj @param {string} path @param {unknown} value */
 export function setPath(obj, path, value) {
   const keys = path.split('.');
   let o = obj;
@@ -17,7 +19,7 @@ export function setPath(obj, path, value) {
   o[keys[keys.length - 1]] = value;
 }
 
-/** Removes the value at `path` and the sections it leaves empty. */
+/** Removes the value at `path` and the sections it leaves empty. @param {any} obj @param {string} path */
 export function deletePath(obj, path) {
   const keys = path.split('.');
   const stack = [obj];

@@ -1,64 +1,71 @@
+// @ts-check
 // The Encoder section of the page: the gimbal encoder readout simulator (report §2.2).
 //
 // Its own document (the encoder document of `pads encoder`, `{}` = the defaults), its own
-// controls (data-enc-path, so that the scenario controls of app.js never see them) and its own
-// views: the configuration comparison table, the reading histograms (report Fig. 2-4), the coarse
-// error vs gimbal angle (Figs. 2-2, 2-3) and the report's figures beside the simulated ones. Every
-// number comes from the engine (`encoder()` in a Web Worker, encoder-worker.js, whose results
-// are cached per document, so a redraw does not simulate again); every string is put into the
-// DOM as text.
+// controls (data-enc-path, so that the scenario controls never see them) and its own views:
+// the configuration comparison table, the reading histograms (report Fig. 2-4), the coarse
+// error vs gimbal angle (Figs. 2-2, 2-3) and the report's figures beside the simulated ones.
+// Every number comes from the engine (`encoder()` in the section's own worker, whose engine
+// caches results per document, so a redraw does not simulate again); the charts are drawn
+// on their canvases by the page's engine worker; every string is put into the DOM as text.
 //
-// Hook: app.js calls `initEncoder(pads)` once the engine is loaded. The first simulation runs
+// Hook: app.js calls `initEncoder(rules)` once the engine is loaded. The first simulation runs
 // when the section is first scrolled into view, so the page's first paint does not wait for it.
 
-import { chartView, csvCell, download, downloadChart } from './charts-io.js';
+import { csvCell, download } from './charts-io.js';
+import { ChartView } from './charts.js';
 import { getPath, setPath } from './doc-paths.js';
+import { errorText, isOvertaken, WorkerRunner } from './engine.js';
+import { $, fmt } from './tables.js';
 
-const $ = (id) => document.getElementById(id);
+/** @typedef {import('./pkg/pads_web.js').EncoderResult} EncoderResult */
+/** @typedef {import('./pkg/pads_web.js').EncoderDocument} EncoderDocument */
+/** @typedef {import('./pkg/pads_web.js').FieldRule} FieldRule */
+/** @typedef {import('./pkg/pads_web.js').ScenarioError} ScenarioError */
+
 const STORAGE_KEY = 'pads.encoder.v1';
 const DEBOUNCE_MS = 250;
-/** The charts (drawn by encoder-worker.js) and their aspect ratios. */
-const CHARTS = {
-  'encoder-histogram': { aspect: 0.5 },
-  'encoder-error': { aspect: 0.45 },
-};
+/** The charts: engine method and aspect ratio. */
+const CHARTS = /** @type {Record<string, {method: string, aspect: number}>} */ ({
+  'encoder-histogram': { method: 'encoderHistogramSvg', aspect: 0.5 },
+  'encoder-error': { method: 'encoderErrorCurveSvg', aspect: 0.45 },
+});
 /** The report check shown beside each configuration (its `quantity`, from the engine). */
-const REPORT_CHECK = {
+const REPORT_CHECK = /** @type {Record<string, string>} */ ({
   as_built: 'present noise performance',
   passive_phase_shifter: 'passive phase shifter: width of the distribution',
   quiet_amplifiers: 'quiet_amplifiers: one fix alone',
   crystal_vco: 'crystal_vco: one fix alone',
   both_fixes: "both fixes, ideal phase meter (the report's assumption)",
-};
-const LABELS = {
+});
+const LABELS = /** @type {Record<string, string>} */ ({
   as_built: 'as built',
   passive_phase_shifter: 'passive phase shifter',
   quiet_amplifiers: 'quiet amplifiers',
   crystal_vco: 'crystal VCO',
   both_fixes: 'both fixes',
-};
+});
 
-const state = {
-  doc: {},          // the encoder document being edited (may be invalid)
-  result: null,     // the last valid result on screen
-  resultDoc: null,  // its document
-  svgs: {},         // chart name → SVG text on screen
-  runs: 0,          // updates done (valid or not): the browser tests wait on it
-  timings: [],      // engine time of each valid update, ms: { simulateMs, chartsMs }
+export const encoderState = {
+  /** the encoder document being edited (may be invalid) */
+  doc: /** @type {EncoderDocument} */ ({}),
+  /** the last valid result on screen, and its document */
+  result: /** @type {EncoderResult | null} */ (null),
+  resultDoc: /** @type {EncoderDocument | null} */ (null),
+  /** updates done (valid or not): the browser tests wait on it */
+  runs: 0,
+  /** engine time of each valid update, ms */
+  timings: /** @type {{simulateMs: number, chartsMs: number}[]} */ ([]),
 };
-const { showSvg, showNote } = chartView(state.svgs);
-let pads = null;
+const state = encoderState;
+const runner = new WorkerRunner('encoder');
+/** @type {Record<string, ChartView>} */
+const views = {};
 let started = false;
 let timer = 0;
-let encoderWorker = null;
 let requestId = 0;
-const pending = new Map(); // request id → handler of its answer
 
-const controls = () => [...document.querySelectorAll('[data-enc-path]')];
-const fmt = (v, d) => (typeof v === 'number' && Number.isFinite(v) ? v.toFixed(d) : '—');
-const errorText = (e) => (e && e.message ? e.message : String(e));
-
-
+const controls = () => /** @type {HTMLInputElement[]} */ ([...document.querySelectorAll('[data-enc-path]')]);
 
 /** The document of the controls: a number where the text parses, else the text (the engine
  *  then names the field and its type); an empty control leaves its field out. */
@@ -68,14 +75,14 @@ function readControls() {
     const t = el.value.trim();
     if (t === '') continue;
     const n = Number(t);
-    setPath(doc, el.dataset.encPath, Number.isFinite(n) ? n : t);
+    setPath(doc, el.dataset.encPath || '', Number.isFinite(n) ? n : t);
   }
   return doc;
 }
 
 function writeControls() {
   for (const el of controls()) {
-    const v = getPath(state.doc, el.dataset.encPath);
+    const v = getPath(state.doc, el.dataset.encPath || '');
     el.value = v === undefined || v === null ? '' : String(v);
   }
 }
@@ -83,8 +90,8 @@ function writeControls() {
 /** Units, ranges and defaults from the engine's rules, next to each control (as app.js). */
 function decorate(rules) {
   for (const el of controls()) {
-    const rule = rules.get(el.dataset.encPath);
-    const field = el.closest('.field');
+    const rule = rules.get(el.dataset.encPath || '');
+    const field = /** @type {HTMLElement} */ (el.closest('.field'));
     el.type = 'text';
     el.inputMode = 'decimal';
     if (rule) {
@@ -146,16 +153,8 @@ function restore() {
 
 // ---------- views ----------
 
-function chartSize(name) {
-  const box = $(`chart-${name}`);
-  const w = Math.max(320, Math.min(1600, Math.round(box.clientWidth / 10) * 10 || 800));
-  return [w, Math.round(w * CHARTS[name].aspect)];
-}
-
-
-
 function cell(row, text, tag = 'td') {
-  const c = document.createElement(tag);
+  const c = /** @type {HTMLTableCellElement} */ (document.createElement(tag));
   c.textContent = text;
   if (tag === 'th') c.scope = 'row';
   row.appendChild(c);
@@ -223,54 +222,67 @@ function renderTable(r) {
     + `Both fixes with an ideal phase meter: ±${fmt(r.both_fixes_unquantized.peak_to_peak_counts / 2, 2)} counts.`;
 }
 
-/** Asks the worker to simulate the document (it caches recent results) and draws everything
- * when the answer to the latest request arrives; the page stays responsive meanwhile. */
-function update() {
+/** The layouts of the charts (read before anything is written). */
+const layouts = () => Object.fromEntries(Object.keys(CHARTS).map((n) => [n, views[n].layout()]));
+
+/** Simulates the document in the section's worker (its engine caches recent results) and
+ * draws everything when the answer to the latest request arrives; the page stays responsive
+ * meanwhile. A newer request supersedes an older one still queued. */
+async function update() {
   clearTimeout(timer);
   timer = 0;
   const doc = structuredClone(state.doc);
-  const sizes = Object.fromEntries(Object.keys(CHARTS).map((n) => [n, chartSize(n)]));
+  const sizes = layouts();
   const id = ++requestId;
+  const lane = { lane: 'encoder', seq: id };
   $('encoder-status').textContent = 'Simulating…';
-  worker().postMessage({ id, doc, sizes });
-  pending.set(id, (m) => {
-    if (m.error) {
-      const errors = m.error.errors && m.error.errors.length ? m.error.errors
-        : [{ field: '(document)', value: '', reason: m.error.message, allowed: '' }];
-      showErrors(errors);
-      $('encoder-stale').hidden = state.result === null;
-      $('encoder-status').textContent = 'Invalid input: see the highlighted field.';
-      finish();
-      return;
-    }
-    showErrors([]);
-    state.result = m.result;
-    state.resultDoc = doc;
-    renderTable(m.result);
-    for (const [name, c] of Object.entries(m.charts)) {
-      if ('ok' in c) showSvg(name, c.ok);
-      else showNote(name, c.err);
-    }
-    $('encoder-stale').hidden = true;
-    state.timings.push({ simulateMs: m.simulateMs, chartsMs: m.chartsMs });
-    $('encoder-status').textContent = `Engine ${fmt(m.simulateMs, 1)} ms (simulation or cached result, in a Web Worker), charts ${fmt(m.chartsMs, 1)} ms.`;
+  let reply;
+  try {
+    reply = await runner.post('encoder', [doc], lane);
+  } catch (e) {
+    if (isOvertaken(e) || id !== requestId) return;
+    const err = /** @type {any} */ (e);
+    const errors = err && err.errors && err.errors.length ? err.errors
+      : [{ field: '(document)', value: '', reason: errorText(e), allowed: '' }];
+    showErrors(errors);
+    $('encoder-stale').hidden = state.result === null;
+    $('encoder-status').textContent = 'Invalid input: see the highlighted field.';
     finish();
-  });
+    return;
+  }
+  if (id !== requestId) return;
+  showErrors([]);
+  state.result = reply.ok;
+  state.resultDoc = doc;
+  renderTable(reply.ok);
+  const chartsMs = await drawCharts(doc, sizes, lane);
+  if (chartsMs === null || id !== requestId) return;
+  $('encoder-stale').hidden = true;
+  state.timings.push({ simulateMs: reply.ms, chartsMs });
+  $('encoder-status').textContent = `Engine ${fmt(reply.ms, 1)} ms (simulation or cached result, in a Web Worker), charts ${fmt(chartsMs, 1)} ms.`;
+  finish();
 }
 
-/** The encoder's Web Worker (started on first use). */
-function worker() {
-  if (!encoderWorker) {
-    encoderWorker = new Worker(new URL('./encoder-worker.js', import.meta.url), { type: 'module' });
-    encoderWorker.onmessage = (ev) => {
-      const m = ev.data;
-      const handle = pending.get(m.id);
-      // Answers to superseded requests are dropped: only the latest document is shown.
-      for (const k of [...pending.keys()]) if (k <= m.id) pending.delete(k);
-      if (handle && m.id === requestId) handle(m);
-    };
+/**
+ * Both charts of `doc` (from the worker's cached result), drawn on their canvases; the
+ * engine time, or null when superseded.
+ * @param {EncoderDocument} doc @param {Record<string, import('./charts.js').Layout>} sizes
+ * @param {{lane?: string, seq?: number}} lane
+ */
+async function drawCharts(doc, sizes, lane) {
+  let ms = 0;
+  for (const [name, c] of Object.entries(CHARTS)) {
+    const l = sizes[name];
+    try {
+      const r = await runner.post(c.method, [doc, l.width, l.height], lane);
+      ms += r.ms;
+      await views[name].drawSvg(r.ok, l);
+    } catch (e) {
+      if (isOvertaken(e)) return null;
+      views[name].showError(e);
+    }
   }
-  return encoderWorker;
+  return ms;
 }
 
 function finish() {
@@ -283,15 +295,7 @@ function finish() {
  * simulation). */
 function redraw() {
   if (!state.resultDoc) return;
-  const sizes = Object.fromEntries(Object.keys(CHARTS).map((n) => [n, chartSize(n)]));
-  const id = ++requestId;
-  worker().postMessage({ id, doc: state.resultDoc, sizes, charts: false });
-  pending.set(id, (m) => {
-    for (const [name, c] of Object.entries(m.charts)) {
-      if ('ok' in c) showSvg(name, c.ok);
-      else showNote(name, c.err);
-    }
-  });
+  drawCharts(state.resultDoc, layouts(), { lane: 'encoder', seq: ++requestId });
 }
 
 // ---------- downloads ----------
@@ -313,21 +317,21 @@ function start() {
   update();
 }
 
-/** Sets up the section; `engine` is the initialised wasm module. */
-export function initEncoder(engine) {
-  pads = engine;
+/** Sets up the section with the engine's encoder rules. @param {FieldRule[]} rules */
+export function initEncoder(rules) {
   const section = $('encoder');
   if (!section) return;
-  decorate(new Map(pads.encoderRules().map((r) => [r.field, r])));
+  for (const [name, c] of Object.entries(CHARTS)) views[name] = new ChartView(name, c.aspect);
+  decorate(new Map(rules.map((r) => [r.field, r])));
   state.doc = restore();
   writeControls();
-  $('encoder-controls').addEventListener('submit', (ev) => ev.preventDefault());
-  $('encoder-controls').addEventListener('input', (ev) => {
-    if (!ev.target.dataset.encPath) return;
+  $('encoder-controls').addEventListener('submit', (/** @type {Event} */ ev) => ev.preventDefault());
+  $('encoder-controls').addEventListener('input', (/** @type {Event} */ ev) => {
+    if (!(/** @type {HTMLElement} */ (ev.target)).dataset.encPath) return;
     state.doc = readControls();
     started = true;
     clearTimeout(timer);
-    timer = setTimeout(update, DEBOUNCE_MS);
+    timer = window.setTimeout(update, DEBOUNCE_MS);
   });
   $('encoder-reset').addEventListener('click', () => {
     state.doc = {};
@@ -335,9 +339,6 @@ export function initEncoder(engine) {
     started = true;
     update();
   });
-  for (const b of document.querySelectorAll('[data-enc-download]')) {
-    b.addEventListener('click', () => downloadChart(state.svgs[b.dataset.encDownload], b.dataset.encDownload, b.dataset.format));
-  }
   $('encoder-csv').addEventListener('click', () => {
     if (state.result) download('pads-encoder-configurations.csv', 'text/csv', tableCsv(state.result));
   });
@@ -353,20 +354,17 @@ export function initEncoder(engine) {
   let resizeTimer = 0;
   window.addEventListener('resize', () => {
     clearTimeout(resizeTimer);
-    resizeTimer = setTimeout(redraw, 150);
+    resizeTimer = window.setTimeout(redraw, 150);
   });
-  if ('IntersectionObserver' in window) {
-    const io = new IntersectionObserver((entries) => {
-      if (entries.some((e) => e.isIntersecting)) {
-        io.disconnect();
-        start();
-      }
-    });
-    io.observe(section);
-  } else {
-    start();
-  }
+  const io = new IntersectionObserver((entries) => {
+    if (entries.some((e) => e.isIntersecting)) {
+      io.disconnect();
+      start();
+    }
+  });
+  io.observe(section);
   section.dataset.ready = 'true';
 }
 
 window.padsEncoderState = state; // for the console and the browser tests
+

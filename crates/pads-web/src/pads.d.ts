@@ -431,8 +431,6 @@ export interface EncoderHistogramBin {
   fraction: number;
 }
 
-export type EncoderConfigurationName = "as_built" | "passive_phase_shifter" | "quiet_amplifiers" | "crystal_vco" | "both_fixes";
-
 /** One hardware configuration's noise at the fixed angle and over the gate phase. */
 export interface EncoderConfigurationResult {
   name: EncoderConfigurationName;
@@ -495,6 +493,8 @@ export interface EncoderResult {
   static_errors: EncoderStaticCurve[];
   both_fixes_unquantized: EncoderNoiseSummary;
   report_checks: EncoderReportCheck[];
+}
+
 /** The limits the page applies to files before reading them (`inputLimits()`). */
 export interface InputLimits {
   scenario_bytes: number;

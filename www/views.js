@@ -1,0 +1,202 @@
+// @ts-check
+// The scenario views and the pipeline that keeps them up to date.
+//
+// Every accepted edit is a revision (`state.revision`). A revision is validated by the engine
+// worker, then every registered view whose inputs changed runs — the views in the viewport
+// first, in registration order (cheap views first) — and each is drawn as soon as its result
+// arrives. When all are drawn, `state.renderedRevision` is the revision. A newer edit
+// supersedes the calls still queued for an older one (latest wins), and results of an older
+// revision are never drawn over a newer one.
+//
+// Adding a view (the pattern every section follows):
+//
+//   registerView({
+//     id: 'budget', card: $('card-budget'),
+//     key: (v) => v.resolved,                       // what it depends on (default: the
+//                                                   // resolved scenario); same key → not rerun
+//     async run(doc, ctx) {                         // its engine calls, then its DOM
+//       renderBudget(await ctx.call('budget', [doc]));
+//     },
+//     fail(e) { … },                                // the engine's error, to show in place
+//   });
+//   registerChart(new ChartView('sky', 0.52), 'skyMapSvg');   // a chart: drawn in the worker
+//
+// `ctx.call` rejects with `Superseded` once the revision is outdated, so a view never draws
+// stale results; the pipeline ignores that rejection.
+
+import { engine, isOvertaken, Superseded } from './engine.js';
+import { state } from './state.js';
+
+/** @typedef {import('./pkg/pads_web.js').Scenario} Scenario */
+/** @typedef {import('./pkg/pads_web.js').Validation} Validation */
+/** @typedef {import('./charts.js').ChartView} ChartView */
+/** @typedef {import('./engine.js').Reply} Reply */
+/**
+ * @typedef {object} RunContext
+ * @property {number} revision the edit being drawn
+ * @property {() => boolean} stale whether a newer pass has started
+ * @property {(method: string, args: unknown[]) => Promise<any>} call an engine call of this pass
+ * @property {(chart: ChartView, method: string, args: unknown[]) => Promise<Reply>} draw draws a chart of this pass
+ * @property {Validation} validation the document's validation (with the resolved scenario)
+ */
+/**
+ * @typedef {object} View
+ * @property {string} id a unique name (timings are reported under it)
+ * @property {Element} card the element whose visibility puts the view first
+ * @property {(v: Validation) => unknown} [key] what the view depends on (default: v.resolved)
+ * @property {ChartView[]} [charts] charts it draws (their layout joins the key)
+ * @property {(doc: Scenario, ctx: RunContext) => Promise<unknown>} run its calls and its DOM
+ * @property {(e: unknown) => void} [fail] shows the engine's error in place of the view
+ */
+/**
+ * @typedef {object} Hooks
+ * @property {(v: Validation, doc: Scenario) => void} validated after validation (errors, title)
+ * @property {(doc: Scenario, valid: boolean) => void} rendered after every view of a pass
+ */
+
+/** @type {View[]} */
+const views = [];
+/** view → the key it is drawn with (absent: must run) */
+const drawnKeys = /** @type {Map<View, string>} */ (new Map());
+/** cards in (or near) the viewport */
+const visible = /** @type {Set<Element>} */ (new Set());
+const observer = new IntersectionObserver((entries) => {
+  for (const e of entries) {
+    if (e.isIntersecting) visible.add(e.target);
+    else visible.delete(e.target);
+  }
+});
+/** @type {Hooks} */
+const hooks = { validated: () => {}, rendered: () => {} };
+/** Passes started (the scenario lane's sequence number). */
+let pass = 0;
+/** Bumped when something outside the document changes every result (the user catalog). */
+let epoch = 0;
+
+/** Registers a view (see the pattern above). @param {View} view */
+export function registerView(view) {
+  views.push(view);
+  observer.observe(view.card);
+}
+
+/**
+ * Registers a chart drawn by the engine method `method(...args(doc), width, height)`.
+ * @param {ChartView} chart
+ * @param {string} method
+ * @param {{key?: (v: Validation) => unknown, args?: (doc: Scenario) => unknown[]}} [opts]
+ */
+export function registerChart(chart, method, opts = {}) {
+  registerView({
+    id: chart.name,
+    card: /** @type {Element} */ (chart.box.closest('.card') || chart.box),
+    charts: [chart],
+    key: opts.key,
+    run: (doc, ctx) => ctx.draw(chart, method, opts.args ? opts.args(doc) : [doc]),
+    fail: (e) => chart.showError(e),
+  });
+}
+
+/** @param {Partial<Hooks>} h */
+export function setHooks(h) {
+  Object.assign(hooks, h);
+}
+
+/** Every result changes (a new user catalog): views rerun on the next pass. */
+export function invalidateAll() {
+  epoch += 1;
+}
+
+/** An accepted edit of `state.scenario`: a new revision, drawn as soon as possible. */
+export function submit() {
+  state.revision += 1;
+  return runPass(structuredClone(state.scenario), state.revision);
+}
+
+/** Redraws the views whose size changed (a resize): the current revision again (unchanged
+ *  views are skipped by their keys). */
+export function redraw() {
+  return runPass(structuredClone(state.scenario), state.revision);
+}
+
+/**
+ * One pass over the views for `doc`.
+ * @param {Scenario} doc @param {number} revision @param {boolean} [isEdit] the document is the
+ *   edit's own (false: the last valid document shown on start-up before an invalid edit's
+ *   errors; its errors are not shown and it does not become the last valid one)
+ */
+export async function runPass(doc, revision, isEdit = true) {
+  const seq = ++pass;
+  const t0 = performance.now();
+  const stale = () => seq !== pass;
+  const lane = { lane: 'scenario', seq };
+  /** @type {Validation} */
+  let v;
+  try {
+    v = await engine.call('validate', [doc], lane);
+  } catch (e) {
+    if (!isOvertaken(e)) console.error(e);
+    return;
+  }
+  if (stale()) return;
+  const validateMs = performance.now() - t0;
+  if (isEdit) hooks.validated(v, doc);
+  /** @type {Record<string, {engineMs: number, drawMs: number, doneMs: number, skipped?: boolean}>} */
+  const times = {};
+  const inView = views.filter((x) => visible.has(x.card));
+  const order = [...inView, ...views.filter((x) => !visible.has(x.card))];
+  if (v.valid) {
+    /** @type {RunContext} */
+    const ctx = {
+      revision,
+      stale,
+      validation: v,
+      call: async (method, args) => {
+        const r = await engine.call(method, args, lane);
+        if (stale()) throw new Superseded('superseded');
+        return r;
+      },
+      draw: async (chart, method, args) => {
+        const r = await chart.draw(method, args, lane);
+        if (stale()) throw new Superseded('superseded');
+        return r;
+      },
+    };
+    const layouts = new Map(order.map((x) => [x, (x.charts || []).map((c) => c.layout())]));
+    await Promise.all(order.map(async (view) => {
+      const key = JSON.stringify([epoch, view.key ? view.key(v) : v.resolved, layouts.get(view)]);
+      if (drawnKeys.get(view) === key) {
+        times[view.id] = { engineMs: 0, drawMs: 0, doneMs: 0, skipped: true };
+        return;
+      }
+      const tv = performance.now();
+      try {
+        const r = await view.run(doc, ctx);
+        drawnKeys.set(view, key);
+        const reply = /** @type {any} */ (r);
+        const ok = reply && reply.ok;
+        // A chart is shown when the worker has painted it (its clock → ours).
+        const done = ok && reply.end ? reply.end - performance.timeOrigin : performance.now();
+        times[view.id] = { engineMs: ok ? ok.engineMs : performance.now() - tv, drawMs: ok ? ok.drawMs : 0, doneMs: done - t0 };
+      } catch (e) {
+        drawnKeys.delete(view);
+        if (isOvertaken(e) || stale()) return;
+        times[view.id] = { engineMs: performance.now() - tv, drawMs: 0, doneMs: performance.now() - t0 };
+        if (view.fail) view.fail(e);
+        else console.error(view.id, e);
+      }
+    }));
+    if (stale()) return;
+    if (isEdit) state.lastValid = doc;
+  }
+  if (stale()) return;
+  const viewIds = new Set(inView.map((x) => x.id));
+  const done = (/** @type {string[]} */ ids) => Math.max(0, ...ids.map((id) => times[id]?.doneMs ?? 0));
+  state.breakdown = {
+    revision, valid: v.valid, validateMs,
+    viewportMs: done([...viewIds]), allMs: performance.now() - t0,
+    inViewport: [...viewIds], views: times,
+  };
+  hooks.rendered(doc, v.valid);
+  state.renderedRevision = revision;
+  document.body.dataset.recomputes = String(revision);
+}
