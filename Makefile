@@ -15,7 +15,7 @@ help:
 # The page: build the wasm module into www/pkg/ (installing the toolchain if needed) and serve
 # www/ on http://127.0.0.1:8080 until Ctrl-C.
 serve: wasm
-	python3 scripts/serve.py --port 8080
+	bash scripts/serve.sh --port 8080
 
 wasm:
 	bash scripts/build-wasm.sh

@@ -7,6 +7,7 @@ source "$(dirname "$0")/toolchain.sh"
 cd "$ROOT"
 
 ensure_apt chromium
+ensure_brotli
 ensure_node
 cargo build -q -p pads-cli
 cd tests/e2e

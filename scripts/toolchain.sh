@@ -84,3 +84,12 @@ ensure_node() {
   command -v node >/dev/null && command -v npm >/dev/null && return 0
   ensure_apt nodejs npm
 }
+
+# The brotli module for scripts/serve.py (optional there: gzip without it), pinned.
+BROTLI_VERSION=1.1.0
+ensure_brotli() {
+  python3 -c 'import brotli' 2>/dev/null && return 0
+  echo "installing the Python module brotli $BROTLI_VERSION (for compressed responses)" >&2
+  python3 -m pip install --quiet --disable-pip-version-check "brotli==$BROTLI_VERSION" \
+    || echo "brotli not installed: the server sends gzip" >&2
+}
