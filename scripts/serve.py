@@ -136,6 +136,7 @@ class Handler(http.server.SimpleHTTPRequestHandler):
             self.end_headers()
             return None
         body = self._encoded(path, st, coding)
+        self._sent = (len(body), coding)
         self.send_response(200)
         self.send_header("Content-Type", self.guess_type(path))
         self.send_header("Content-Length", str(len(body)))
@@ -151,6 +152,12 @@ class Handler(http.server.SimpleHTTPRequestHandler):
         self.send_header("Cache-Control", "no-cache")
         if ext in COMPRESSIBLE:
             self.send_header("Vary", "Accept-Encoding")
+
+    def log_request(self, code="-", size="-"):
+        # One line per request with the bytes of the body sent and their coding (the browser
+        # tests add them up for the first-load transfer).
+        sent, coding = getattr(self, "_sent", (0, "identity"))
+        self.log_message('"%s" %s %s %s', self.requestline, str(code), sent if code == 200 else 0, coding)
 
     def log_message(self, fmt, *args):  # quieter: one line per request on stderr
         sys.stderr.write("serve: " + (fmt % args) + "\n")

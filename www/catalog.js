@@ -99,8 +99,9 @@ export function attachCatalog(limits, changed) {
     state.scenario.catalog = 'user';
     changed();
   });
-  $('user-catalog-clear').addEventListener('click', async () => {
-    await engine.call('clearUserCatalog', []);
+  $('user-catalog-clear').addEventListener('click', () => {
+    // Sent before the revision below: the engine worker runs calls in order.
+    engine.call('clearUserCatalog', []).catch((e) => console.error(e));
     WorkerRunner.setupAll('userCatalog', ['clearUserCatalog', []], engine);
     try { localStorage.removeItem(CATALOG_KEY); } catch (_) { /* storage disabled */ }
     state.userCatalog = null;

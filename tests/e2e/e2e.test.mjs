@@ -11,6 +11,8 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn, execFileSync } from 'node:child_process';
+import { brotliDecompressSync, gunzipSync } from 'node:zlib';
+import http from 'node:http';
 import { mkdtempSync, mkdirSync, readFileSync, writeFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
@@ -27,6 +29,7 @@ let userDataDir;
 let context;
 let page;
 const consoleErrors = [];
+let serverLog = '';
 
 /** Runs the native CLI on a scenario document and returns its JSON output. */
 function cli(args, scenario) {
@@ -50,7 +53,8 @@ function startServer() {
       const m = buf.match(/http:\/\/127\.0\.0\.1:(\d+)\//);
       if (m) {
         p.stderr.off('data', onData);
-        p.stderr.resume(); // keep draining the request log
+        // Keep the request log (one line per request: bytes sent and their coding).
+        p.stderr.on('data', (x) => { serverLog += x.toString(); });
         resolve({ proc: p, url: `http://127.0.0.1:${m[1]}/` });
       }
     };
@@ -87,6 +91,52 @@ async function downloadedBytes(selector) {
 }
 
 const downloaded = async (selector) => (await downloadedBytes(selector)).toString('utf8');
+
+/** Edits two controls back and forth (each edit waits until every view of its revision is
+ *  drawn) and returns the medians of the page's breakdown: input → charts in the viewport,
+ *  → every view, the worker's engine and painting time per view, and the long tasks. */
+async function measureEdits(p) {
+  return p.evaluate(async () => {
+    const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+    const waitDrawn = (rev) => new Promise((resolve) => {
+      const check = () => (window.padsState.renderedRevision >= rev ? resolve() : setTimeout(check, 0));
+      check();
+    });
+    const longBefore = window.padsLongTasks.length;
+    const t0All = performance.now();
+    const runs = {};
+    for (const [id, values] of [['gimbal-freedom', ['31', '30']], ['mag-limit', ['3.6', '3.5']]]) {
+      const el = document.getElementById(id);
+      const rows = [];
+      for (let i = 0; i < 30; i++) {
+        const t0 = performance.now();
+        el.value = values[i % 2];
+        el.dispatchEvent(new Event('input', { bubbles: true }));
+        const inputMs = performance.now() - t0;
+        await waitDrawn(window.padsState.revision);
+        const b = window.padsState.breakdown;
+        rows.push({ inputMs, viewportMs: b.viewportMs, allMs: b.allMs, validateMs: b.validateMs, views: b.views, inViewport: b.inViewport });
+      }
+      const views = {};
+      for (const name of Object.keys(rows[rows.length - 1].views)) {
+        const got = rows.map((r) => r.views[name]).filter((v) => v && !v.skipped);
+        views[name] = got.length
+          ? { engineMs: median(got.map((v) => v.engineMs)), drawMs: median(got.map((v) => v.drawMs)), shownMs: median(got.map((v) => v.doneMs)) }
+          : 'unchanged (not redrawn)';
+      }
+      runs[id] = {
+        viewportMedianMs: median(rows.map((r) => r.viewportMs)),
+        wholePageMedianMs: median(rows.map((r) => r.allMs)),
+        inputHandlerMedianMs: median(rows.map((r) => r.inputMs)),
+        validateMedianMs: median(rows.map((r) => r.validateMs)),
+        inViewport: rows[0].inViewport,
+        views,
+      };
+    }
+    const longTasks = window.padsLongTasks.slice(longBefore).filter((t) => t.start >= t0All);
+    return { summary: Object.fromEntries(Object.entries(runs).map(([k, v]) => [k, { viewportMs: v.viewportMedianMs, wholePageMs: v.wholePageMedianMs }])), runs, longTasks };
+  });
+}
 
 before(async () => {
   mkdirSync(OUT, { recursive: true });
@@ -141,8 +191,8 @@ test('the page loads, matches the CLI, keeps its state and reports invalid input
     maxGap: `${gapText(native45.gaps.max_deg)} (${(native45.gaps.max_s / 60).toFixed(1)} min)`,
   });
   assert.equal(await page.inputValue('#gimbal-freedom'), '45');
-  assert.ok(await page.$('#chart-sky img'), 'sky map drawn');
-  assert.ok(await page.$('#chart-gaps img'), 'gap chart drawn');
+  assert.ok(await page.isVisible('#chart-sky canvas'), 'sky map drawn');
+  assert.ok(await page.isVisible('#chart-gaps canvas'), 'gap chart drawn');
   await page.screenshot({ path: path.join(OUT, '01-default.png'), fullPage: true });
 
   // Gimbal freedom ±45° → ±30°.
@@ -191,7 +241,7 @@ test('the page loads, matches the CLI, keeps its state and reports invalid input
   assert.equal(csv.length, native30.sightings.length + 1);
   assert.ok(csv[0].startsWith('index,t_s,orbit_angle_deg,'));
   assert.equal(await downloaded('[data-download="sky"][data-format="svg"]'),
-    await page.evaluate(() => window.padsState.svgs.sky));
+    await page.evaluate(() => window.padsCharts.svg('sky')));
   const png = await downloadedBytes('[data-download="gaps"][data-format="png"]');
   assert.deepEqual([...png.subarray(0, 4)], [0x89, 0x50, 0x4e, 0x47], 'a PNG file');
 
@@ -225,7 +275,7 @@ test('the page loads, matches the CLI, keeps its state and reports invalid input
   await page.waitForFunction(() => /days:/.test(document.getElementById('sweep-status').textContent), null, { timeout: 60_000 });
   assert.equal((await page.textContent('#sweep-status')).trim(),
     `30 days: ${sweep30.min_count}–${sweep30.max_count} sightings per orbit, worst gap ${sweep30.worst_max_gap_deg.toFixed(2)}° on day ${sweep30.worst_day}.`);
-  assert.ok(await page.$('#chart-sweep img'), 'sweep chart drawn');
+  assert.ok(await page.isVisible('#chart-sweep canvas'), 'sweep chart drawn');
   // A 3660-day sweep takes about a second (most of it the worker decoding the catalog), faster
   // than a click: start and cancel it in one task, then check that the terminated worker never
   // reports.
@@ -240,44 +290,15 @@ test('the page loads, matches the CLI, keeps its state and reports invalid input
   assert.equal(await page.isDisabled('#sweep-run'), false);
   await page.screenshot({ path: path.join(OUT, '05-sweep.png'), fullPage: true });
 
-  // Timings: recompute latency over 50 control changes (input event → DOM updated and laid
-  // out), and the wasm analysis alone for the wasm/native ratio.
-  const timing = await page.evaluate(() => {
-    const el = document.getElementById('gimbal-freedom');
-    const samples = [];
-    const engine = [];
-    const page = [];
-    const layout = [];
-    for (let i = 0; i < 50; i++) {
-      const t0 = performance.now();
-      el.value = String(i % 2 === 0 ? 31 : 30);
-      el.dispatchEvent(new Event('input', { bubbles: true }));
-      const t1 = performance.now();
-      void document.body.offsetHeight; // force style and layout
-      samples.push(performance.now() - t0);
-      layout.push(performance.now() - t1);
-      const b = window.padsState.breakdown;
-      engine.push(b.engineMs);
-      page.push(t1 - t0 - b.engineMs); // script time outside the wasm calls (DOM, URL, storage)
-    }
-    const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
-    const api = window.padsEngine;
-    const doc = structuredClone(window.padsState.scenario);
-    const other = structuredClone(doc);
-    other.tracker.gimbal_max_deg = 29;
-    const n = 100;
-    const t0 = performance.now();
-    for (let i = 0; i < n; i++) api.availability(i % 2 ? doc : other);
-    const availabilityMs = (performance.now() - t0) / n;
-    return {
-      medianMs: median(samples), maxMs: Math.max(...samples), minMs: Math.min(...samples),
-      engineMedianMs: median(engine), pageScriptMedianMs: median(page), layoutMedianMs: median(layout),
-      availabilityMs,
-    };
-  });
-  const report = { load, recompute: timing, userAgent: await page.evaluate(() => navigator.userAgent) };
+  // Timings (printed, not asserted): a control change → the charts in the viewport drawn, and
+  // → every view drawn (window.padsState.breakdown of each revision: the worker's engine and
+  // painting times, and when each view was shown), over 30 changes of the gimbal freedom and
+  // 30 of the magnitude limit; main-thread tasks over 50 ms during them (long-task timing).
+  const timing = await measureEdits(page);
+  const report = { load, edits: timing, userAgent: await page.evaluate(() => navigator.userAgent) };
   writeFileSync(path.join(OUT, 'timings.json'), `${JSON.stringify(report, null, 2)}\n`);
-  console.log(`timings: ${JSON.stringify(report)}`);
+  console.log(`timings: ${JSON.stringify({ load, edits: timing.summary })}`);
+  console.log(`long tasks during the edits: ${JSON.stringify(timing.longTasks)}`);
 
   assert.deepEqual(consoleErrors, [], 'no console errors, no foreign requests');
 });
@@ -399,7 +420,9 @@ test('no user string reaches the page as markup', async () => {
   assert.equal(await page.evaluate(() => window.__pwned ?? null), null);
   await page.screenshot({ path: path.join(OUT, '06-markup-as-text.png'), fullPage: true });
   // Back to the shipped catalog for what follows.
+  const n = await recomputes();
   await page.click('#user-catalog-clear');
+  await page.waitForFunction((k) => Number(document.body.dataset.recomputes) > k, n);
   rmSync(dir, { recursive: true, force: true });
   assert.deepEqual(consoleErrors.slice(errors), [], 'no console errors, no foreign requests');
 });
@@ -515,7 +538,7 @@ test('random valid scenarios round-trip exactly through the link, localStorage a
   while (docs.length < 50 && tried < 1000) {
     tried++;
     const doc = randomScenario(rand, rules, gyros);
-    if (await page.evaluate((d) => window.padsApi.validate(d).valid, doc)) docs.push(doc);
+    if (await page.evaluate(async (d) => (await window.padsApi.validate(d)).valid, doc)) docs.push(doc);
   }
   assert.equal(docs.length, 50, `50 valid scenarios from ${tried} drawn`);
   const dir = mkdtempSync(path.join(OUT, 'roundtrip-'));
@@ -606,7 +629,9 @@ test('a user catalog replaces the shipped one, is kept, and can be dropped', asy
   assert.equal(await page.inputValue('#catalog'), 'user');
 
   // Back to the shipped catalog: the field goes, the fidelity's default applies.
+  const beforeClear = await recomputes();
   await page.click('#user-catalog-clear');
+  await page.waitForFunction((k) => Number(document.body.dataset.recomputes) > k, beforeClear);
   assert.deepEqual(await page.evaluate(() => window.padsState.scenario), doc);
   assert.equal((await page.textContent('#sighting-count')).trim(), String(shipped.sightings.length));
   assert.match(await page.textContent('#catalog-active'), /^Active: the catalog of the fidelity/);
@@ -635,7 +660,7 @@ test('a Monte-Carlo runs in the worker, matches the CLI, shows progress and can 
   const last = native.updates[native.updates.length - 1];
   const roll = await page.$$eval('#mc-axes tr:first-child td', (tds) => tds.map((t) => t.textContent));
   assert.deepEqual(roll.slice(0, 2), [last.covariance_post_sigma_arcsec[0].toFixed(3), last.sample_post_rms_arcsec[0].toFixed(3)]);
-  assert.ok(await page.$('#chart-montecarlo img'), 'Monte-Carlo chart drawn');
+  assert.ok(await page.isVisible('#chart-montecarlo canvas'), 'Monte-Carlo chart drawn');
   const csv = (await downloaded('#download-mc-csv')).trim().split('\n');
   assert.equal(csv.length, native.updates.length + 1);
   assert.ok(csv[0].startsWith('t_s,covariance_pre_sigma_arcsec_roll,'));
@@ -707,4 +732,178 @@ test('the README\'s embed example works as written', async () => {
     `${native.sightings.length} sightings per orbit, largest gap ${native.gaps.max_deg.toFixed(2)}°`);
   assert.ok(await page.$('#sky svg'), 'the sky map is in the page');
   assert.equal(consoleErrors.length, errors, `no console errors: ${consoleErrors.slice(errors)}`);
+});
+
+/** A GET of the server with the given request headers: status, headers, body bytes. */
+function get(url, headers) {
+  return new Promise((resolve, reject) => {
+    http.get(url, { headers }, (res) => {
+      const chunks = [];
+      res.on('data', (c) => chunks.push(c));
+      res.on('end', () => resolve({ status: res.statusCode, headers: res.headers, body: Buffer.concat(chunks) }));
+    }).on('error', reject);
+  });
+}
+
+test('the server sends compressed files that decode to the files, and revalidates', async () => {
+  // What is compared: each compressed response, decoded with node's zlib, against the file's
+  // bytes; then a revalidation with its ETag answers 304 (no body).
+  const files = ['index.html', 'app.js', 'engine-worker.js', 'style.css', 'pkg/pads_web.js', 'pkg/pads_web_bg.wasm'];
+  for (const f of files) {
+    const bytes = readFileSync(path.join(ROOT, 'www', f));
+    for (const [accept, coding, decode] of [['br, gzip', 'br', brotliDecompressSync], ['gzip', 'gzip', gunzipSync]]) {
+      const r = await get(`${baseUrl}${f}`, { 'Accept-Encoding': accept });
+      assert.equal(r.status, 200, f);
+      assert.equal(r.headers['content-encoding'], coding, `${f} ${accept}`);
+      assert.match(r.headers.vary, /Accept-Encoding/);
+      assert.ok(r.body.length < bytes.length, `${f}: ${r.body.length} < ${bytes.length} bytes`);
+      assert.ok(decode(r.body).equals(bytes), `${f} (${coding}) decodes to the file`);
+      const again = await get(`${baseUrl}${f}`, { 'Accept-Encoding': accept, 'If-None-Match': r.headers.etag });
+      assert.equal(again.status, 304, `${f}: revalidated`);
+      assert.equal(again.body.length, 0);
+    }
+    const plain = await get(`${baseUrl}${f}`, {});
+    assert.equal(plain.headers['content-encoding'], undefined, `${f} uncompressed when not accepted`);
+    assert.ok(plain.body.equals(bytes));
+  }
+  assert.equal((await get(`${baseUrl}pkg/pads_web_bg.wasm`, {})).headers['content-type'], 'application/wasm');
+
+  // A first load in the browser (cache cleared): the bytes the server sent, from its log.
+  const cdp = await context.newCDPSession(page);
+  await cdp.send('Network.clearBrowserCache');
+  await page.goto('about:blank');
+  const from = serverLog.length;
+  await page.goto(baseUrl);
+  await page.waitForSelector('body[data-ready="true"]', { timeout: 60_000 });
+  await page.waitForTimeout(500);
+  const lines = serverLog.slice(from).split('\n').filter((l) => /" 200 \d+ /.test(l));
+  const sent = lines.map((l) => Number(l.match(/" 200 (\d+) /)[1]));
+  const total = sent.reduce((a, b) => a + b, 0);
+  const wasm = lines.filter((l) => l.includes('.wasm'));
+  console.log(`first load: ${lines.length} files, ${total} bytes sent (${wasm.length} wasm fetch: ${wasm.map((l) => l.match(/" 200 (\d+) (\w+)/).slice(1).join(' ')).join(', ')})`);
+  writeFileSync(path.join(OUT, 'transfer.json'), `${JSON.stringify({ files: lines.length, bytes: total, lines }, null, 2)}\n`);
+  assert.ok(total <= 1.1e6, `first load ${total} bytes ≤ 1.1 MB`);
+  // Reload: every file revalidated (304), nothing sent again.
+  const from2 = serverLog.length;
+  await page.reload();
+  await page.waitForSelector('body[data-ready="true"]', { timeout: 60_000 });
+  const resent = serverLog.slice(from2).split('\n').filter((l) => /" 200 \d+ /.test(l)).map((l) => Number(l.match(/" 200 (\d+) /)[1]));
+  console.log(`reload: ${resent.reduce((a, b) => a + b, 0)} bytes sent again`);
+});
+
+test('latest wins: after rapid edits the page shows the last edit\'s result', async () => {
+  // What is compared: after ten edits in one task (each superseding the last), the sighting
+  // count and largest gap shown, against the CLI's availability of the last document; the
+  // superseded revisions are not all drawn.
+  const errors = consoleErrors.length;
+  await open();
+  const file = path.join(OUT, 'latest-scenario.json');
+  writeFileSync(file, JSON.stringify({}));
+  await importFile(file);
+  const last = '3.3';
+  const drawn = await page.evaluate(async (lastValue) => {
+    const el = document.getElementById('mag-limit');
+    const seen = new Set();
+    const obs = setInterval(() => seen.add(window.padsState.renderedRevision), 0);
+    for (const v of ['3.0', '3.1', '3.2', '3.4', '3.5', '3.6', '3.7', '3.8', '3.9', lastValue]) {
+      el.value = v;
+      el.dispatchEvent(new Event('input', { bubbles: true }));
+    }
+    const rev = window.padsState.revision;
+    while (window.padsState.renderedRevision < rev) await new Promise((r) => setTimeout(r, 5));
+    clearInterval(obs);
+    return { rev, seen: [...seen] };
+  }, last);
+  const doc = { tracker: { mag_limit: Number(last) } };
+  assert.deepEqual(await page.evaluate(() => window.padsState.scenario), doc);
+  const native = cli(['availability'], doc);
+  assert.deepEqual(await shown(), {
+    count: String(native.sightings.length),
+    maxGap: `${gapText(native.gaps.max_deg)} (${(native.gaps.max_s / 60).toFixed(1)} min)`,
+  });
+  assert.equal(await page.evaluate(() => window.padsState.breakdown.revision), drawn.rev);
+  assert.ok(drawn.seen.filter((r) => r > drawn.rev - 10 && r < drawn.rev).length < 9, `superseded revisions skipped: ${drawn.seen}`);
+  assert.deepEqual(consoleErrors.slice(errors), [], 'no console errors');
+});
+
+/** Every chart and table of the page at the current viewport: chart errors shown, charts not
+ *  drawn, table columns that cannot be reached, and the page's horizontal overflow. */
+function layoutProblems(p) {
+  return p.evaluate(() => {
+    const problems = [];
+    for (const note of document.querySelectorAll('[data-testid="chart-error"]')) {
+      if (!note.hidden) problems.push(`chart error in ${note.parentElement.id}: ${note.textContent}`);
+    }
+    for (const box of document.querySelectorAll('.chart')) {
+      const c = box.querySelector('canvas');
+      if (c && !c.hidden && c.getBoundingClientRect().width > box.getBoundingClientRect().width + 1) {
+        problems.push(`${box.id} wider than its box`);
+      }
+    }
+    for (const table of document.querySelectorAll('main table')) {
+      const wrap = table.closest('.table-wrap');
+      const name = table.dataset.testid || table.className;
+      if (!wrap) { problems.push(`${name}: not in a scrolling wrapper`); continue; }
+      const card = wrap.closest('.card').getBoundingClientRect();
+      const w = wrap.getBoundingClientRect();
+      if (w.right > card.right + 0.5 || w.left < card.left - 0.5) problems.push(`${name}: wrapper outside its card`);
+      const overflowX = getComputedStyle(wrap).overflowX;
+      if (wrap.scrollWidth > wrap.clientWidth + 1 && !['auto', 'scroll'].includes(overflowX)) problems.push(`${name}: cut off`);
+      // Scrolled to its end, the last column is inside the wrapper.
+      const before = wrap.scrollLeft;
+      wrap.scrollLeft = wrap.scrollWidth;
+      const cells = table.querySelectorAll('thead th');
+      const lastCell = cells[cells.length - 1];
+      if (lastCell && table.getBoundingClientRect().width > 0) {
+        const r = lastCell.getBoundingClientRect();
+        if (r.right > wrap.getBoundingClientRect().right + 1) problems.push(`${name}: last column "${lastCell.textContent}" unreachable`);
+      }
+      wrap.scrollLeft = before;
+    }
+    if (document.documentElement.scrollWidth > window.innerWidth + 1) {
+      problems.push(`the page scrolls sideways: ${document.documentElement.scrollWidth} > ${window.innerWidth}`);
+    }
+    return problems;
+  });
+}
+
+test('every chart and table fits a phone; the controls are a drawer', async () => {
+  const errors = consoleErrors.length;
+  for (const [w, h] of [[320, 640], [390, 844], [1440, 900]]) {
+    await page.setViewportSize({ width: w, height: h });
+    await open();
+    const phone = w < 900;
+    // The charts run on demand too: a comparison, a short sweep, a small Monte-Carlo.
+    await page.fill('#sweep-days', '3');
+    await page.click('#sweep-run');
+    await page.waitForFunction(() => /days:/.test(document.getElementById('sweep-status').textContent), null, { timeout: 60_000 });
+    await page.click('#compare-run');
+    await page.waitForFunction(() => /^Compared in/.test(document.getElementById('compare-status').textContent), null, { timeout: 60_000 });
+    await page.fill('#mc-runs', '20');
+    await page.click('#mc-run');
+    await page.waitForFunction(() => /\(seed \d+\)\.$/.test(document.getElementById('mc-status').textContent), null, { timeout: 60_000 });
+    await page.locator('#encoder').scrollIntoViewIfNeeded();
+    await page.waitForFunction(() => window.padsEncoderState.runs > 0, null, { timeout: 60_000 });
+    await page.evaluate(() => window.scrollTo(0, 0));
+    assert.deepEqual(await layoutProblems(page), [], `${w}×${h}`);
+    const drawn = await page.$$eval('.chart canvas', (cs) => cs.filter((c) => !c.hidden).map((c) => c.parentElement.id));
+    assert.deepEqual(drawn.sort(), ['chart-attitude', 'chart-compare', 'chart-encoder-error', 'chart-encoder-histogram',
+      'chart-gaps', 'chart-gyro', 'chart-montecarlo', 'chart-sky', 'chart-sweep'], `${w}×${h}: every chart drawn`);
+    await page.screenshot({ path: path.join(OUT, `layout-${w}x${h}.png`) });
+    await page.screenshot({ path: path.join(OUT, `layout-${w}x${h}-full.png`), fullPage: true });
+    if (phone) {
+      // The first result is in the first screen; the controls are one tap away.
+      const top = await page.evaluate(() => document.getElementById('sighting-count').getBoundingClientRect().bottom);
+      assert.ok(top < h, `the first result is on the first screen (${top} px)`);
+      assert.equal(await page.isVisible('#controls-toggle'), true);
+      await page.click('#controls-toggle');
+      await page.waitForTimeout(300);
+      const field = await page.evaluate(() => document.getElementById('preset').getBoundingClientRect().top);
+      assert.ok(field >= 0 && field < h, `a control in view after one tap (${field} px)`);
+      await page.screenshot({ path: path.join(OUT, `layout-${w}x${h}-controls.png`) });
+      await page.click('#controls-toggle');
+    }
+  }
+  await page.setViewportSize({ width: 1280, height: 800 });
+  assert.deepEqual(consoleErrors.slice(errors), [], 'no console errors');
 });

@@ -165,13 +165,14 @@ test('the Encoder section shows the CLI numbers, follows a change and reports in
   await page.locator('#encoder').scrollIntoViewIfNeeded();
   await page.waitForSelector('#encoder-rows tr', { timeout: 60_000 });
   assertTableIsTheClis(await table(), nativeDefault);
-  assert.ok(await page.$('#chart-encoder-histogram img'), 'histogram drawn');
-  assert.ok(await page.$('#chart-encoder-error img'), 'error curve drawn');
+  await page.waitForFunction(() => window.padsEncoderState.runs > 0);
+  assert.ok(await page.isVisible('#chart-encoder-histogram canvas'), 'histogram drawn');
+  assert.ok(await page.isVisible('#chart-encoder-error canvas'), 'error curve drawn');
   assert.equal(await page.locator('#encoder-checks tr').count(), nativeDefault.report_checks.length);
   await page.locator('#encoder').screenshot({ path: path.join(OUT, 'encoder-01-default.png') });
 
   // The histogram SVG on screen is the CLI's at the same size, byte for byte.
-  const svg = await page.evaluate(() => window.padsEncoderState.svgs['encoder-histogram']);
+  const svg = await page.evaluate(() => window.padsCharts.svg('encoder-histogram'));
   const [w, h] = [svg.match(/width="(\d+)"/)[1], svg.match(/height="(\d+)"/)[1]];
   const nativeSvg = cliText(['chart', 'encoder-histogram', '--width', w, '--height', h], '{}');
   writeFileSync(path.join(OUT, 'encoder-histogram.page.svg'), svg);
@@ -223,16 +224,11 @@ test('the Encoder section shows the CLI numbers, follows a change and reports in
   assert.equal(await page.isVisible('#encoder-stale'), false);
 
   // The wasm simulation time: fresh documents (other seeds), so that the cache cannot answer.
-  const timings = await page.evaluate(() => {
+  // Timed in the engine worker (the call alone, without the messages).
+  const timings = await page.evaluate(async () => {
     const ms = [];
-    for (let seed = 1; seed <= 5; seed++) {
-      const t0 = performance.now();
-      window.padsEngine.encoder({ seed });
-      ms.push(performance.now() - t0);
-    }
-    const t0 = performance.now();
-    window.padsEngine.encoder({ seed: 5 });
-    const cachedMs = performance.now() - t0;
+    for (let seed = 1; seed <= 5; seed++) ms.push((await window.padsEngine.timed('encoder', { seed })).ms);
+    const cachedMs = (await window.padsEngine.timed('encoder', { seed: 5 })).ms;
     return { simulateMs: ms, cachedMs, page: window.padsEncoderState.timings };
   });
   writeFileSync(path.join(OUT, 'encoder-timings.json'), `${JSON.stringify(timings, null, 2)}\n`);
