@@ -98,7 +98,7 @@ function setViewHooks() {
       save();
       const b = state.breakdown;
       if (b && b.valid) {
-        $('timing').textContent = `last update: charts in view ${b.viewportMs.toFixed(1)} ms, whole page ${b.allMs.toFixed(1)} ms `
+        $('timing').textContent = `last update: charts in view ${b.viewportChartsMs.toFixed(1)} ms, whole page ${b.allMs.toFixed(1)} ms `
           + '(availability, covariance, budget, charts and the 1974/corrected comparison in the engine worker)';
       }
     },

@@ -145,22 +145,29 @@ export async function runPass(doc, revision, isEdit = true) {
   const inView = views.filter((x) => visible.has(x.card));
   const order = [...inView, ...views.filter((x) => !visible.has(x.card))];
   if (v.valid) {
-    /** @type {RunContext} */
-    const ctx = {
+    /** The context of one view: its calls, and the worker's time they took.
+     * @param {{engineMs: number, drawMs: number, doneMs: number}} t @returns {RunContext} */
+    const context = (t) => ({
       revision,
       stale,
       validation: v,
       call: async (method, args) => {
-        const r = await engine.call(method, args, lane);
+        const r = await engine.post(method, args, lane);
         if (stale()) throw new Superseded('superseded');
-        return r;
+        t.engineMs += r.ms;
+        t.doneMs = r.end - performance.timeOrigin - t0;
+        return r.ok;
       },
       draw: async (chart, method, args) => {
         const r = await chart.draw(method, args, lane);
         if (stale()) throw new Superseded('superseded');
+        t.engineMs += r.ok.engineMs;
+        t.drawMs += r.ok.drawMs;
+        // A chart is shown when the worker has painted it (its clock → ours).
+        t.doneMs = r.end - performance.timeOrigin - t0;
         return r;
       },
-    };
+    });
     const layouts = new Map(order.map((x) => [x, (x.charts || []).map((c) => c.layout())]));
     await Promise.all(order.map(async (view) => {
       const key = JSON.stringify([epoch, view.key ? view.key(v) : v.resolved, layouts.get(view)]);
@@ -168,19 +175,17 @@ export async function runPass(doc, revision, isEdit = true) {
         times[view.id] = { engineMs: 0, drawMs: 0, doneMs: 0, skipped: true };
         return;
       }
-      const tv = performance.now();
+      const t = { engineMs: 0, drawMs: 0, doneMs: 0 };
       try {
-        const r = await view.run(doc, ctx);
+        await view.run(doc, context(t));
         drawnKeys.set(view, key);
-        const reply = /** @type {any} */ (r);
-        const ok = reply && reply.ok;
-        // A chart is shown when the worker has painted it (its clock → ours).
-        const done = ok && reply.end ? reply.end - performance.timeOrigin : performance.now();
-        times[view.id] = { engineMs: ok ? ok.engineMs : performance.now() - tv, drawMs: ok ? ok.drawMs : 0, doneMs: done - t0 };
+        // A DOM view is shown once its run has written the DOM (now, on this thread).
+        if (!view.charts) t.doneMs = performance.now() - t0;
+        times[view.id] = t;
       } catch (e) {
         drawnKeys.delete(view);
         if (isOvertaken(e) || stale()) return;
-        times[view.id] = { engineMs: performance.now() - tv, drawMs: 0, doneMs: performance.now() - t0 };
+        times[view.id] = { ...t, doneMs: performance.now() - t0 };
         if (view.fail) view.fail(e);
         else console.error(view.id, e);
       }
@@ -189,12 +194,13 @@ export async function runPass(doc, revision, isEdit = true) {
     if (isEdit) state.lastValid = doc;
   }
   if (stale()) return;
-  const viewIds = new Set(inView.map((x) => x.id));
-  const done = (/** @type {string[]} */ ids) => Math.max(0, ...ids.map((id) => times[id]?.doneMs ?? 0));
+  const done = (/** @type {View[]} */ vs) => Math.max(0, ...vs.map((x) => times[x.id]?.doneMs ?? 0));
   state.breakdown = {
     revision, valid: v.valid, validateMs,
-    viewportMs: done([...viewIds]), allMs: performance.now() - t0,
-    inViewport: [...viewIds], views: times,
+    // the charts in the viewport shown; every view in the viewport; every view of the page
+    viewportChartsMs: done(inView.filter((x) => x.charts)), viewportMs: done(inView),
+    allMs: performance.now() - t0,
+    inViewport: inView.map((x) => x.id), views: times,
   };
   hooks.rendered(doc, v.valid);
   state.renderedRevision = revision;

@@ -115,7 +115,7 @@ async function measureEdits(p) {
         const inputMs = performance.now() - t0;
         await waitDrawn(window.padsState.revision);
         const b = window.padsState.breakdown;
-        rows.push({ inputMs, viewportMs: b.viewportMs, allMs: b.allMs, validateMs: b.validateMs, views: b.views, inViewport: b.inViewport });
+        rows.push({ inputMs, chartsInViewMs: b.viewportChartsMs, viewportMs: b.viewportMs, allMs: b.allMs, validateMs: b.validateMs, views: b.views, inViewport: b.inViewport });
       }
       const views = {};
       for (const name of Object.keys(rows[rows.length - 1].views)) {
@@ -125,6 +125,7 @@ async function measureEdits(p) {
           : 'unchanged (not redrawn)';
       }
       runs[id] = {
+        chartsInViewMedianMs: median(rows.map((r) => r.chartsInViewMs)),
         viewportMedianMs: median(rows.map((r) => r.viewportMs)),
         wholePageMedianMs: median(rows.map((r) => r.allMs)),
         inputHandlerMedianMs: median(rows.map((r) => r.inputMs)),
@@ -134,7 +135,7 @@ async function measureEdits(p) {
       };
     }
     const longTasks = window.padsLongTasks.slice(longBefore).filter((t) => t.start >= t0All);
-    return { summary: Object.fromEntries(Object.entries(runs).map(([k, v]) => [k, { viewportMs: v.viewportMedianMs, wholePageMs: v.wholePageMedianMs }])), runs, longTasks };
+    return { summary: Object.fromEntries(Object.entries(runs).map(([k, v]) => [k, { chartsInViewMs: v.chartsInViewMedianMs, viewportMs: v.viewportMedianMs, wholePageMs: v.wholePageMedianMs }])), runs, longTasks };
   });
 }
 
