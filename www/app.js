@@ -15,7 +15,7 @@
 import { initAvailability, initFidelityComparison } from './availability.js';
 import { initBudget } from './budget.js';
 import { attachCatalog, restoreUserCatalog } from './catalog.js';
-import { wireChartDownloads } from './charts.js';
+import { whenChartsResize, wireChartDownloads } from './charts.js';
 import { compareScenarioDrawn, initCompare } from './compare.js';
 import { attachControls, decorateControls, showErrors, writeControls } from './controls.js';
 import { initCovariance } from './covariance.js';
@@ -138,11 +138,7 @@ async function main() {
   attachControls(submit);
   attachStorage();
   attachDrawer();
-  let resizeTimer = 0;
-  window.addEventListener('resize', () => {
-    clearTimeout(resizeTimer);
-    resizeTimer = window.setTimeout(redraw, 150);
-  });
+  whenChartsResize(redraw);
   initEncoder(encoderRules);
   window.padsLoad = { initToFirstChartMs: performance.now() - t0, navigationToFirstChartMs: performance.now() };
   document.body.dataset.ready = 'true';

@@ -39,6 +39,28 @@ export function chartLayout(cssWidth, aspect) {
 /** Every chart view by name (for the downloads, the tests and the console). */
 export const charts = /** @type {Map<string, ChartView>} */ (new Map());
 
+/** Called (debounced) when a chart box changes its layout width. */
+let onResize = () => {};
+/** @param {() => void} f */
+export function whenChartsResize(f) {
+  onResize = f;
+}
+let resizeTimer = 0;
+const resizes = new ResizeObserver((entries) => {
+  let changed = false;
+  for (const e of entries) {
+    const view = [...charts.values()].find((c) => c.box === e.target);
+    if (!view) continue;
+    const w = e.contentRect.width;
+    if (view.width && chartLayout(w, view.aspect).width !== chartLayout(view.width, view.aspect).width) changed = true;
+    view.width = w;
+  }
+  if (changed) {
+    clearTimeout(resizeTimer);
+    resizeTimer = window.setTimeout(() => onResize(), 150);
+  }
+});
+
 export class ChartView {
   /** @param {string} name the box is `#chart-<name>` @param {number} aspect height / width */
   constructor(name, aspect) {
@@ -51,12 +73,15 @@ export class ChartView {
     this.showing = '';
     /** the layout of the chart on screen */
     this.drawn = /** @type {Layout | null} */ (null);
+    /** the box's width, CSS px, as last observed (no forced layout to read it) */
+    this.width = 0;
     charts.set(name, this);
+    resizes.observe(this.box);
   }
 
-  /** The layout for the box's current width (reads layout: call before writing the DOM). */
+  /** The layout for the box's width. */
   layout() {
-    return chartLayout(this.box.clientWidth, this.aspect);
+    return chartLayout(this.width || this.box.clientWidth, this.aspect);
   }
 
   /** The canvas, created and handed to the engine worker on first use. */

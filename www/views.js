@@ -12,8 +12,8 @@
 //
 //   registerView({
 //     id: 'budget', card: $('card-budget'),
-//     key: (v) => v.resolved,                       // what it depends on (default: the
-//                                                   // resolved scenario); same key → not rerun
+//     key: (v) => v.resolved.gyro,                  // what it depends on (default: the whole
+//                                                   // document); same key → not rerun
 //     async run(doc, ctx) {                         // its engine calls, then its DOM
 //       renderBudget(await ctx.call('budget', [doc]));
 //     },
@@ -37,13 +37,13 @@ import { state } from './state.js';
  * @property {() => boolean} stale whether a newer pass has started
  * @property {(method: string, args: unknown[]) => Promise<any>} call an engine call of this pass
  * @property {(chart: ChartView, method: string, args: unknown[]) => Promise<Reply>} draw draws a chart of this pass
- * @property {Validation} validation the document's validation (with the resolved scenario)
  */
 /**
  * @typedef {object} View
  * @property {string} id a unique name (timings are reported under it)
  * @property {Element} card the element whose visibility puts the view first
- * @property {(v: Validation) => unknown} [key] what the view depends on (default: v.resolved)
+ * @property {(v: Validation) => unknown} [key] what the view depends on, from the validation
+ *   (default: the whole document; such a view starts without waiting for the validation)
  * @property {ChartView[]} [charts] charts it draws (their layout joins the key)
  * @property {(doc: Scenario, ctx: RunContext) => Promise<unknown>} run its calls and its DOM
  * @property {(e: unknown) => void} [fail] shows the engine's error in place of the view
@@ -129,69 +129,85 @@ export async function runPass(doc, revision, isEdit = true) {
   const t0 = performance.now();
   const stale = () => seq !== pass;
   const lane = { lane: 'scenario', seq };
+  /** @type {Record<string, {engineMs: number, drawMs: number, doneMs: number, domMs?: number, skipped?: boolean}>} */
+  const times = {};
+  const inView = views.filter((x) => visible.has(x.card));
+  const order = [...inView, ...views.filter((x) => !visible.has(x.card))];
+  const docText = JSON.stringify(doc);
+  // Views that depend on the whole document start at once, behind the validation in the
+  // worker's queue (one hop less); an invalid document makes their calls fail, which is then
+  // not shown (the errors are). Views with a key wait for the validation (their key needs the
+  // resolved scenario).
+  const validation = engine.call('validate', [doc], lane);
+  let valid = true;
+  /** @param {View} view @param {string} key */
+  const start = async (view, key) => {
+    if (drawnKeys.get(view) === key) {
+      times[view.id] = { engineMs: 0, drawMs: 0, doneMs: 0, skipped: true };
+      return;
+    }
+    const t = { engineMs: 0, drawMs: 0, doneMs: 0, domMs: 0 };
+    try {
+      await view.run(doc, context(t));
+      drawnKeys.set(view, key);
+      // A DOM view is shown once its run has written the DOM (now, on this thread).
+      if (!view.charts) {
+        t.domMs = performance.now() - t0 - t.doneMs;
+        t.doneMs = performance.now() - t0;
+      }
+      times[view.id] = t;
+    } catch (e) {
+      drawnKeys.delete(view);
+      if (isOvertaken(e) || stale() || !valid) return;
+      times[view.id] = { ...t, doneMs: performance.now() - t0 };
+      if (view.fail) view.fail(e);
+      else console.error(view.id, e);
+    }
+  };
+  /** The context of one view: its calls, and the worker's time they took.
+   * @param {{engineMs: number, drawMs: number, doneMs: number}} t @returns {RunContext} */
+  const context = (t) => ({
+    revision,
+    stale,
+    call: async (method, args) => {
+      const r = await engine.post(method, args, lane);
+      if (stale()) throw new Superseded('superseded');
+      t.engineMs += r.ms;
+      t.doneMs = r.end - performance.timeOrigin - t0;
+      return r.ok;
+    },
+    draw: async (chart, method, args) => {
+      const r = await chart.draw(method, args, lane);
+      if (stale()) throw new Superseded('superseded');
+      t.engineMs += r.ok.engineMs;
+      t.drawMs += r.ok.drawMs;
+      // A chart is shown when the worker has painted it (its clock → ours).
+      t.doneMs = r.end - performance.timeOrigin - t0;
+      return r;
+    },
+  });
+  const layoutKey = (/** @type {View} */ x) => (x.charts || []).map((c) => c.layout());
+  const runs = isEdit ? order.filter((x) => !x.key).map((x) => start(x, JSON.stringify([epoch, docText, layoutKey(x)]))) : [];
   /** @type {Validation} */
   let v;
   try {
-    v = await engine.call('validate', [doc], lane);
+    v = await validation;
   } catch (e) {
     if (!isOvertaken(e)) console.error(e);
     return;
   }
+  valid = v.valid;
   if (stale()) return;
   const validateMs = performance.now() - t0;
   if (isEdit) hooks.validated(v, doc);
-  /** @type {Record<string, {engineMs: number, drawMs: number, doneMs: number, skipped?: boolean}>} */
-  const times = {};
-  const inView = views.filter((x) => visible.has(x.card));
-  const order = [...inView, ...views.filter((x) => !visible.has(x.card))];
   if (v.valid) {
-    /** The context of one view: its calls, and the worker's time they took.
-     * @param {{engineMs: number, drawMs: number, doneMs: number}} t @returns {RunContext} */
-    const context = (t) => ({
-      revision,
-      stale,
-      validation: v,
-      call: async (method, args) => {
-        const r = await engine.post(method, args, lane);
-        if (stale()) throw new Superseded('superseded');
-        t.engineMs += r.ms;
-        t.doneMs = r.end - performance.timeOrigin - t0;
-        return r.ok;
-      },
-      draw: async (chart, method, args) => {
-        const r = await chart.draw(method, args, lane);
-        if (stale()) throw new Superseded('superseded');
-        t.engineMs += r.ok.engineMs;
-        t.drawMs += r.ok.drawMs;
-        // A chart is shown when the worker has painted it (its clock → ours).
-        t.doneMs = r.end - performance.timeOrigin - t0;
-        return r;
-      },
-    });
-    const layouts = new Map(order.map((x) => [x, (x.charts || []).map((c) => c.layout())]));
-    await Promise.all(order.map(async (view) => {
-      const key = JSON.stringify([epoch, view.key ? view.key(v) : v.resolved, layouts.get(view)]);
-      if (drawnKeys.get(view) === key) {
-        times[view.id] = { engineMs: 0, drawMs: 0, doneMs: 0, skipped: true };
-        return;
-      }
-      const t = { engineMs: 0, drawMs: 0, doneMs: 0 };
-      try {
-        await view.run(doc, context(t));
-        drawnKeys.set(view, key);
-        // A DOM view is shown once its run has written the DOM (now, on this thread).
-        if (!view.charts) t.doneMs = performance.now() - t0;
-        times[view.id] = t;
-      } catch (e) {
-        drawnKeys.delete(view);
-        if (isOvertaken(e) || stale()) return;
-        times[view.id] = { ...t, doneMs: performance.now() - t0 };
-        if (view.fail) view.fail(e);
-        else console.error(view.id, e);
-      }
-    }));
+    const later = order.filter((x) => x.key || !isEdit)
+      .map((x) => start(x, JSON.stringify([epoch, x.key ? x.key(v) : docText, layoutKey(x)])));
+    await Promise.all([...runs, ...later]);
     if (stale()) return;
     if (isEdit) state.lastValid = doc;
+  } else {
+    await Promise.allSettled(runs);
   }
   if (stale()) return;
   const done = (/** @type {View[]} */ vs) => Math.max(0, ...vs.map((x) => times[x.id]?.doneMs ?? 0));

@@ -102,15 +102,21 @@ async function measureEdits(p) {
       const check = () => (window.padsState.renderedRevision >= rev ? resolve() : setTimeout(check, 0));
       check();
     });
+    window.scrollTo(0, 0);
+    await new Promise((r) => setTimeout(r, 300)); // the viewport's cards observed
     const longBefore = window.padsLongTasks.length;
     const t0All = performance.now();
     const runs = {};
-    for (const [id, values] of [['gimbal-freedom', ['31', '30']], ['mag-limit', ['3.6', '3.5']]]) {
+    // Toggled values (as the issue measured: the engine's cache answers the analyses) and
+    // fresh ones (every edit a new analysis).
+    const fresh = Array.from({ length: 30 }, (_, i) => (30 + (i + 1) / 10).toFixed(1));
+    for (const [label, id, values] of [['gimbal ±30/31', 'gimbal-freedom', ['31', '30']], ['mag 3.5/3.6', 'mag-limit', ['3.6', '3.5']],
+      ['gimbal fresh', 'gimbal-freedom', fresh]]) {
       const el = document.getElementById(id);
       const rows = [];
       for (let i = 0; i < 30; i++) {
         const t0 = performance.now();
-        el.value = values[i % 2];
+        el.value = values[i % values.length];
         el.dispatchEvent(new Event('input', { bubbles: true }));
         const inputMs = performance.now() - t0;
         await waitDrawn(window.padsState.revision);
@@ -121,10 +127,10 @@ async function measureEdits(p) {
       for (const name of Object.keys(rows[rows.length - 1].views)) {
         const got = rows.map((r) => r.views[name]).filter((v) => v && !v.skipped);
         views[name] = got.length
-          ? { engineMs: median(got.map((v) => v.engineMs)), drawMs: median(got.map((v) => v.drawMs)), shownMs: median(got.map((v) => v.doneMs)) }
+          ? { engineMs: median(got.map((v) => v.engineMs)), paintMs: median(got.map((v) => v.drawMs)), domMs: median(got.map((v) => v.domMs ?? 0)), shownMs: median(got.map((v) => v.doneMs)) }
           : 'unchanged (not redrawn)';
       }
-      runs[id] = {
+      runs[label] = {
         chartsInViewMedianMs: median(rows.map((r) => r.chartsInViewMs)),
         viewportMedianMs: median(rows.map((r) => r.viewportMs)),
         wholePageMedianMs: median(rows.map((r) => r.allMs)),
