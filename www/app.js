@@ -107,16 +107,17 @@ function setViewHooks() {
 
 async function main() {
   const t0 = performance.now();
-  const [rules, limits, presets, gyros, encoderRules] = await Promise.all(
-    ['rules', 'inputLimits', 'presets', 'gyroPresets', 'encoderRules'].map((m) => engine.call(m, [])),
+  const [rules, limits, presets, gyros, encoderRules, defaultDoc] = await Promise.all(
+    ['rules', 'inputLimits', 'presets', 'gyroPresets', 'encoderRules', 'defaultScenario'].map((m) => engine.call(m, [])),
   );
+  const engineReadyMs = performance.now();
   decorateControls(new Map(rules.map((/** @type {{field: string}} */ r) => [r.field, r])));
   fillGyroPresets(gyros);
   initDocumentIo(presets, limits, loadDocument);
   attachCatalog(limits, () => { invalidateAll(); writeControls(); submit(); });
   await restoreUserCatalog();
   const restored = await restore();
-  state.scenario = restored.scenario || await engine.call('defaultScenario', []);
+  state.scenario = restored.scenario || defaultDoc;
   state.lastValid = restored.lastValid || null;
   writeControls();
   // The views, cheap ones first (the order they are drawn in when all are in view).
@@ -140,7 +141,15 @@ async function main() {
   attachDrawer();
   whenChartsResize(redraw);
   initEncoder(encoderRules);
-  window.padsLoad = { initToFirstChartMs: performance.now() - t0, navigationToFirstChartMs: performance.now() };
+  // Since navigation start: this module running, the engine's first answer (wasm loaded in the
+  // worker), every view of the first revision drawn.
+  const done = performance.now();
+  const boot = await engine.call('bootTimes', []);
+  window.padsLoad = {
+    appStartMs: t0, workerStartMs: boot.scriptStart - performance.timeOrigin, workerEngineReadyMs: boot.engineReady - performance.timeOrigin,
+    engineReadyMs, initToFirstChartMs: done - t0, navigationToFirstChartMs: done,
+    navigationToChartsInViewMs: state.breakdown ? state.breakdown.startMs + state.breakdown.viewportChartsMs : done,
+  };
   document.body.dataset.ready = 'true';
 }
 

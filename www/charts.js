@@ -11,9 +11,10 @@ import { downloadChart } from './charts-io.js';
 /** The engine's bounds on a chart's size (pads-charts WIDTH_RULE, HEIGHT_RULE), px. Sizes are
  *  clamped into them, so that a narrower bound set there still works here. */
 export const CHART_BOUNDS = { width: [200, 4000], height: [150, 4000] };
-/** Charts are laid out at least this wide (and scaled down to a narrower box): below it the
- *  axis labels of the charts would collide. */
-const MIN_LAYOUT_WIDTH_PX = 320;
+/** Charts are laid out at least this wide and scaled down to a narrower box (a phone): the
+ *  charts' captions, legends and tick labels are laid out for desktop widths and collide
+ *  below about this width (text then shows at 70–90 % of its size). */
+const MIN_LAYOUT_WIDTH_PX = 400;
 /** On a box narrower than this (a phone held upright) charts are drawn taller. */
 const NARROW_PX = 560;
 const NARROW_ASPECT_FACTOR = 1.3;

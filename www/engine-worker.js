@@ -21,15 +21,30 @@
 // "scenario" and the revision as seq). A call that has started runs to its end (wasm cannot be
 // interrupted); a runner that must stop one terminates the worker.
 
-import init, * as wasm from './pkg/pads_web.js';
-import { drawSvg, svgSize, UnsupportedSvg } from './svg-canvas.js';
+// No static imports: the module's fetch and the wasm's start together, as soon as this script
+// runs (a static import would be loaded first).
+/** When this worker started and when its engine was ready, ms since the epoch. */
+const boot = { scriptStart: performance.timeOrigin + performance.now(), engineReady: 0 };
+const wasmFetch = fetch(new URL('./pkg/pads_web_bg.wasm', import.meta.url));
+const painterModule = import('./svg-canvas.js');
+/** @type {typeof import('./pkg/pads_web.js')} */
+let wasm;
+/** @type {typeof import('./svg-canvas.js')} */
+let painter;
 
 /** @typedef {{id: number, method: string, args: unknown[], lane?: string, seq?: number, progress?: boolean}} Call */
 /** @typedef {{width: number, height: number, cssWidth: number, dpr: number}} Layout */
 
 /** @type {Pads | null} */
 let engine = null;
-const ready = init().then(() => { engine = new wasm.Pads(); return engine; });
+const ready = import('./pkg/pads_web.js').then(async (m) => {
+  await m.default({ module_or_path: wasmFetch });
+  wasm = m;
+  painter = await painterModule;
+  engine = new m.Pads();
+  boot.engineReady = performance.timeOrigin + performance.now();
+  return engine;
+});
 /** @type {Call[]} */
 const queue = [];
 let scheduled = false;
@@ -47,13 +62,13 @@ const svgs = /** @type {Map<string, string>} */ (new Map());
 function paint(name, svg, layout) {
   const canvas = canvases.get(name);
   if (!canvas) throw new Error(`no canvas "${name}"`);
-  const { width, height } = svgSize(svg);
+  const { width, height } = painter.svgSize(svg);
   const w = Math.max(1, Math.round(layout.cssWidth * layout.dpr));
   const h = Math.max(1, Math.round((w * height) / width));
   if (canvas.width !== w) canvas.width = w;
   if (canvas.height !== h) canvas.height = h;
   const ctx = /** @type {OffscreenCanvasRenderingContext2D} */ (canvas.getContext('2d', { alpha: false }));
-  drawSvg(ctx, svg, w / width);
+  painter.drawSvg(ctx, svg, w / width);
   svgs.set(name, svg);
 }
 
@@ -86,6 +101,10 @@ const WORKER_METHODS = {
   chartSvg(name) {
     return svgs.get(name) ?? null;
   },
+  /** When the worker's script started and its engine was ready (ms since the epoch). */
+  bootTimes() {
+    return boot;
+  },
   /** Forgets the chart on the canvas `name` (the page shows a note instead). @param {string} name */
   clearChart(name) {
     svgs.delete(name);
@@ -98,11 +117,11 @@ function paintOrReturn(name, svg, layout, engineMs, t1) {
   try {
     paint(name, svg, layout);
   } catch (e) {
-    if (!(e instanceof UnsupportedSvg)) throw e;
+    if (!(e instanceof painter.UnsupportedSvg)) throw e;
     svgs.set(name, svg);
     return { engineMs, drawMs: performance.now() - t1, svg };
   }
-  return { engineMs, drawMs: performance.now() - t1, ...svgSize(svg) };
+  return { engineMs, drawMs: performance.now() - t1, ...painter.svgSize(svg) };
 }
 
 /** @param {string} method @param {unknown[]} args */

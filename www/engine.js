@@ -139,8 +139,11 @@ export class WorkerRunner {
   }
 }
 
-/** The engine of the scenario views (and of every chart canvas). */
+/** The engine of the scenario views (and of every chart canvas), started at once: index.html
+ *  loads this module ahead of app.js, so the worker and its wasm load while the page's other
+ *  modules do. */
 export const engine = new WorkerRunner('engine');
+engine.start();
 
 /** The text of an error (its message). @param {unknown} e */
 export function errorText(e) {

@@ -54,9 +54,11 @@ export async function restore() {
   /** @type {{scenario: Scenario | null, lastValid: Scenario | null} | null} */
   let stored = null;
   try {
-    const text = localStorage.getItem(STORAGE_KEY) || 'null';
-    await engine.call('checkScenarioText', [text]);
-    stored = JSON.parse(text);
+    const text = localStorage.getItem(STORAGE_KEY);
+    if (text !== null) {
+      await engine.call('checkScenarioText', [text]);
+      stored = JSON.parse(text);
+    }
   } catch (_) { stored = null; }
   const m = location.hash.match(/^#s=(.*)$/);
   if (m) {

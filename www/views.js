@@ -212,7 +212,7 @@ export async function runPass(doc, revision, isEdit = true) {
   if (stale()) return;
   const done = (/** @type {View[]} */ vs) => Math.max(0, ...vs.map((x) => times[x.id]?.doneMs ?? 0));
   state.breakdown = {
-    revision, valid: v.valid, validateMs,
+    revision, valid: v.valid, validateMs, startMs: t0,
     // the charts in the viewport shown; every view in the viewport; every view of the page
     viewportChartsMs: done(inView.filter((x) => x.charts)), viewportMs: done(inView),
     allMs: performance.now() - t0,
