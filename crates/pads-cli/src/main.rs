@@ -41,6 +41,8 @@ enum Command {
     SeedReport(commands::seed_report::Args),
     /// Monte-Carlo check of the covariance (sample errors, NEES).
     Montecarlo(commands::montecarlo::Args),
+    /// Nonlinear truth + EKF runs against the covariance analysis (NEES, RMS error vs σ).
+    Simulate(commands::simulate::Args),
     /// The attitude error budget (report Tables 3-2, 3-3).
     Budget(commands::budget::Args),
     /// In-flight calibration: observability of gyro scale factors, misalignments and the
@@ -69,6 +71,7 @@ fn main() -> ExitCode {
         Command::Covariance(a) => commands::covariance::run(a),
         Command::SeedReport(a) => commands::seed_report::run(a),
         Command::Montecarlo(a) => commands::montecarlo::run(a),
+        Command::Simulate(a) => commands::simulate::run(a),
         Command::Budget(a) => commands::budget::run(a),
         Command::Calibration(a) => commands::calibration::run(a),
         Command::Encoder(a) => commands::encoder::run(a),

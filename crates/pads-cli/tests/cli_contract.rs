@@ -180,6 +180,54 @@ fn montecarlo_is_seeded_and_bounded() {
     assert_eq!(out.status.code(), Some(2));
 }
 
+/// `pads simulate` for every tracker kind: the documented fields, per axis where documented,
+/// the first run's error history (before and after each update), seeded, and bad arguments
+/// refused with exit status 2 naming the field.
+#[test]
+fn simulate_prints_the_documented_fields_for_every_tracker_kind() {
+    for kind in ["single_gimbal", "two_axis", "fixed_head"] {
+        let doc = format!(
+            r#"{{"tracker": {{"kind": "{kind}"}}, "filter": {{"duration_s": 8000, "settle_s": 2000}}}}"#
+        );
+        let args = [
+            "simulate",
+            "--runs",
+            "3",
+            "--seed",
+            "5",
+            "--gyro-rate-hz",
+            "0.2",
+        ];
+        let a = json(&pads(&args, &doc));
+        assert_eq!(
+            a,
+            json(&pads(&args, &doc)),
+            "{kind}: same seed, same result"
+        );
+        assert_eq!(a["runs"], 3);
+        assert!(a["mean_nees"].is_f64(), "{kind}");
+        assert_eq!(a["nees_bounds_95"].as_array().unwrap().len(), 2);
+        for key in ["error_rms_arcsec", "covariance_sigma_arcsec", "ratio"] {
+            let v = a[key].as_array().unwrap();
+            assert_eq!(v.len(), 3, "{kind} {key}");
+            assert!(v.iter().all(|x| x.as_f64().unwrap() > 0.0), "{kind} {key}");
+        }
+        let h = &a["first_run"];
+        let n = h["t_s"].as_array().unwrap().len();
+        assert_eq!(
+            n,
+            2 * a["updates_per_run"].as_u64().unwrap() as usize,
+            "{kind}"
+        );
+        assert_eq!(h["error_arcsec"].as_array().unwrap().len(), n);
+        assert_eq!(h["ekf_sigma_arcsec"].as_array().unwrap().len(), n);
+    }
+    let out = pads(&["simulate", "--gyro-rate-hz", "0"], "{}");
+    assert_eq!(out.status.code(), Some(2));
+    let err: Value = serde_json::from_slice(&out.stderr).unwrap();
+    assert!(err.to_string().contains("simulate.gyro_rate_hz"), "{err}");
+}
+
 #[test]
 fn budget_has_groups_subtotals_and_the_goal() {
     let doc = json(&pads(&["budget"], "{}"));

@@ -127,6 +127,9 @@ pub enum PadsError {
     /// The scenario asks for a user catalog but none was supplied.
     #[error("scenario uses catalog \"user\" but no user catalog was loaded")]
     NoUserCatalog,
+    /// A long analysis was cancelled by its progress callback.
+    #[error("cancelled")]
+    Cancelled,
 }
 
 impl From<ValidationErrors> for PadsError {

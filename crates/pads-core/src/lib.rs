@@ -15,6 +15,7 @@
 
 #![warn(missing_docs)]
 
+pub mod analysis;
 pub mod astro;
 pub mod availability;
 pub mod budget;
@@ -28,6 +29,7 @@ pub mod montecarlo;
 pub mod orbit;
 pub mod report1974;
 pub mod scenario;
+pub mod simulation;
 pub mod sweep;
 pub mod tracker;
 

@@ -227,6 +227,17 @@ pub fn run(
     schedule: &Schedule,
     config: &MonteCarloConfig,
 ) -> Result<MonteCarloResult, PadsError> {
+    run_with_progress(scenario, schedule, config, |_, _| true)
+}
+
+/// [`run`] with `progress(done, total)` called before the first run and after each; returning
+/// false cancels ([`PadsError::Cancelled`]).
+pub fn run_with_progress(
+    scenario: &ResolvedScenario,
+    schedule: &Schedule,
+    config: &MonteCarloConfig,
+    mut progress: impl FnMut(usize, usize) -> bool,
+) -> Result<MonteCarloResult, PadsError> {
     RUNS.check(config.runs as f64)?;
     SEED.check(config.seed as f64)?;
     let updates = schedule.updates_until(scenario.filter.duration_s);
@@ -278,7 +289,10 @@ pub fn run(
     let mut nees_pre = vec![0.0f64; k];
     let mut nees_post = vec![0.0f64; k];
     let mut base = Xoshiro256PlusPlus::seed_from_u64(config.seed);
-    for _ in 0..config.runs {
+    if !progress(0, config.runs) {
+        return Err(PadsError::Cancelled);
+    }
+    for run in 0..config.runs {
         let mut rng = base.clone();
         base.jump();
         let mut x = p0_factor * normal6(&mut rng);
@@ -335,6 +349,9 @@ pub fn run(
             if let Some(inv) = &inverses[s].1 {
                 nees_post[s] += (e.transpose() * inv * e)[0];
             }
+        }
+        if !progress(run + 1, config.runs) {
+            return Err(PadsError::Cancelled);
         }
     }
     let n = config.runs as f64;

@@ -134,3 +134,25 @@ fn same_seed_same_result_and_limits_are_errors() {
     .err();
     assert!(e.is_some_and(|e| e.to_string().contains("runs × updates")));
 }
+
+/// The progress callback sees 0 and then every run; returning false stops after that run.
+#[test]
+fn progress_is_reported_per_run_and_cancels() {
+    let (s, schedule) = baseline(Fidelity::Corrected);
+    let config = MonteCarloConfig { runs: 4, seed: 1 };
+    let mut seen = Vec::new();
+    let r = montecarlo::run_with_progress(&s, &schedule, &config, |d, n| {
+        seen.push((d, n));
+        true
+    })
+    .unwrap();
+    assert_eq!(seen, [(0, 4), (1, 4), (2, 4), (3, 4), (4, 4)]);
+    assert_eq!(r, montecarlo::run(&s, &schedule, &config).unwrap());
+    let mut calls = 0;
+    let cancelled = montecarlo::run_with_progress(&s, &schedule, &config, |d, _| {
+        calls += 1;
+        d < 2
+    });
+    assert_eq!(cancelled, Err(pads_core::PadsError::Cancelled));
+    assert_eq!(calls, 3);
+}

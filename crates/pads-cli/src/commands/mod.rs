@@ -13,6 +13,7 @@ pub mod montecarlo;
 pub mod rules;
 pub mod scenario;
 pub mod seed_report;
+pub mod simulate;
 pub mod sweep;
 pub mod table31;
 pub mod trade;

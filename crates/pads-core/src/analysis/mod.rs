@@ -1,0 +1,3 @@
+//! Composition: the analyses of a resolved scenario, built from its plain inputs.
+
+pub mod simulation;
