@@ -295,7 +295,11 @@ fn constant_rate_null_directions() {
         ..Default::default()
     };
     let raw = calibration::run_raw(&s0, &cal0, &schedule, &CalibrationOptions::default()).unwrap();
-    let d = extended_dynamics(&s0, &cal0, 1.0);
+    let d = extended_dynamics(
+        &s0,
+        &cal0,
+        pads_core::covariance::dynamics::PHYSICAL_COUPLING_SIGN,
+    );
     let phi = d.interval(0.0, s0.filter.duration_s, &[]).phi;
     let prior = prior_sigmas(&s0, &cal0);
     let dm = Mat18::from_diagonal(&Vec18::from_column_slice(&prior));

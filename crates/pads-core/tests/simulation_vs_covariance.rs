@@ -311,3 +311,24 @@ fn deterministic_cancellable_and_bounded() {
         other => panic!("{other:?}"),
     }
 }
+
+/// The calibration filter as the tool runs it (default options: the physical sign for every
+/// schedule, the single gimbal included) through pitch manoeuvres of either sense on a LEO
+/// and on GEO, against the simulation: consistent, and its σ equal the EKF's to 1 %.
+#[test]
+fn calibration_with_pitch_manoeuvres_of_either_sense_agrees_with_the_simulation() {
+    check_kind(
+        "calibration LEO, pitch −0.2°/s × 2",
+        r#"{"orbit": {"altitude_km": 800, "inclination_deg": 98.6}, "tracker": {"mag_limit": 4},
+            "calibration": {"maneuvers": [{"axis": "pitch", "start_s": 3000, "rate_deg_per_s": -0.2, "turns": 2}]},
+            "filter": {"duration_s": 12000, "settle_s": 4000}}"#,
+        10,
+        0.2,
+    );
+    check_kind(
+        "calibration GEO, pitch −0.01°/s",
+        r#"{"calibration": {"maneuvers": [{"axis": "pitch", "start_s": 3000, "rate_deg_per_s": -0.01, "turns": 1}]}}"#,
+        10,
+        0.1,
+    );
+}

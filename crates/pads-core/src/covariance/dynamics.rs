@@ -4,20 +4,21 @@
 //!
 //! State x = (δθ₁, δb₁, δθ₂, δb₂, δθ₃, δb₃) — roll, pitch, yaw attitude error (arcsec) each
 //! followed by its gyro-bias error (arcsec/s) — in the report's order ([`IDX_THETA`],
-//! [`IDX_BIAS`]). In the rotating orbit frame r (spec §2):
+//! [`IDX_BIAS`]). In the rotating orbit frame r (spec §2), δθ̇ = −ω×δθ − δb − v with the frame's
+//! rate ω = (0, −κω₀, 0):
 //!
 //!   δθ̇₁ = κω₀δθ₃ − δb₁ − v₁,  δθ̇₂ = −δb₂ − v₂,  δθ̇₃ = −κω₀δθ₁ − δb₃ − v₃,  δḃᵢ = uᵢ,
 //!
-//! v and u white with densities σ_v², σ_u² per axis. κ = [`ROLL_YAW_COUPLING_SIGN`] = +1 is
-//! the sign written in spec §5 (and report §3.3.1).
+//! v and u white with densities σ_v², σ_u² per axis.
 //!
-//! **Frame remark.** The report's kinematics (ω₂ = θ̇₂ − ω₀) imply y_r = −h; with the spec's
-//! r-frame (y_r = +orbit normal h) the physical roll/yaw coupling has the opposite sign,
-//! κ = −1. For the single-axis gimbal the per-axis σ are invariant under the sign (negating
-//! θ₂, b₂, θ₃, b₃ maps κ → −κ and leaves the measurement rows of spec §5 unchanged up to the
-//! sign of the cross-scan row; tested), so the spec is followed as written. Schedules with a
-//! general line of sight (two-axis gimbal, tracking passes, fixed heads) are not invariant and
-//! use the physical sign [`PHYSICAL_COUPLING_SIGN`].
+//! **The sign κ (spec §5 and its erratum).** The spec's r-frame has y_r = +orbit normal h, so it
+//! turns at +ω₀ about y_r: κ = [`PHYSICAL_COUPLING_SIGN`] = −1, the sign of every corrected
+//! computation. The report's §3.3.1 writes κ = +1 ([`REPORT_FRAME_COUPLING_SIGN`]), which
+//! belongs to its own frame with y = −h (its kinematics ω₂ = θ̇₂ − ω₀); earlier versions of the
+//! spec copied it. The per-axis σ of a single gimbal in the scan plane do not depend on the sign
+//! (negating θ₂, b₂, θ₃, b₃ maps κ → −κ and leaves the measurement rows of spec §5 unchanged up
+//! to the sign of the cross-scan row; tested); everything else does. The 1974-fidelity mode
+//! ([`super::seed1974`]) keeps the report's arithmetic as printed.
 //!
 //! Closed forms, with x = ω₀T, c = cos x, s = sin x, p = s/ω₀, q = (1 − c)/ω₀:
 //!
@@ -32,13 +33,13 @@
 
 use nalgebra::{SMatrix, SVector};
 
-/// Sign κ of the orbit-rate roll/yaw coupling in the error dynamics (see the module doc).
-pub const ROLL_YAW_COUPLING_SIGN: f64 = 1.0;
-
-/// The physical κ with the spec's r-frame (y_r = +orbit normal): −1 (see the module doc). Used
-/// for every schedule whose lines of sight leave the scan plane (two-axis gimbal, tracking
-/// passes, fixed heads), where the per-axis σ depend on the sign.
+/// The physical κ with the spec's r-frame (y_r = +orbit normal): −1, the sign of every
+/// corrected computation (see the module doc).
 pub const PHYSICAL_COUPLING_SIGN: f64 = -1.0;
+
+/// The κ the report's §3.3.1 writes, +1: physical in its frame (y = −h), wrong in the spec's.
+/// Kept for the tests that show what the wrong sign does.
+pub const REPORT_FRAME_COUPLING_SIGN: f64 = 1.0;
 
 /// State indices of the attitude errors δθ₁, δθ₂, δθ₃ (report order).
 pub const IDX_THETA: [usize; 3] = [0, 2, 4];

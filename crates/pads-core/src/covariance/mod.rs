@@ -201,7 +201,8 @@ pub struct RunOptions {
     /// [`MAX_DENSE_POINTS`]).
     pub dense_points: usize,
     /// The roll/yaw coupling sign κ of the corrected dynamics (default
-    /// [`dynamics::ROLL_YAW_COUPLING_SIGN`]; see the frame remark there).
+    /// [`dynamics::PHYSICAL_COUPLING_SIGN`]; see the sign remark there). Another value is for
+    /// showing what a wrong sign does.
     pub coupling_sign: f64,
     /// Whether to integrate the performance measures (default true; when false, the corrected
     /// mode's `mean_sigma_arcsec` and `rms_spread_arcsec` are zero — for timing the bare
@@ -213,7 +214,7 @@ impl Default for RunOptions {
     fn default() -> Self {
         Self {
             dense_points: DEFAULT_DENSE_POINTS,
-            coupling_sign: dynamics::ROLL_YAW_COUPLING_SIGN,
+            coupling_sign: dynamics::PHYSICAL_COUPLING_SIGN,
             performance_measures: true,
         }
     }
@@ -590,13 +591,10 @@ pub fn is_scan_plane_schedule(schedule: &Schedule) -> bool {
         .all(|s| s.head.is_none() && s.inner_deg.is_none_or(|e| e == 0.0))
 }
 
-/// The coupling sign a run uses: the options' for a scan-plane schedule, else the physical one.
-pub fn coupling_sign_for(schedule: &Schedule, options: &RunOptions) -> f64 {
-    if is_scan_plane_schedule(schedule) {
-        options.coupling_sign
-    } else {
-        dynamics::PHYSICAL_COUPLING_SIGN
-    }
+/// The coupling sign a corrected run uses: the options' (physical unless a test asks
+/// otherwise), for every schedule.
+pub fn coupling_sign_for(_schedule: &Schedule, options: &RunOptions) -> f64 {
+    options.coupling_sign
 }
 
 /// Runs the covariance analysis of `scenario` over `schedule` with default options.

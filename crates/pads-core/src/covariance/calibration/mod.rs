@@ -25,12 +25,13 @@
 //!   δθ̇ = −ω×δθ − δb − (δS + δM)ω − v,  δḃ = u,  δṠ = w_S,  δṀ = w_M,  φ̇ = w_φ,
 //!
 //! v, u the gyro noises of [`crate::covariance::dynamics`] and w_S, w_M, w_φ white (the
-//! "stability" random walks). For the earth-pointing spacecraft ω = (0, −κω₀, 0): the sign
-//! that makes −ω×δθ the κω₀ roll/yaw coupling of the 6-state dynamics (κ =
-//! [`RunOptions::coupling_sign`](crate::covariance::RunOptions::coupling_sign); κ = +1 is the
-//! spec as written, the report's pitch rate −ω₀ about y = −h; κ = −1 is +ω₀ about y_r = +h of
-//! spec §2). Without manoeuvres the 6-state part of Φ and Q is exactly that of
-//! [`crate::covariance::dynamics`] (tested to 1e-10).
+//! "stability" random walks). For the earth-pointing spacecraft ω = (0, −κω₀, 0): the rate
+//! whose −ω×δθ term is the κω₀ roll/yaw coupling of the 6-state dynamics, physically κ = −1
+//! (+ω₀ about y_r = +h of spec §2) for every schedule (κ =
+//! [`CalibrationOptions::coupling_sign`]; +1, the report's pitch rate −ω₀ about its y = −h, is
+//! wrong in this frame and, through a pitch manoeuvre, wrong by a large factor: the body turns
+//! at ρ + ω₀, not ρ − ω₀; the nonlinear simulation shows it). Without manoeuvres the 6-state
+//! part of Φ and Q is exactly that of [`crate::covariance::dynamics`] (tested to 1e-10).
 //!
 //! During a calibration manoeuvre (full turns at rate ρ about a body axis a) the body rate is
 //! ω = ρa + C(φ)ω_r with φ = ρ(t − t₀), and Φ, Q are integrated numerically ([`model`]: RK4,
@@ -191,11 +192,13 @@ pub const MANEUVER_START: FieldRule = FieldRule::range(
 pub const MANEUVER_RATE: FieldRule = FieldRule::range(
     "calibration.maneuvers[].rate_deg_per_s",
     "deg/s",
-    0.001,
+    -10.0,
     10.0,
     "—",
-    "rotation rate about the manoeuvre axis (axis: roll, pitch or yaw)",
+    "rotation rate about the manoeuvre axis (axis: roll, pitch or yaw), either sense; |x| ≥ 0.001",
 );
+/// Smallest |rate| of a manoeuvre, deg/s (a whole turn then takes 4 days).
+pub const MIN_MANEUVER_RATE_DEG_PER_S: f64 = 0.001;
 /// `calibration.maneuvers[].turns`.
 pub const MANEUVER_TURNS: FieldRule = FieldRule::range(
     "calibration.maneuvers[].turns",
@@ -290,11 +293,11 @@ pub struct CalibrationInput {
 pub struct Maneuver {
     /// Start, s.
     pub start_s: f64,
-    /// End (start + 360°·turns/rate), s.
+    /// End (start + 360°·turns/|rate|), s.
     pub end_s: f64,
     /// Axis.
     pub axis: Axis,
-    /// Rate, deg/s.
+    /// Rate, deg/s (the sign is the sense of rotation about the axis).
     pub rate_deg_per_s: f64,
     /// Full turns.
     pub turns: u32,
@@ -393,6 +396,18 @@ impl CalibrationInput {
             let start = MANEUVER_START.check_at(&format!("{path}.start_s"), m.start_s);
             let rate = MANEUVER_RATE.check_at(&format!("{path}.rate_deg_per_s"), m.rate_deg_per_s);
             let turns = MANEUVER_TURNS.check_at(&format!("{path}.turns"), m.turns.unwrap_or(1.0));
+            let rate = rate.and_then(|r| {
+                if r.abs() >= MIN_MANEUVER_RATE_DEG_PER_S {
+                    Ok(r)
+                } else {
+                    Err(ScenarioError::new(
+                        format!("{path}.rate_deg_per_s"),
+                        json_number(r),
+                        format!("{MIN_MANEUVER_RATE_DEG_PER_S} ≤ |x| ≤ 10 deg/s (either sense)",),
+                        "out of range",
+                    ))
+                }
+            });
             let (start, rate, turns) = match (start, rate, turns) {
                 (Ok(s), Ok(r), Ok(t)) => (s, r, t),
                 (s, r, t) => {
@@ -402,7 +417,7 @@ impl CalibrationInput {
                     continue;
                 }
             };
-            let end = start + 360.0 * turns / rate;
+            let end = start + 360.0 * turns / rate.abs();
             if let Some((j, e)) = previous_end {
                 if start < e {
                     errors.push(ScenarioError::new(
@@ -453,7 +468,7 @@ impl CalibrationInput {
 /// Options of a calibration run that are not part of the scenario.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CalibrationOptions {
-    /// κ (see [`crate::covariance::RunOptions::coupling_sign`]).
+    /// κ (default physical; see [`crate::covariance::RunOptions::coupling_sign`]).
     pub coupling_sign: f64,
     /// Largest number of samples of the σ(t) history (0: none).
     pub history_points: usize,
@@ -464,7 +479,7 @@ pub struct CalibrationOptions {
 impl Default for CalibrationOptions {
     fn default() -> Self {
         Self {
-            coupling_sign: crate::covariance::dynamics::ROLL_YAW_COUPLING_SIGN,
+            coupling_sign: crate::covariance::dynamics::PHYSICAL_COUPLING_SIGN,
             history_points: DEFAULT_HISTORY_POINTS,
             trace: false,
         }
@@ -1196,14 +1211,11 @@ pub fn information_analysis(
     }
 }
 
-/// κ of a run: the options' for a scan-plane schedule, else the physical sign (as
-/// [`crate::covariance::coupling_sign_for`]).
-fn coupling_sign(schedule: &Schedule, options: &CalibrationOptions) -> f64 {
-    if crate::covariance::is_scan_plane_schedule(schedule) {
-        options.coupling_sign
-    } else {
-        crate::covariance::dynamics::PHYSICAL_COUPLING_SIGN
-    }
+/// κ of a run: the options' (physical unless a test asks otherwise), for every schedule —
+/// with a manoeuvre the σ depend on it even in the scan plane (the body turns at ρ + ω₀
+/// physically, at ρ − ω₀ with the other sign).
+fn coupling_sign(_schedule: &Schedule, options: &CalibrationOptions) -> f64 {
+    options.coupling_sign
 }
 
 /// Runs the calibration analysis of `scenario` with `config` over `schedule`.
@@ -1340,6 +1352,33 @@ mod tests {
         let mis = change_20min(DEFAULT_MISALIGNMENT_STABILITY) * w0 * t;
         assert!((sf - 0.9).abs() < 0.005 * 0.9, "{sf}");
         assert!((mis - 0.45).abs() < 0.005 * 0.45, "{mis}");
+    }
+
+    /// Either sense of rotation is a manoeuvre; its length follows from |rate|; a rate below
+    /// 0.001°/s in magnitude is refused naming the field.
+    #[test]
+    fn maneuver_rates_may_be_negative() {
+        let input: CalibrationInput = serde_json::from_str(
+            r#"{"maneuvers": [{"start_s": 100, "axis": "pitch", "rate_deg_per_s": -0.5, "turns": 2},
+                {"start_s": 5000, "axis": "roll", "rate_deg_per_s": -0.0005},
+                {"start_s": 6000, "axis": "roll", "rate_deg_per_s": -11}]}"#,
+        )
+        .unwrap();
+        let mut errors = vec![];
+        let c = input.resolve(86_400.0, &mut errors);
+        assert_eq!(c.maneuvers[0].end_s, 100.0 + 1440.0);
+        assert_eq!(c.maneuvers[0].rate_deg_per_s, -0.5);
+        let fields: Vec<&str> = errors.iter().map(|e| e.field.as_str()).collect();
+        assert_eq!(
+            fields,
+            [
+                "calibration.maneuvers[1].rate_deg_per_s",
+                "calibration.maneuvers[2].rate_deg_per_s"
+            ],
+            "{errors:?}"
+        );
+        assert!(errors[0].allowed.contains("|x|"), "{}", errors[0].allowed);
+        assert_eq!(maneuver_segments(&c)[0].rate_rad_s, -0.5f64.to_radians());
     }
 
     #[test]

@@ -104,9 +104,9 @@ pub struct ManeuverSegment {
 
 impl ExtendedDynamics {
     /// Body rate of the earth-pointing spacecraft in body (= r) components, rad/s:
-    /// (0, −κω₀, 0). With κ = +1 (spec §5 as written) this is the report's pitch rate −ω₀
-    /// about its y axis (y = −h); with κ = −1 it is +ω₀ about y_r = +h (spec §2). Either way
-    /// it is the rate whose −ω×δθ term gives the κω₀ coupling of the 6-state dynamics.
+    /// (0, −κω₀, 0): with the physical κ = −1, +ω₀ about y_r = +h (spec §2); κ = +1 is the
+    /// report's pitch rate −ω₀ about its y axis (y = −h). It is the rate whose −ω×δθ term
+    /// gives the κω₀ coupling of the 6-state dynamics.
     pub fn reference_rate_rad_s(&self) -> [f64; 3] {
         [0.0, -self.coupling_sign * self.orbit_rate_rad_s, 0.0]
     }
