@@ -7,9 +7,7 @@
 
 use pads_core::Scenario;
 use pads_core::analysis::simulation;
-use pads_core::covariance;
-use pads_core::covariance::calibration::{self, CalibrationOptions};
-use pads_core::covariance::dynamics::Dynamics;
+use pads_core::covariance::dynamics::{PHYSICAL_COUPLING_SIGN, REPORT_FRAME_COUPLING_SIGN};
 use pads_core::simulation::reference::CovarianceReference;
 use pads_core::simulation::{self as sim, SimulationConfig, SimulationResult};
 
@@ -89,60 +87,35 @@ fn main() {
         let s = Scenario::from_json(json).unwrap().resolve().unwrap();
         let (schedule, inputs) = simulation::prepare_inputs(&s, None).unwrap();
         let t = std::time::Instant::now();
+        let config = s.covariance_config();
         match &s.calibration {
             Some(c) => {
-                for kappa in [-1.0, 1.0] {
-                    let o = CalibrationOptions {
-                        coupling_sign: kappa,
-                        trace: true,
-                        history_points: 0,
-                    };
-                    let raw = calibration::run_raw(&s, c, &schedule, &o).unwrap();
-                    let r =
-                        CovarianceReference::from_calibration_trace(raw.trace.as_ref().unwrap());
-                    let res = sim::run(&inputs, &r, &cfg, |_, _| true).unwrap();
+                for (label, kappa) in [
+                    ("physical sign", PHYSICAL_COUPLING_SIGN),
+                    ("sign flipped", REPORT_FRAME_COUPLING_SIGN),
+                ] {
+                    let r = CovarianceReference::calibration(&config, c, &schedule, kappa).unwrap();
                     row(
                         name,
-                        if kappa < 0.0 {
-                            "physical sign"
-                        } else {
-                            "sign flipped"
-                        },
-                        &res,
+                        label,
+                        &sim::run(&inputs, &r, &cfg, |_, _| true).unwrap(),
                     );
                 }
             }
             None => {
-                let model = covariance::tracker_model(&s);
-                let p0 = covariance::initial_covariance(&s.filter);
-                let right = covariance::dynamics_of(&s, -1.0);
-                let models: Vec<(&str, Dynamics)> = vec![
-                    ("physical sign", right),
-                    (
-                        "sign flipped",
-                        Dynamics {
-                            coupling_sign: 1.0,
-                            ..right
-                        },
-                    ),
-                    (
-                        "σ_v × 2",
-                        Dynamics {
-                            sigma_v: 2.0 * right.sigma_v,
-                            ..right
-                        },
-                    ),
-                ];
-                for (label, d) in models {
-                    let r = CovarianceReference::corrected(
-                        d,
-                        &model,
-                        p0,
-                        &schedule,
-                        s.filter.duration_s,
+                let mut wrong_q = config.clone();
+                wrong_q.gyro.sigma_v_arcsec_per_sqrt_s *= 2.0;
+                for (label, c, kappa) in [
+                    ("physical sign", &config, PHYSICAL_COUPLING_SIGN),
+                    ("sign flipped", &config, REPORT_FRAME_COUPLING_SIGN),
+                    ("σ_v × 2", &wrong_q, PHYSICAL_COUPLING_SIGN),
+                ] {
+                    let r = CovarianceReference::covariance(c, &schedule, kappa).unwrap();
+                    row(
+                        name,
+                        label,
+                        &sim::run(&inputs, &r, &cfg, |_, _| true).unwrap(),
                     );
-                    let res = sim::run(&inputs, &r, &cfg, |_, _| true).unwrap();
-                    row(name, label, &res);
                 }
             }
         }

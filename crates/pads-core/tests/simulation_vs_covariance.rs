@@ -20,9 +20,7 @@
 
 use pads_core::Scenario;
 use pads_core::analysis::simulation;
-use pads_core::covariance::calibration::{self, CalibrationOptions};
-use pads_core::covariance::dynamics::Dynamics;
-use pads_core::covariance::{self};
+use pads_core::covariance::dynamics::{PHYSICAL_COUPLING_SIGN, REPORT_FRAME_COUPLING_SIGN};
 use pads_core::scenario::ResolvedScenario;
 use pads_core::simulation::reference::CovarianceReference;
 use pads_core::simulation::{self as sim, SimulationConfig, SimulationResult};
@@ -167,20 +165,16 @@ fn encoder_readout_error() {
 fn a_wrong_q_is_caught() {
     let s = resolve("{}");
     let (schedule, inputs) = simulation::prepare_inputs(&s, None).unwrap();
-    let model = covariance::tracker_model(&s);
-    let p0 = covariance::initial_covariance(&s.filter);
-    let right = covariance::dynamics_of(&s, -1.0);
-    let wrong = Dynamics {
-        sigma_v: 2.0 * right.sigma_v,
-        ..right
-    };
+    let right = s.covariance_config();
+    let mut wrong = right.clone();
+    wrong.gyro.sigma_v_arcsec_per_sqrt_s *= 2.0;
     let cfg = config(20, 0.1);
-    let run = |d: Dynamics| {
-        let r = CovarianceReference::corrected(d, &model, p0, &schedule, s.filter.duration_s);
+    let run = |c| {
+        let r = CovarianceReference::covariance(c, &schedule, PHYSICAL_COUPLING_SIGN).unwrap();
         sim::run(&inputs, &r, &cfg, |_, _| true).unwrap()
     };
-    let good = run(right);
-    let bad = run(wrong);
+    let good = run(&right);
+    let bad = run(&wrong);
     eprintln!("right Q: {}\nσ_v × 2: {}", describe(&good), describe(&bad));
     assert!(consistent(&good), "{}", describe(&good));
     assert!(bad.mean_nees < bad.nees_bounds_95[0], "{}", describe(&bad));
@@ -197,16 +191,13 @@ fn a_flipped_coupling_sign_is_caught_on_a_two_axis_gimbal() {
         r#"{"tracker": {"kind": "two_axis", "two_axis": {"inner_min_deg": -60, "inner_max_deg": 60}}}"#,
     );
     let (schedule, inputs) = simulation::prepare_inputs(&s, None).unwrap();
-    let model = covariance::tracker_model(&s);
-    let p0 = covariance::initial_covariance(&s.filter);
     let cfg = config(20, 0.1);
     let run = |kappa: f64| {
-        let d = covariance::dynamics_of(&s, kappa);
-        let r = CovarianceReference::corrected(d, &model, p0, &schedule, s.filter.duration_s);
+        let r = CovarianceReference::covariance(&s.covariance_config(), &schedule, kappa).unwrap();
         sim::run(&inputs, &r, &cfg, |_, _| true).unwrap()
     };
-    let physical = run(-1.0);
-    let flipped = run(1.0);
+    let physical = run(PHYSICAL_COUPLING_SIGN);
+    let flipped = run(REPORT_FRAME_COUPLING_SIGN);
     eprintln!(
         "κ = −1: {}\nκ = +1: {}",
         describe(&physical),
@@ -236,17 +227,12 @@ fn a_flipped_coupling_sign_is_caught_in_the_calibration_filter() {
     let cal = s.calibration.as_ref().unwrap();
     let cfg = config(20, 0.2);
     let run = |kappa: f64| {
-        let options = CalibrationOptions {
-            coupling_sign: kappa,
-            trace: true,
-            history_points: 0,
-        };
-        let raw = calibration::run_raw(&s, cal, &schedule, &options).unwrap();
-        let r = CovarianceReference::from_calibration_trace(raw.trace.as_ref().unwrap());
+        let r = CovarianceReference::calibration(&s.covariance_config(), cal, &schedule, kappa)
+            .unwrap();
         sim::run(&inputs, &r, &cfg, |_, _| true).unwrap()
     };
-    let physical = run(-1.0);
-    let flipped = run(1.0);
+    let physical = run(PHYSICAL_COUPLING_SIGN);
+    let flipped = run(REPORT_FRAME_COUPLING_SIGN);
     eprintln!(
         "κ = −1: {}\nκ = +1: {}",
         describe(&physical),

@@ -1,9 +1,10 @@
 //! The simulation of a scenario ([`crate::simulation`]): its schedule, timeline, truth and
 //! filter models, and the covariance run it is compared with.
 
+use crate::calibration;
 use crate::catalog::Catalog;
-use crate::covariance::calibration::{self, CalibrationOptions};
-use crate::covariance::{self, RunOptions, Schedule};
+use crate::covariance::Schedule;
+use crate::covariance::dynamics::PHYSICAL_COUPLING_SIGN;
 use crate::error::PadsError;
 use crate::scenario::ResolvedScenario;
 use crate::simulation::ekf::EkfModel;
@@ -11,6 +12,7 @@ use crate::simulation::reference::CovarianceReference;
 use crate::simulation::timeline::Timeline;
 use crate::simulation::truth::{CalibrationTruth, TrackerTruth, TrueManeuver, TruthModel};
 use crate::simulation::{self, SimulationConfig, SimulationInputs, SimulationResult};
+use std::sync::Arc;
 
 /// A scenario's simulation inputs, its schedule and the covariance run to compare with.
 #[derive(Debug, Clone)]
@@ -25,7 +27,7 @@ pub struct PreparedSimulation {
 
 /// The truth and filter models of `scenario` with `timeline`.
 pub fn inputs(scenario: &ResolvedScenario, timeline: Timeline) -> SimulationInputs {
-    let model = covariance::tracker_model(scenario);
+    let model = scenario.tracker_model();
     let t = &scenario.tracker;
     let g = &scenario.gyro;
     let cal = scenario.calibration.as_ref();
@@ -36,7 +38,7 @@ pub fn inputs(scenario: &ResolvedScenario, timeline: Timeline) -> SimulationInpu
             gyro: *g,
             maneuvers: cal
                 .map(|c| {
-                    calibration::maneuver_segments(c)
+                    calibration::run::maneuver_segments(c)
                         .iter()
                         .map(|m| TrueManeuver {
                             start_s: m.start_s,
@@ -77,9 +79,9 @@ pub fn inputs(scenario: &ResolvedScenario, timeline: Timeline) -> SimulationInpu
 /// catalog).
 pub fn prepare_inputs(
     scenario: &ResolvedScenario,
-    user: Option<&Catalog>,
+    user: Option<&Arc<Catalog>>,
 ) -> Result<(Schedule, SimulationInputs), PadsError> {
-    let schedule = Schedule::for_scenario_by_name(scenario, user)?;
+    let schedule = super::schedule_by_name(scenario, user)?;
     let catalog = match &scenario.schedule {
         Some(_) => None,
         None => Some(Catalog::by_name(scenario.catalog, user)?),
@@ -105,43 +107,25 @@ pub fn prepare_inputs(
     Ok((schedule, inputs))
 }
 
-/// The covariance analysis of `scenario` over `schedule` as the simulation's reference: the
-/// calibration filter when the scenario has a calibration section, else the 6-state run.
+/// The covariance analysis of `scenario` over `schedule` as the simulation's reference (the
+/// physical coupling sign): the calibration filter when the scenario has a calibration section,
+/// else the 6-state run.
 pub fn reference(
     scenario: &ResolvedScenario,
     schedule: &Schedule,
 ) -> Result<CovarianceReference, PadsError> {
-    Ok(match &scenario.calibration {
-        Some(c) => {
-            let options = CalibrationOptions {
-                history_points: 0,
-                trace: true,
-                ..CalibrationOptions::default()
-            };
-            let raw = calibration::run_raw(scenario, c, schedule, &options)?;
-            raw.trace
-                .as_ref()
-                .map(CovarianceReference::from_calibration_trace)
-                .unwrap_or_else(CovarianceReference::empty)
-        }
-        None => {
-            let options = RunOptions {
-                dense_points: 0,
-                ..RunOptions::default()
-            };
-            let raw = covariance::run_raw(scenario, schedule, &options, true)?;
-            raw.trace
-                .as_ref()
-                .map(CovarianceReference::from_trace)
-                .unwrap_or_else(CovarianceReference::empty)
-        }
-    })
+    let config = scenario.covariance_config();
+    match &scenario.calibration {
+        Some(c) => CovarianceReference::calibration(&config, c, schedule, PHYSICAL_COUPLING_SIGN),
+        None => CovarianceReference::covariance(&config, schedule, PHYSICAL_COUPLING_SIGN),
+    }
+    .map_err(super::in_document)
 }
 
 /// Prepares the simulation of `scenario` (`user`: a loaded user catalog).
 pub fn prepare(
     scenario: &ResolvedScenario,
-    user: Option<&Catalog>,
+    user: Option<&Arc<Catalog>>,
 ) -> Result<PreparedSimulation, PadsError> {
     let (schedule, inputs) = prepare_inputs(scenario, user)?;
     let reference = reference(scenario, &schedule)?;
@@ -155,10 +139,10 @@ pub fn prepare(
 /// Simulates `scenario` and compares the runs with its covariance analysis.
 pub fn simulate(
     scenario: &ResolvedScenario,
-    user: Option<&Catalog>,
+    user: Option<&Arc<Catalog>>,
     config: &SimulationConfig,
     progress: impl FnMut(usize, usize) -> bool,
 ) -> Result<SimulationResult, PadsError> {
     let p = prepare(scenario, user)?;
-    simulation::run(&p.inputs, &p.reference, config, progress)
+    simulation::run(&p.inputs, &p.reference, config, progress).map_err(super::in_document)
 }

@@ -28,12 +28,12 @@
 
 use super::quat::Quat;
 use super::truth::{gimbal_angles, head_mount, rotation_arcsec, rotation_vector};
-use super::units::{ARCSEC_PER_RAD, RAD_PER_ARCSEC};
-use crate::covariance::calibration::model::{ARCSEC_PER_S_PER_PPM_RAD_S, MISALIGNMENT_ELEMENTS};
+use crate::calibration::model::{ARCSEC_PER_S_PER_PPM_RAD_S, MISALIGNMENT_ELEMENTS};
 use crate::covariance::dynamics::{
     IDX_BIAS, IDX_THETA, one_minus_cos_over_x2, x_minus_sin_over_x3,
 };
 use crate::covariance::measurement::HeadFrame;
+use crate::units::{ARCSEC_PER_RAD, RAD_PER_ARCSEC};
 use nalgebra::{SMatrix, SVector, UnitQuaternion, Vector3};
 
 /// Largest rotation of one covariance-propagation chunk, rad.

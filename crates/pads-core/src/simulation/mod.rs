@@ -43,18 +43,11 @@ use crate::covariance::FilterConfig;
 use crate::covariance::dynamics::{IDX_BIAS, IDX_THETA, Vec6};
 use crate::error::{PadsError, ScenarioError};
 use crate::montecarlo::chi_square_quantile;
-use crate::scenario::rules::{FieldRule, json_number};
+use crate::rules::{FieldRule, json_number};
 use nalgebra::{SMatrix, Vector3};
 use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 use serde::{Deserialize, Serialize};
-
-/// Angle units.
-pub mod units {
-    pub use crate::covariance::calibration::model::ARCSEC_PER_RAD;
-    /// Radians per arcsecond.
-    pub const RAD_PER_ARCSEC: f64 = 1.0 / ARCSEC_PER_RAD;
-}
 
 /// `simulate.runs`.
 pub const RUNS: FieldRule = FieldRule::range(

@@ -1,11 +1,11 @@
 //! The covariance analysis a simulation is compared with: its attitude-and-bias covariance
 //! (6×6, the covariance analysis' state order) before and after every update.
 
-use crate::covariance::Schedule;
-use crate::covariance::calibration::CalibrationTrace;
-use crate::covariance::dynamics::{Dynamics, Mat6};
-use crate::covariance::engine::{self, CorrectedInputs, Cov, Trace};
-use crate::covariance::measurement::MeasurementModel;
+use crate::calibration::{CalibrationConfig, CalibrationOptions, CalibrationTrace};
+use crate::covariance::dynamics::Mat6;
+use crate::covariance::engine::{self, Trace};
+use crate::covariance::{CovarianceConfig, RunOptions, Schedule};
+use crate::error::PadsError;
 
 /// P before and after each update of a covariance run.
 #[derive(Debug, Clone, PartialEq)]
@@ -37,7 +37,7 @@ impl CovarianceReference {
     }
 
     /// From the replay trace of a 6-state run.
-    pub fn from_trace(trace: &Trace) -> Self {
+    pub(crate) fn from_trace(trace: &Trace) -> Self {
         Self {
             t_s: trace.steps.iter().map(|s| s.t_s).collect(),
             pre: trace.steps.iter().map(|s| s.p_pre).collect(),
@@ -66,27 +66,46 @@ impl CovarianceReference {
         out
     }
 
-    /// The corrected 6-state recursion with `dynamics` (its coupling sign and noise as given:
-    /// a test can hand it a wrong model) over `schedule` for `duration_s`.
-    pub fn corrected<M: MeasurementModel>(
-        dynamics: Dynamics,
-        model: &M,
-        p0: Cov,
+    /// The 6-state covariance run of `config` over `schedule` with roll/yaw coupling sign
+    /// `coupling_sign` (the physical −1, or another to show what a wrong model does; `config`
+    /// may be deliberately wrong too).
+    pub fn covariance(
+        config: &CovarianceConfig,
         schedule: &Schedule,
-        duration_s: f64,
-    ) -> Self {
-        let inputs = CorrectedInputs {
-            dynamics,
-            model,
-            p0,
-            duration_s,
-            settle_s: duration_s,
+        coupling_sign: f64,
+    ) -> Result<Self, PadsError> {
+        let options = RunOptions {
+            dense_points: 0,
+            coupling_sign,
+            ..RunOptions::default()
         };
-        let raw = engine::run_corrected(&inputs, schedule, 0, true);
-        raw.trace
+        let raw = engine::run_raw(config, schedule, &options, true)?;
+        Ok(raw
+            .trace
             .as_ref()
             .map(Self::from_trace)
-            .unwrap_or_else(Self::empty)
+            .unwrap_or_else(Self::empty))
+    }
+
+    /// The 18-state calibration run of `config` and `calibration` over `schedule` with
+    /// coupling sign `coupling_sign`.
+    pub fn calibration(
+        config: &CovarianceConfig,
+        calibration: &CalibrationConfig,
+        schedule: &Schedule,
+        coupling_sign: f64,
+    ) -> Result<Self, PadsError> {
+        let options = CalibrationOptions {
+            coupling_sign,
+            history_points: 0,
+            trace: true,
+        };
+        let raw = crate::calibration::run::run_raw(config, calibration, schedule, &options)?;
+        Ok(raw
+            .trace
+            .as_ref()
+            .map(Self::from_calibration_trace)
+            .unwrap_or_else(Self::empty))
     }
 
     /// 1σ attitude (roll, pitch, yaw) of a 6×6 block, arcsec.

@@ -70,7 +70,7 @@ pub fn sighting_direction(orbit: &Orbit, s: &ScheduledSighting, t_s: f64) -> Vec
 }
 
 /// The entry of `catalog` among its first `count` within `tol_rad` of `d` (the closest).
-pub fn match_star(catalog: &PreparedCatalog<'_>, count: usize, d: &Vector3<f64>) -> Option<u32> {
+pub fn match_star(catalog: &PreparedCatalog, count: usize, d: &Vector3<f64>) -> Option<u32> {
     let cos_tol = MATCH_TOLERANCE_RAD.cos();
     let mut best: Option<(f64, u32)> = None;
     for k in 0..count.min(catalog.len()) {
@@ -91,7 +91,7 @@ impl Timeline {
         schedule: &Schedule,
         orbit: &Orbit,
         duration_s: f64,
-        catalog: Option<(&PreparedCatalog<'_>, usize)>,
+        catalog: Option<(&PreparedCatalog, usize)>,
         maneuvers: &[(f64, f64)],
     ) -> Self {
         let repeats_per_orbit = schedule.source == ScheduleSource::Availability;

@@ -28,15 +28,15 @@
 //! mount) turned by a noise rotation with the head's NEA about its three axes.
 
 use super::quat::Quat;
-use super::units::{ARCSEC_PER_RAD, RAD_PER_ARCSEC};
-use crate::covariance::calibration::CalibrationConfig;
-use crate::covariance::calibration::model::{ARCSEC_PER_S_PER_PPM_RAD_S, MISALIGNMENT_ELEMENTS};
+use crate::calibration::CalibrationConfig;
+use crate::calibration::model::{ARCSEC_PER_S_PER_PPM_RAD_S, MISALIGNMENT_ELEMENTS};
 use crate::covariance::measurement::HeadFrame;
 use crate::encoder::counter::PhaseCounter;
 use crate::encoder::{self, EncoderConfig};
 use crate::gyro::GyroModel;
 use crate::orbit::Orbit;
 use crate::tracker::EncoderReadout;
+use crate::units::{ARCSEC_PER_RAD, RAD_PER_ARCSEC};
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
 use rand::Rng;
 use rand_distr::StandardNormal;
