@@ -92,8 +92,96 @@ pub fn fidelity_variant(base: &Scenario, fidelity: Fidelity) -> Scenario {
 /// The availability schedule of tracker `kind` on `scenario` (ignoring any user list), with the
 /// catalog prepared for the scenario's epoch and the single gimbal's availability when already
 /// computed: the single gimbal's sightings with its tracking passes, the two-axis tracker's
-/// choices, or the fixed heads' attitude outputs — one orbit, repeated.
+/// choices, or the fixed heads' attitude outputs.
+///
+/// Without an epoch (the report's fixed `sun_longitude_deg`), or for a run no longer than one
+/// rebuild interval, it is one orbit, repeated. With an epoch the sky moves during a run (the
+/// sun by about 1° a day, the moon by 13°): every `sky_update_orbits` orbits the schedule is
+/// rebuilt from the date of that orbit's ascending node (sun, moon, exclusions; the catalog's
+/// frame stays the run's), so exclusions open and close over a multi-day run, and the result
+/// is one run-long list ([`moving_sky_schedule`]).
 pub fn kind_schedule(
+    scenario: &ResolvedScenario,
+    kind: TrackerKind,
+    prepared: &PreparedCatalog,
+    single_gimbal: Option<&AvailabilityResult>,
+) -> Schedule {
+    let first = orbit_schedule(scenario, kind, prepared, single_gimbal);
+    match moving_sky_orbits(scenario) {
+        Some(n) => moving_sky_schedule(scenario, kind, prepared, first, n),
+        None => first,
+    }
+}
+
+/// Orbits between schedule rebuilds when the sky moves during `scenario`'s run (an epoch,
+/// `sky_update_orbits` > 0 and a run longer than that many orbits).
+pub fn moving_sky_orbits(scenario: &ResolvedScenario) -> Option<u32> {
+    let n = scenario.sky_update_orbits;
+    (scenario.epoch.is_some()
+        && n > 0
+        && scenario.filter.duration_s > f64::from(n) * scenario.orbit.period_s())
+    .then_some(n)
+}
+
+/// The run-long schedule of a moving sky: `first` (the schedule at the epoch) for the first
+/// `orbits` orbits, then the schedule rebuilt at the ascending node of every `orbits`-th orbit
+/// from its date, each repeated until the next rebuild; sightings up to the end of the run,
+/// as one period that does not repeat within it. Building stops past the covariance's update
+/// bound (the run is then refused by its size check).
+pub fn moving_sky_schedule(
+    scenario: &ResolvedScenario,
+    kind: TrackerKind,
+    prepared: &PreparedCatalog,
+    first: Schedule,
+    orbits: u32,
+) -> Schedule {
+    let period = scenario.orbit.period_s();
+    let duration = scenario.filter.duration_s;
+    let epoch = scenario.epoch;
+    let mut sightings = Vec::new();
+    let mut segment = 0u32;
+    'run: loop {
+        let first_orbit = segment * orbits;
+        let t0 = f64::from(first_orbit) * period;
+        if t0 > duration {
+            break;
+        }
+        let rebuilt;
+        let orbit_schedule_ref = if segment == 0 {
+            &first
+        } else {
+            let mut shifted = scenario.clone();
+            shifted.epoch = epoch.map(|e| e.plus_seconds(t0));
+            rebuilt = orbit_schedule(&shifted, kind, prepared, None);
+            &rebuilt
+        };
+        for j in 0..orbits {
+            let start = t0 + f64::from(j) * period;
+            for s in &orbit_schedule_ref.sightings {
+                let t = start + s.t_s;
+                if t > duration {
+                    break 'run;
+                }
+                if sightings.len() > covariance::MAX_TOTAL_UPDATES {
+                    break 'run;
+                }
+                sightings.push(covariance::ScheduledSighting {
+                    t_s: t,
+                    ..s.clone()
+                });
+            }
+        }
+        segment += 1;
+    }
+    Schedule {
+        period_s: duration + 1.0,
+        sightings,
+        source: first.source,
+    }
+}
+
+/// One orbit of tracker `kind`'s schedule on `scenario` at its epoch.
+fn orbit_schedule(
     scenario: &ResolvedScenario,
     kind: TrackerKind,
     prepared: &PreparedCatalog,

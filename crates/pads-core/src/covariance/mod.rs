@@ -348,15 +348,21 @@ pub struct CovarianceResult {
     pub notes: Vec<String>,
 }
 
+/// Longest run, s (30 days).
+pub const MAX_DURATION_S: f64 = 2_592_000.0;
+/// Longest schedule period, s: a run-long schedule of a moving sky spans the run and one orbit
+/// more (a GEO orbit is a day).
+pub const MAX_SCHEDULE_PERIOD_S: f64 = MAX_DURATION_S + 86_400.0;
+
 /// Checks a schedule handed to [`run`] (user code may build one without a scenario).
 pub fn validate_schedule(schedule: &Schedule) -> Result<(), ValidationErrors> {
     let mut errors = Vec::new();
     let p = schedule.period_s;
-    if !(p.is_finite() && p > 0.0 && p <= 864_000.0) {
+    if !(p.is_finite() && p > 0.0 && p <= MAX_SCHEDULE_PERIOD_S) {
         errors.push(ScenarioError::new(
             "repeat_period_s",
             json_number(p),
-            "0 < x ≤ 864000 s",
+            format!("0 < x ≤ {} s", json_number(MAX_SCHEDULE_PERIOD_S)),
             "invalid schedule period",
         ));
     }

@@ -65,7 +65,7 @@ pub const MANEUVER_START: FieldRule = FieldRule::range(
     "calibration.maneuvers[].start_s",
     "s",
     0.0,
-    864_000.0,
+    crate::covariance::MAX_DURATION_S,
     "—",
     "start of a calibration manoeuvre; in time order, not overlapping, ending within filter.duration_s",
 );

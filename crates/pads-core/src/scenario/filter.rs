@@ -30,9 +30,9 @@ pub const DURATION: FieldRule = FieldRule::range(
     "filter.duration_s",
     "s",
     0.0,
-    864_000.0,
+    crate::covariance::MAX_DURATION_S,
     "86400",
-    "length of the covariance run",
+    "length of the covariance run (up to 30 days; with epoch_utc the sky moves during it)",
 )
 .exclusive_min();
 /// `filter.settle_s`.
@@ -40,7 +40,7 @@ pub const SETTLE: FieldRule = FieldRule::range(
     "filter.settle_s",
     "s",
     0.0,
-    864_000.0,
+    crate::covariance::MAX_DURATION_S,
     "21600 (¼ of duration_s if shorter)",
     "start of the performance-measure window; < duration_s",
 );

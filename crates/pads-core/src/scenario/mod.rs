@@ -69,6 +69,13 @@ pub struct Scenario {
     /// Sun ecliptic longitude, degrees (the report's input; frame J2000, no precession).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sun_longitude_deg: Option<f64>,
+    /// With `epoch_utc`: orbits between rebuilds of the star schedule from the date (default 1;
+    /// 0: the first orbit's schedule repeats).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sky_update_orbits: Option<f64>,
+    /// With `epoch_utc`: apparent star places (annual and orbital-velocity aberration).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub apparent_places: Option<bool>,
     /// The star catalog.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub catalog: Option<CatalogName>,
@@ -110,6 +117,15 @@ pub struct ResolvedScenario {
     pub epoch: Option<Epoch>,
     /// Sun ecliptic longitude, degrees (given, or computed from the epoch).
     pub sun_longitude_deg: f64,
+    /// With an epoch: orbits between rebuilds of the star schedule from the date (0: never).
+    #[serde(
+        default = "default_sky_update_orbits",
+        skip_serializing_if = "is_default_sky_update_orbits"
+    )]
+    pub sky_update_orbits: u32,
+    /// With an epoch: apparent star places (annual and orbital-velocity aberration).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub apparent_places: bool,
     /// Obliquity used with a given sun longitude, radians.
     pub obliquity_rad: f64,
     /// The catalog.
@@ -133,6 +149,28 @@ pub struct ResolvedScenario {
     pub calibration: Option<crate::calibration::CalibrationConfig>,
 }
 
+fn default_sky_update_orbits() -> u32 {
+    DEFAULT_SKY_UPDATE_ORBITS
+}
+
+fn is_default_sky_update_orbits(n: &u32) -> bool {
+    *n == DEFAULT_SKY_UPDATE_ORBITS
+}
+
+/// Default orbits between schedule rebuilds with an epoch.
+pub const DEFAULT_SKY_UPDATE_ORBITS: u32 = 1;
+
+/// `sky_update_orbits`.
+pub const SKY_UPDATE_ORBITS: FieldRule = FieldRule::range(
+    "sky_update_orbits",
+    "orbits",
+    0.0,
+    1000.0,
+    "1",
+    "with epoch_utc: the star schedule is rebuilt from the date every this many orbits (sun, moon, exclusions move); 0: the first orbit repeats",
+)
+.whole();
+
 /// `sun_longitude_deg`.
 pub const SUN_LONGITUDE_DEG: FieldRule = FieldRule::range(
     "sun_longitude_deg",
@@ -148,6 +186,7 @@ pub const SUN_LONGITUDE_DEG: FieldRule = FieldRule::range(
 pub fn all_rules() -> Vec<&'static FieldRule> {
     let mut v: Vec<&'static FieldRule> = orbit::RULES.to_vec();
     v.push(&SUN_LONGITUDE_DEG);
+    v.push(&SKY_UPDATE_ORBITS);
     v.extend_from_slice(tracker::RULES);
     v.extend_from_slice(sightings::RULES);
     v.extend_from_slice(kinds::RULES);
@@ -264,6 +303,8 @@ impl Scenario {
             }),
             epoch_utc: None,
             sun_longitude_deg: Some(r.sun_longitude_deg),
+            sky_update_orbits: None,
+            apparent_places: None,
             catalog: Some(r.catalog),
             tracker: Some(TrackerInput {
                 boresight: None,
@@ -342,6 +383,36 @@ impl Scenario {
             None => check_or_default(&SUN_LONGITUDE_DEG, self.sun_longitude_deg, 0.0, &mut errors),
         };
 
+        let needs_epoch = |field: &str, value: String, errors: &mut Vec<ScenarioError>| {
+            errors.push(ScenarioError::new(
+                field,
+                value,
+                "only with epoch_utc (it follows the date)",
+                "needs epoch_utc",
+            ))
+        };
+        let sky_update_orbits = check_or_default(
+            &SKY_UPDATE_ORBITS,
+            self.sky_update_orbits,
+            f64::from(DEFAULT_SKY_UPDATE_ORBITS),
+            &mut errors,
+        ) as u32;
+        if let (Some(v), None) = (self.sky_update_orbits, &self.epoch_utc) {
+            needs_epoch("sky_update_orbits", json_number(v), &mut errors);
+        }
+        let apparent_places = self.apparent_places.unwrap_or(false);
+        if apparent_places && self.epoch_utc.is_none() {
+            needs_epoch("apparent_places", "true".into(), &mut errors);
+        }
+        if apparent_places && fidelity == Fidelity::Seed1974 {
+            errors.push(ScenarioError::new(
+                "apparent_places",
+                "true",
+                "false with \"fidelity\": \"seed1974\"",
+                "the 1974 program used catalog places",
+            ));
+        }
+
         let catalog = self.catalog.unwrap_or(match fidelity {
             Fidelity::Seed1974 => CatalogName::Seed1974,
             Fidelity::Corrected => CatalogName::Hipparcos,
@@ -405,6 +476,8 @@ impl Scenario {
                 orbit,
                 epoch,
                 sun_longitude_deg,
+                sky_update_orbits,
+                apparent_places,
                 obliquity_rad,
                 catalog,
                 tracker,
