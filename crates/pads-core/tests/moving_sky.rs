@@ -110,7 +110,6 @@ fn a_fixed_sun_or_no_update_repeats_the_first_orbit_and_runs_are_bounded() {
             "filter.duration_s",
         ),
         (r#"{"sky_update_orbits": 2}"#, "sky_update_orbits"),
-        (r#"{"apparent_places": true}"#, "apparent_places"),
     ] {
         let e = Scenario::from_json(json).unwrap().resolve().unwrap_err();
         assert_eq!(e.errors()[0].field, field, "{json}");

@@ -73,9 +73,6 @@ pub struct Scenario {
     /// 0: the first orbit's schedule repeats).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sky_update_orbits: Option<f64>,
-    /// With `epoch_utc`: apparent star places (annual and orbital-velocity aberration).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub apparent_places: Option<bool>,
     /// The star catalog.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub catalog: Option<CatalogName>,
@@ -123,9 +120,6 @@ pub struct ResolvedScenario {
         skip_serializing_if = "is_default_sky_update_orbits"
     )]
     pub sky_update_orbits: u32,
-    /// With an epoch: apparent star places (annual and orbital-velocity aberration).
-    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
-    pub apparent_places: bool,
     /// Obliquity used with a given sun longitude, radians.
     pub obliquity_rad: f64,
     /// The catalog.
@@ -304,7 +298,6 @@ impl Scenario {
             epoch_utc: None,
             sun_longitude_deg: Some(r.sun_longitude_deg),
             sky_update_orbits: None,
-            apparent_places: None,
             catalog: Some(r.catalog),
             tracker: Some(TrackerInput {
                 boresight: None,
@@ -400,18 +393,6 @@ impl Scenario {
         if let (Some(v), None) = (self.sky_update_orbits, &self.epoch_utc) {
             needs_epoch("sky_update_orbits", json_number(v), &mut errors);
         }
-        let apparent_places = self.apparent_places.unwrap_or(false);
-        if apparent_places && self.epoch_utc.is_none() {
-            needs_epoch("apparent_places", "true".into(), &mut errors);
-        }
-        if apparent_places && fidelity == Fidelity::Seed1974 {
-            errors.push(ScenarioError::new(
-                "apparent_places",
-                "true",
-                "false with \"fidelity\": \"seed1974\"",
-                "the 1974 program used catalog places",
-            ));
-        }
 
         let catalog = self.catalog.unwrap_or(match fidelity {
             Fidelity::Seed1974 => CatalogName::Seed1974,
@@ -477,7 +458,6 @@ impl Scenario {
                 epoch,
                 sun_longitude_deg,
                 sky_update_orbits,
-                apparent_places,
                 obliquity_rad,
                 catalog,
                 tracker,
