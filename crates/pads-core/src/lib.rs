@@ -38,7 +38,8 @@
 //!   (single gimbal, two-axis gimbal, fixed heads), [`encoder`] (the gimbal encoder readout),
 //!   [`hardware`] (mass, power and envelope of each tracker kind);
 //! - **analyses**, on plain typed inputs: [`availability`], [`sweep`], [`covariance`],
-//!   [`montecarlo`], [`calibration`], [`budget`];
+//!   [`montecarlo`], [`calibration`], [`budget`], [`simulation`] (nonlinear truth + EKF against
+//!   the covariance);
 //! - [`scenario`]: the JSON document a user writes — defaults, validation (every error names
 //!   the field, the value and the allowed range) and resolution into the analyses' inputs;
 //! - [`analysis`]: the composition — the analyses of a resolved scenario, the comparison of
@@ -78,6 +79,7 @@ pub mod montecarlo;
 pub mod orbit;
 pub mod rules;
 pub mod scenario;
+pub mod simulation;
 pub mod sweep;
 pub mod tracker;
 pub mod units;

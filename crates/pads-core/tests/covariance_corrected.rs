@@ -222,7 +222,7 @@ fn sparse_recursion_and_performance_integrals_match_dense_computation() {
         sigma_v: s.gyro.sigma_v_arcsec_per_sqrt_s,
         sigma_u: s.gyro.sigma_u_arcsec_per_s3_2,
         orbit_rate_rad_s: s.orbit.rate_rad_s(),
-        coupling_sign: 1.0,
+        coupling_sign: pads_core::covariance::dynamics::PHYSICAL_COUPLING_SIGN,
     };
     let mut prev = trace.p0;
     let mut t_prev = 0.0;

@@ -104,7 +104,8 @@ impl Default for CalibrationConfig {
 /// Options of a calibration run that are not part of the scenario.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CalibrationOptions {
-    /// κ (see [`crate::covariance::RunOptions::coupling_sign`]).
+    /// κ (default physical, for every schedule; see
+    /// [`crate::covariance::RunOptions::coupling_sign`]).
     pub coupling_sign: f64,
     /// Largest number of samples of the σ(t) history (0: none).
     pub history_points: usize,
@@ -115,7 +116,7 @@ pub struct CalibrationOptions {
 impl Default for CalibrationOptions {
     fn default() -> Self {
         Self {
-            coupling_sign: crate::covariance::dynamics::ROLL_YAW_COUPLING_SIGN,
+            coupling_sign: crate::covariance::dynamics::PHYSICAL_COUPLING_SIGN,
             history_points: DEFAULT_HISTORY_POINTS,
             trace: false,
         }

@@ -25,12 +25,13 @@
 //!   δθ̇ = −ω×δθ − δb − (δS + δM)ω − v,  δḃ = u,  δṠ = w_S,  δṀ = w_M,  φ̇ = w_φ,
 //!
 //! v, u the gyro noises of [`crate::covariance::dynamics`] and w_S, w_M, w_φ white (the
-//! "stability" random walks). For the earth-pointing spacecraft ω = (0, −κω₀, 0): the sign
-//! that makes −ω×δθ the κω₀ roll/yaw coupling of the 6-state dynamics (κ =
-//! [`RunOptions::coupling_sign`](crate::covariance::RunOptions::coupling_sign); κ = +1 is the
-//! spec as written, the report's pitch rate −ω₀ about y = −h; κ = −1 is +ω₀ about y_r = +h of
-//! spec §2). Without manoeuvres the 6-state part of Φ and Q is exactly that of
-//! [`crate::covariance::dynamics`] (tested to 1e-10).
+//! "stability" random walks). For the earth-pointing spacecraft ω = (0, −κω₀, 0): the rate
+//! whose −ω×δθ term is the κω₀ roll/yaw coupling of the 6-state dynamics, physically κ = −1
+//! (+ω₀ about y_r = +h of spec §2) for every schedule (κ =
+//! [`CalibrationOptions::coupling_sign`]; +1, the report's pitch rate −ω₀ about its y = −h, is
+//! wrong in this frame and, through a pitch manoeuvre, wrong by a large factor: the body turns
+//! at ρ + ω₀, not ρ − ω₀; the nonlinear simulation shows it). Without manoeuvres the 6-state
+//! part of Φ and Q is exactly that of [`crate::covariance::dynamics`] (tested to 1e-10).
 //!
 //! During a calibration manoeuvre (full turns at rate ρ about a body axis a) the body rate is
 //! ω = ρa + C(φ)ω_r with φ = ρ(t − t₀), and Φ, Q are integrated numerically (`model.rs`: RK4,

@@ -94,7 +94,8 @@ pub struct RunOptions {
     /// [`MAX_DENSE_POINTS`]).
     pub dense_points: usize,
     /// The roll/yaw coupling sign κ of the corrected dynamics (default
-    /// [`dynamics::ROLL_YAW_COUPLING_SIGN`]; see the frame remark there).
+    /// [`dynamics::PHYSICAL_COUPLING_SIGN`]; see the sign remark there). Another value is for
+    /// showing what a wrong sign does.
     pub coupling_sign: f64,
     /// Whether to integrate the performance measures (default true; when false, the corrected
     /// mode's `mean_sigma_arcsec` and `rms_spread_arcsec` are zero — for timing the bare
@@ -106,7 +107,7 @@ impl Default for RunOptions {
     fn default() -> Self {
         Self {
             dense_points: DEFAULT_DENSE_POINTS,
-            coupling_sign: dynamics::ROLL_YAW_COUPLING_SIGN,
+            coupling_sign: dynamics::PHYSICAL_COUPLING_SIGN,
             performance_measures: true,
         }
     }
@@ -347,15 +348,21 @@ pub struct CovarianceResult {
     pub notes: Vec<String>,
 }
 
+/// Longest run, s (30 days).
+pub const MAX_DURATION_S: f64 = 2_592_000.0;
+/// Longest schedule period, s: a run-long schedule of a moving sky spans the run and one orbit
+/// more (a GEO orbit is a day).
+pub const MAX_SCHEDULE_PERIOD_S: f64 = MAX_DURATION_S + 86_400.0;
+
 /// Checks a schedule handed to [`run`] (user code may build one without a scenario).
 pub fn validate_schedule(schedule: &Schedule) -> Result<(), ValidationErrors> {
     let mut errors = Vec::new();
     let p = schedule.period_s;
-    if !(p.is_finite() && p > 0.0 && p <= 864_000.0) {
+    if !(p.is_finite() && p > 0.0 && p <= MAX_SCHEDULE_PERIOD_S) {
         errors.push(ScenarioError::new(
             "repeat_period_s",
             json_number(p),
-            "0 < x ≤ 864000 s",
+            format!("0 < x ≤ {} s", json_number(MAX_SCHEDULE_PERIOD_S)),
             "invalid schedule period",
         ));
     }
@@ -462,13 +469,10 @@ pub fn is_scan_plane_schedule(schedule: &Schedule) -> bool {
         .all(|s| s.head.is_none() && s.inner_deg.is_none_or(|e| e == 0.0))
 }
 
-/// The coupling sign a run uses: the options' for a scan-plane schedule, else the physical one.
-pub fn coupling_sign_for(schedule: &Schedule, options: &RunOptions) -> f64 {
-    if is_scan_plane_schedule(schedule) {
-        options.coupling_sign
-    } else {
-        dynamics::PHYSICAL_COUPLING_SIGN
-    }
+/// The coupling sign a corrected run uses: the options' (physical unless a test asks
+/// otherwise), for every schedule.
+pub fn coupling_sign_for(_schedule: &Schedule, options: &RunOptions) -> f64 {
+    options.coupling_sign
 }
 
 /// Runs the covariance analysis of `scenario` over `schedule` with default options.

@@ -65,7 +65,7 @@ pub const MANEUVER_START: FieldRule = FieldRule::range(
     "calibration.maneuvers[].start_s",
     "s",
     0.0,
-    864_000.0,
+    crate::covariance::MAX_DURATION_S,
     "—",
     "start of a calibration manoeuvre; in time order, not overlapping, ending within filter.duration_s",
 );
@@ -73,11 +73,13 @@ pub const MANEUVER_START: FieldRule = FieldRule::range(
 pub const MANEUVER_RATE: FieldRule = FieldRule::range(
     "calibration.maneuvers[].rate_deg_per_s",
     "deg/s",
-    0.001,
+    -10.0,
     10.0,
     "—",
-    "rotation rate about the manoeuvre axis (axis: roll, pitch or yaw)",
+    "rotation rate about the manoeuvre axis (axis: roll, pitch or yaw), either sense; |x| ≥ 0.001",
 );
+/// Smallest |rate| of a manoeuvre, deg/s (a whole turn then takes 4 days).
+pub const MIN_MANEUVER_RATE_DEG_PER_S: f64 = 0.001;
 /// `calibration.maneuvers[].turns`.
 pub const MANEUVER_TURNS: FieldRule = FieldRule::range(
     "calibration.maneuvers[].turns",
@@ -204,6 +206,18 @@ impl CalibrationInput {
             let start = MANEUVER_START.check_at(&format!("{path}.start_s"), m.start_s);
             let rate = MANEUVER_RATE.check_at(&format!("{path}.rate_deg_per_s"), m.rate_deg_per_s);
             let turns = MANEUVER_TURNS.check_at(&format!("{path}.turns"), m.turns.unwrap_or(1.0));
+            let rate = rate.and_then(|r| {
+                if r.abs() >= MIN_MANEUVER_RATE_DEG_PER_S {
+                    Ok(r)
+                } else {
+                    Err(ScenarioError::new(
+                        format!("{path}.rate_deg_per_s"),
+                        json_number(r),
+                        format!("{MIN_MANEUVER_RATE_DEG_PER_S} ≤ |x| ≤ 10 deg/s (either sense)"),
+                        "out of range",
+                    ))
+                }
+            });
             let (start, rate, turns) = match (start, rate, turns) {
                 (Ok(s), Ok(r), Ok(t)) => (s, r, t),
                 (s, r, t) => {
@@ -213,7 +227,7 @@ impl CalibrationInput {
                     continue;
                 }
             };
-            let end = start + 360.0 * turns / rate;
+            let end = start + 360.0 * turns / rate.abs();
             if let Some((j, e)) = previous_end {
                 if start < e {
                     errors.push(ScenarioError::new(
@@ -264,6 +278,36 @@ impl CalibrationInput {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Either sense of rotation is a manoeuvre; its length follows from |rate|; a rate below
+    /// 0.001°/s in magnitude is refused naming the field.
+    #[test]
+    fn maneuver_rates_may_be_negative() {
+        let input: CalibrationInput = serde_json::from_str(
+            r#"{"maneuvers": [{"start_s": 100, "axis": "pitch", "rate_deg_per_s": -0.5, "turns": 2},
+                {"start_s": 5000, "axis": "roll", "rate_deg_per_s": -0.0005},
+                {"start_s": 6000, "axis": "roll", "rate_deg_per_s": -11}]}"#,
+        )
+        .unwrap();
+        let mut errors = vec![];
+        let c = input.resolve(86_400.0, &mut errors);
+        assert_eq!(c.maneuvers[0].end_s, 100.0 + 1440.0);
+        assert_eq!(c.maneuvers[0].rate_deg_per_s, -0.5);
+        let fields: Vec<&str> = errors.iter().map(|e| e.field.as_str()).collect();
+        assert_eq!(
+            fields,
+            [
+                "calibration.maneuvers[1].rate_deg_per_s",
+                "calibration.maneuvers[2].rate_deg_per_s"
+            ],
+            "{errors:?}"
+        );
+        assert!(errors[0].allowed.contains("|x|"), "{}", errors[0].allowed);
+        assert_eq!(
+            crate::calibration::run::maneuver_segments(&c)[0].rate_rad_s,
+            -0.5f64.to_radians()
+        );
+    }
 
     #[test]
     fn maneuvers_are_validated() {
