@@ -43,22 +43,9 @@ impl ArcSet {
 
     /// The arc of half-width `half_width` about `centre` (radians; half-width ≥ π = full).
     pub fn centred(centre: f64, half_width: f64) -> Self {
-        if half_width >= std::f64::consts::PI {
-            return Self::full();
-        }
-        if half_width <= 0.0 {
-            return Self::empty();
-        }
-        let start = (centre - half_width).rem_euclid(TAU);
-        let end = start + 2.0 * half_width;
-        if end <= TAU {
-            Self {
-                arcs: vec![(start, end)],
-            }
-        } else {
-            Self {
-                arcs: vec![(0.0, end - TAU), (start, TAU)],
-            }
+        let (pieces, n) = centred_pieces(centre, half_width);
+        Self {
+            arcs: pieces[..n].to_vec(),
         }
     }
 
@@ -118,56 +105,152 @@ impl ArcSet {
     /// time-average of how many overlap (their total measure / 2π), and the fewest that
     /// overlap anywhere.
     pub fn at_least(arcs: &[(f64, f64)], k: usize) -> (Self, f64, usize) {
+        Self::at_least_with(arcs, k, &mut Vec::new())
+    }
+
+    /// [`ArcSet::at_least`] with a caller-owned event buffer (for loops over many boresights).
+    pub fn at_least_with(
+        arcs: &[(f64, f64)],
+        k: usize,
+        events: &mut Vec<(f64, i32)>,
+    ) -> (Self, f64, usize) {
         let mut always = 0usize;
-        let mut events: Vec<(f64, i32)> = Vec::with_capacity(2 * arcs.len() + 2);
+        events.clear();
+        events.reserve(2 * arcs.len() + 2);
         let mut total = 0.0;
         for &(c, h) in arcs {
-            let piece = ArcSet::centred(c, h);
-            total += piece.measure();
-            if piece.arcs == [(0.0, TAU)] {
+            let (pieces, n) = centred_pieces(c, h);
+            let pieces = &pieces[..n];
+            total += measure_of(pieces);
+            if pieces == [(0.0, TAU)] {
                 always += 1;
                 continue;
             }
-            for &(s, e) in &piece.arcs {
+            for &(s, e) in pieces {
                 events.push((s, 1));
                 events.push((e, -1));
             }
         }
-        // Ends before starts at equal angles: half-open arcs [s, e) touching at a point do not
-        // overlap.
-        events.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-        let mut count = always as i64;
-        let mut fewest = if events.is_empty() {
-            always
-        } else {
-            usize::MAX
-        };
-        let mut out: Vec<(f64, f64)> = Vec::new();
-        let mut cursor = 0.0;
-        let mut idx = 0;
-        while cursor < TAU {
-            while idx < events.len() && events[idx].0 <= cursor {
-                count += events[idx].1 as i64;
-                idx += 1;
+        let (set, fewest) = sweep(events, always, k);
+        (set, total / TAU, fewest)
+    }
+
+    /// Time-average number of `arcs` (centre, half-width) covering a point: their total
+    /// measure / 2π, summed exactly as [`ArcSet::at_least`] sums it.
+    pub fn mean_cover(arcs: &[(f64, f64)]) -> f64 {
+        let mut total = 0.0;
+        for &(c, h) in arcs {
+            let (pieces, n) = centred_pieces(c, h);
+            total += measure_of(&pieces[..n]);
+        }
+        total / TAU
+    }
+
+    /// The set covered by at least `k` (≥ 1) of `sets`; for `k = 1` their union.
+    pub fn covered_by_at_least(sets: &[&ArcSet], k: usize) -> Self {
+        let mut events = Vec::with_capacity(sets.iter().map(|s| 2 * s.arcs.len()).sum());
+        let mut always = 0usize;
+        for set in sets {
+            if set.arcs == [(0.0, TAU)] {
+                always += 1;
+                continue;
             }
-            let next = if idx < events.len() {
-                events[idx].0
-            } else {
-                TAU
-            };
-            if next > cursor {
-                fewest = fewest.min(count.max(0) as usize);
-                if count >= k as i64 {
-                    match out.last_mut() {
-                        Some(last) if last.1 == cursor => last.1 = next,
-                        _ => out.push((cursor, next)),
-                    }
+            for &(s, e) in &set.arcs {
+                events.push((s, 1));
+                events.push((e, -1));
+            }
+        }
+        sweep(&mut events, always, k.max(1)).0
+    }
+
+    /// The set of the steps [i·2π/n, (i+1)·2π/n) of the circle for which `blocked` yields
+    /// true (`n` values, in order); runs of consecutive steps are single arcs.
+    pub fn from_steps(blocked: impl IntoIterator<Item = bool>, n: usize) -> Self {
+        let h = TAU / n as f64;
+        let edge = |i: usize| if i >= n { TAU } else { i as f64 * h };
+        let mut arcs: Vec<(f64, f64)> = Vec::new();
+        let mut run_start = None;
+        for (i, b) in blocked.into_iter().take(n).enumerate() {
+            match (b, run_start) {
+                (true, None) => run_start = Some(i),
+                (false, Some(s)) => {
+                    arcs.push((edge(s), edge(i)));
+                    run_start = None;
+                }
+                _ => {}
+            }
+        }
+        if let Some(s) = run_start {
+            arcs.push((edge(s), TAU));
+        }
+        Self { arcs }
+    }
+
+    /// The union with another set.
+    pub fn union(&self, other: &ArcSet) -> Self {
+        Self::covered_by_at_least(&[self, other], 1)
+    }
+}
+
+/// The pieces of [`ArcSet::centred`] (one, or two for an arc through 0) and how many there are.
+fn centred_pieces(centre: f64, half_width: f64) -> ([(f64, f64); 2], usize) {
+    if half_width >= std::f64::consts::PI {
+        return ([(0.0, TAU), (0.0, 0.0)], 1);
+    }
+    if half_width <= 0.0 {
+        return ([(0.0, 0.0); 2], 0);
+    }
+    let start = (centre - half_width).rem_euclid(TAU);
+    let end = start + 2.0 * half_width;
+    if end <= TAU {
+        ([(start, end), (0.0, 0.0)], 1)
+    } else {
+        ([(0.0, end - TAU), (start, TAU)], 2)
+    }
+}
+
+/// Total length of sorted arcs, summed in order (as [`ArcSet::measure`]).
+fn measure_of(arcs: &[(f64, f64)]) -> f64 {
+    arcs.iter().map(|(a, b)| b - a).sum()
+}
+
+/// Sweeps start (+1) and end (−1) events over [0, 2π) with `always` arcs covering the whole
+/// circle: the set where at least `k` overlap and the fewest overlapping anywhere.
+fn sweep(events: &mut [(f64, i32)], always: usize, k: usize) -> (ArcSet, usize) {
+    // Ends before starts at equal angles: half-open arcs [s, e) touching at a point do not
+    // overlap.
+    events.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    let mut count = always as i64;
+    let mut fewest = if events.is_empty() {
+        always
+    } else {
+        usize::MAX
+    };
+    let mut out: Vec<(f64, f64)> = Vec::new();
+    let mut cursor = 0.0;
+    let mut idx = 0;
+    while cursor < TAU {
+        while idx < events.len() && events[idx].0 <= cursor {
+            count += events[idx].1 as i64;
+            idx += 1;
+        }
+        let next = if idx < events.len() {
+            events[idx].0
+        } else {
+            TAU
+        };
+        if next > cursor {
+            fewest = fewest.min(count.max(0) as usize);
+            if count >= k as i64 {
+                match out.last_mut() {
+                    Some(last) if last.1 == cursor => last.1 = next,
+                    _ => out.push((cursor, next)),
                 }
             }
-            cursor = next;
         }
-        (Self { arcs: out }, total / TAU, fewest)
+        cursor = next;
     }
+    (ArcSet { arcs: out }, fewest)
 }
 
 #[cfg(test)]
@@ -212,5 +295,53 @@ mod tests {
         assert!((c - 1.0).abs() < 1e-15 && (h - PI / 3.0).abs() < 1e-12);
         assert!(cosine_arc(0.2, 0.5, 1.0, 0.8).is_none());
         assert_eq!(cosine_arc(0.2, 0.5, 1.0, -0.4).unwrap().1, PI);
+    }
+
+    fn old_union(a: &ArcSet, b: &ArcSet) -> ArcSet {
+        a.complement().intersect(&b.complement()).complement()
+    }
+
+    /// The sweep union is exactly (bit for bit) the complement-of-intersection union it
+    /// replaced, on random sets with touching, nested, wrapping and full arcs.
+    #[test]
+    fn sweep_union_equals_complement_union() {
+        let mut x = 12345u64;
+        let mut uniform = || {
+            x = x.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1);
+            (x >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for _ in 0..2000 {
+            let mut sets = Vec::new();
+            for _ in 0..3 {
+                let mut s = ArcSet::empty();
+                for _ in 0..(uniform() * 4.0) as usize {
+                    let c = uniform() * TAU;
+                    let h = if uniform() < 0.05 { PI } else { uniform() * 1.5 };
+                    s = old_union(&s, &ArcSet::centred(c, h));
+                }
+                sets.push(s);
+            }
+            let (a, b, c) = (&sets[0], &sets[1], &sets[2]);
+            assert_eq!(a.union(b), old_union(a, b));
+            assert_eq!(a.union(a), old_union(a, a));
+            assert_eq!(
+                ArcSet::covered_by_at_least(&[a, b, c], 1),
+                old_union(&old_union(a, b), c)
+            );
+            // At least two of three: (a∩b) ∪ (a∩c) ∪ (b∩c), in measure.
+            let two = ArcSet::covered_by_at_least(&[a, b, c], 2);
+            let direct = old_union(&old_union(&a.intersect(b), &a.intersect(c)), &b.intersect(c));
+            assert!((two.measure() - direct.measure()).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn steps_merge_into_runs() {
+        let n = 8;
+        let h = TAU / n as f64;
+        let s = ArcSet::from_steps([true, true, false, false, true, false, true, true], n);
+        assert_eq!(s.arcs(), &[(0.0, 2.0 * h), (4.0 * h, 5.0 * h), (6.0 * h, TAU)]);
+        assert_eq!(ArcSet::from_steps([true; 8], n), ArcSet::full());
+        assert_eq!(ArcSet::from_steps([false; 8], n), ArcSet::empty());
     }
 }

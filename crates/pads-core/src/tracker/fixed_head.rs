@@ -13,7 +13,12 @@
 //! the spacecraft's position.
 //!
 //! A head is available where ≥ `min_stars` stars are in its field and no exclusion applies;
-//! outages are the rest. Its measurement is a full attitude with noise-equivalent angles
+//! outages are the rest, and their time is split by cause ([`OutageTimes`]).
+//!
+//! The work is split so that many boresights on one orbit share it (the mounting map,
+//! [`crate::mounting`]): [`OrbitStars`] holds the stars in the orbit plane's terms (optionally
+//! indexed by orbit latitude), [`OrbitExclusions`] the sun, the earth and the moon track;
+//! [`head_availability`] is the one-boresight use of the same two. Its measurement is a full attitude with noise-equivalent angles
 //! `nea_cross_arcsec` (about each axis across the boresight) and `nea_roll_arcsec` (about it),
 //! once every `update_period_s` while available.
 
@@ -24,7 +29,7 @@ use crate::catalog::PreparedCatalog;
 use crate::orbit::Orbit;
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
-use std::f64::consts::TAU;
+use std::f64::consts::{FRAC_PI_2, TAU};
 
 /// Orbit-angle step of the moon test, degrees (the moon moves 0.55° per hour; at GEO one step is
 /// 2 minutes).
@@ -123,6 +128,8 @@ pub struct HeadAvailability {
     pub min_stars_in_fov: usize,
     /// Outages, in orbit order (one through the ascending node is split in two).
     pub outages: Vec<Outage>,
+    /// Outage time by cause over the orbit, s.
+    pub outage_by_cause: OutageTimes,
     /// Longest outage, s (an outage through the node counts as one).
     pub max_outage_s: f64,
     /// Update times over one orbit, s from the ascending node.
@@ -142,12 +149,32 @@ pub struct FixedHeadAvailability {
     pub max_combined_outage_s: f64,
 }
 
+/// Outage time of one orbit by cause, s. Each instant of an outage is charged to the first
+/// cause that applies in the order earth, sun, moon, too few stars (the order of
+/// [`Outage::cause`]), so the four add up to the orbit's outage time.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct OutageTimes {
+    /// Within the sun exclusion, s.
+    pub sun_s: f64,
+    /// Within the earth limb plus margin, s.
+    pub earth_s: f64,
+    /// Within the moon exclusion (and not the sun's), s.
+    pub moon_s: f64,
+    /// Fewer than `min_stars` stars in the field, no exclusion applying, s.
+    pub too_few_stars_s: f64,
+}
+
 /// (A, R, φ) with s·u(α) = A + R cos(α − φ) for a body-fixed direction b and inertial s.
 fn cone_coefficients(orbit: &Orbit, b: &Vector3<f64>, s: &Vector3<f64>) -> (f64, f64, f64) {
     let n = orbit.normal();
     let node = orbit.ascending_node();
     let m = n.cross(&node);
-    let (sn, s_node, sm) = (s.dot(&n), s.dot(&node), s.dot(&m));
+    cone_from_projections(b, s.dot(&n), s.dot(&node), s.dot(&m))
+}
+
+/// (A, R, φ) of [`cone_coefficients`] from s·n, s·N and s·(n × N).
+#[inline(always)]
+fn cone_from_projections(b: &Vector3<f64>, sn: f64, s_node: f64, sm: f64) -> (f64, f64, f64) {
     let p = -b.z * s_node - b.x * sm;
     let q = b.x * s_node - b.z * sm;
     (b.y * sn, p.hypot(q), q.atan2(p))
@@ -177,6 +204,345 @@ fn longest_circular_gap(outages: &ArcSet) -> f64 {
     longest
 }
 
+/// The stars of a prepared catalog in the terms of one orbit plane, prepared once for every
+/// boresight evaluated on that orbit: for each star brighter than a magnitude limit (in the
+/// catalog's magnitude order) s·n, s·N and s·(n × N), from which each boresight's field
+/// crossings follow in closed form.
+///
+/// A boresight b sweeps the cone s·n = b_y about the orbit normal, so a star of orbit latitude
+/// δ_s = asin(s·n) can enter a field of half-angle h only if |δ_s − asin(b_y)| ≤ h. With
+/// [`OrbitStars::indexed`] the stars are also sorted by s·n, and a boresight's candidates are
+/// the band found by two binary searches (a margin of 1e-6 rad keeps every star the full scan
+/// would find); the candidates are then taken in catalog order, so the arcs, and every figure
+/// built from them, are exactly the full scan's.
+#[derive(Debug, Clone)]
+pub struct OrbitStars {
+    sn: Vec<f64>,
+    s_node: Vec<f64>,
+    sm: Vec<f64>,
+    mag: Vec<f64>,
+    /// (s·n, entry) sorted by s·n, when indexed.
+    band: Option<Vec<(f64, u32)>>,
+}
+
+/// Margin of the star band of [`OrbitStars`], radians (far above rounding, far below any field).
+const BAND_MARGIN_RAD: f64 = 1e-6;
+
+impl OrbitStars {
+    /// The stars of `catalog` with magnitude ≤ `mag_limit` on `orbit`, scanned in full for each
+    /// boresight (for one or a few boresights).
+    pub fn new(orbit: &Orbit, catalog: &PreparedCatalog<'_>, mag_limit: f64) -> Self {
+        let n = orbit.normal();
+        let node = orbit.ascending_node();
+        let m = n.cross(&node);
+        let count = catalog.count_brighter_than(mag_limit);
+        let mut out = Self {
+            sn: Vec::with_capacity(count),
+            s_node: Vec::with_capacity(count),
+            sm: Vec::with_capacity(count),
+            mag: catalog.mag[..count].to_vec(),
+            band: None,
+        };
+        for k in 0..count {
+            let s = catalog.unit(k);
+            out.sn.push(s.dot(&n));
+            out.s_node.push(s.dot(&node));
+            out.sm.push(s.dot(&m));
+        }
+        out
+    }
+
+    /// [`OrbitStars::new`] with the band index, for many boresights (a mounting map).
+    pub fn indexed(orbit: &Orbit, catalog: &PreparedCatalog<'_>, mag_limit: f64) -> Self {
+        let mut out = Self::new(orbit, catalog, mag_limit);
+        let mut band: Vec<(f64, u32)> = out
+            .sn
+            .iter()
+            .enumerate()
+            .map(|(k, &d)| (d, k as u32))
+            .collect();
+        band.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        out.band = Some(band);
+        out
+    }
+
+    /// The field crossings of a head with boresight `b` (unit): every star's arc as (centre,
+    /// half-width), in catalog order, into `arcs`.
+    fn arcs_into(
+        &self,
+        b: &Vector3<f64>,
+        head: &HeadConfig,
+        arcs: &mut Vec<(f64, f64)>,
+        candidates: &mut Vec<u32>,
+    ) {
+        let half_fov = (0.5 * head.fov_deg).to_radians();
+        let cos_half_fov = half_fov.cos();
+        let count = self.mag.partition_point(|&m| m <= head.mag_limit);
+        arcs.clear();
+        let mut push = |k: usize| {
+            let (a, r, phi) = cone_from_projections(b, self.sn[k], self.s_node[k], self.sm[k]);
+            if let Some(arc) = cosine_arc(a, r, phi, cos_half_fov) {
+                arcs.push(arc);
+            }
+        };
+        match &self.band {
+            None => (0..count).for_each(push),
+            Some(band) => {
+                let lat = b.y.clamp(-1.0, 1.0).asin();
+                let (lo, hi) = (
+                    lat - half_fov - BAND_MARGIN_RAD,
+                    lat + half_fov + BAND_MARGIN_RAD,
+                );
+                let lo = if lo <= -FRAC_PI_2 {
+                    f64::NEG_INFINITY
+                } else {
+                    lo.sin()
+                };
+                let hi = if hi >= FRAC_PI_2 {
+                    f64::INFINITY
+                } else {
+                    hi.sin()
+                };
+                let first = band.partition_point(|e| e.0 < lo);
+                let last = band.partition_point(|e| e.0 <= hi);
+                candidates.clear();
+                candidates.extend(
+                    band[first..last]
+                        .iter()
+                        .map(|e| e.1)
+                        .filter(|&k| (k as usize) < count),
+                );
+                candidates.sort_unstable();
+                candidates.iter().for_each(|&k| push(k as usize));
+            }
+        }
+    }
+
+    /// Where a head with boresight `b` (unit) has at least `min_stars` stars in its field, the
+    /// time-average number and the fewest. With `sets = false` only the mean is computed (the
+    /// set is empty and the fewest 0): for boresights the earth blinds anyway.
+    pub fn coverage(
+        &self,
+        b: &Vector3<f64>,
+        head: &HeadConfig,
+        sets: bool,
+        scratch: &mut HeadScratch,
+    ) -> StarCoverage {
+        self.arcs_into(b, head, &mut scratch.arcs, &mut scratch.candidates);
+        if sets {
+            let (enough, mean, fewest) =
+                ArcSet::at_least_with(&scratch.arcs, head.min_stars, &mut scratch.events);
+            StarCoverage {
+                enough,
+                mean_stars_in_fov: mean,
+                min_stars_in_fov: fewest,
+            }
+        } else {
+            StarCoverage {
+                enough: ArcSet::empty(),
+                mean_stars_in_fov: ArcSet::mean_cover(&scratch.arcs),
+                min_stars_in_fov: 0,
+            }
+        }
+    }
+}
+
+/// Reusable buffers of [`OrbitStars::coverage`].
+#[derive(Debug, Clone, Default)]
+pub struct HeadScratch {
+    arcs: Vec<(f64, f64)>,
+    candidates: Vec<u32>,
+    events: Vec<(f64, i32)>,
+}
+
+/// Where a head sees enough stars over one orbit.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StarCoverage {
+    /// Orbit angles with at least `min_stars` stars in the field.
+    pub enough: ArcSet,
+    /// Time-averaged number of stars in the field.
+    pub mean_stars_in_fov: f64,
+    /// Fewest stars in the field anywhere on the orbit.
+    pub min_stars_in_fov: usize,
+}
+
+/// The sun, the earth and the moon over one orbit: the orbit, the sun direction (fixed over the
+/// orbit) and, for a run with an epoch and a moon exclusion, the moon seen from the spacecraft
+/// with the orbit frame at the middle of each [`MOON_STEP_DEG`] step, computed once for every
+/// boresight.
+#[derive(Debug, Clone)]
+pub struct OrbitExclusions {
+    orbit: Orbit,
+    sun: Vector3<f64>,
+    /// (x_r, y_r, z_r, moon direction) at each step's middle.
+    moon: Option<Vec<[Vector3<f64>; 4]>>,
+}
+
+impl OrbitExclusions {
+    /// The exclusions of `orbit` with the sun at `sun`; the moon track when `with_moon` and an
+    /// epoch (of orbit angle 0) are given.
+    pub fn new(orbit: &Orbit, sun: &Vector3<f64>, epoch: Option<&Epoch>, with_moon: bool) -> Self {
+        let moon = match (with_moon, epoch) {
+            (true, Some(e)) => {
+                let w0 = orbit.rate_rad_s();
+                let steps = (360.0 / MOON_STEP_DEG).round() as usize;
+                let h = TAU / steps as f64;
+                Some(
+                    (0..steps)
+                        .map(|i| {
+                            let alpha = (i as f64 + 0.5) * h;
+                            let t = e.plus_seconds(alpha / w0);
+                            let moon_km = moon::moon_direction(&t) * moon::moon_distance_km(&t);
+                            let dir = (moon_km - orbit.zenith_at(alpha) * orbit.radius_km)
+                                .normalize();
+                            let [x, y, z] = orbit.reference_frame_at(alpha);
+                            [x, y, z, dir]
+                        })
+                        .collect(),
+                )
+            }
+            _ => None,
+        };
+        Self {
+            orbit: *orbit,
+            sun: *sun,
+            moon,
+        }
+    }
+
+    /// The orbit.
+    pub fn orbit(&self) -> &Orbit {
+        &self.orbit
+    }
+
+    /// A head's availability over the orbit, from its star coverage on the same orbit.
+    pub fn head_orbit(&self, b: &Vector3<f64>, head: &HeadConfig, stars: StarCoverage) -> HeadOrbit {
+        let orbit = &self.orbit;
+        // Sun: excluded where s·u > cos(exclusion).
+        let (a, r, phi) = cone_coefficients(orbit, b, &self.sun);
+        let sun_arc = cosine_arc(a, r, phi, head.sun_exclusion_deg.to_radians().cos())
+            .map_or_else(ArcSet::empty, |(c, h)| ArcSet::centred(c, h));
+        // Earth: the boresight's angle from nadir (+z_r) is fixed.
+        let nadir_angle_deg = b.z.clamp(-1.0, 1.0).acos().to_degrees();
+        let earth_blocked =
+            nadir_angle_deg < orbit.earth_angular_radius_deg() + head.earth_margin_deg;
+        // Moon: sampled at each step's middle; runs of blocked steps are whole arcs.
+        let moon_set = match (head.moon_exclusion_deg, &self.moon) {
+            (Some(excl), Some(track)) => {
+                let cos_excl = excl.to_radians().cos();
+                ArcSet::from_steps(
+                    track
+                        .iter()
+                        .map(|[x, y, z, dir]| (x * b.x + y * b.y + z * b.z).dot(dir) > cos_excl),
+                    track.len(),
+                )
+            }
+            _ => ArcSet::empty(),
+        };
+        let available = if earth_blocked {
+            ArcSet::empty()
+        } else {
+            stars
+                .enough
+                .intersect(&sun_arc.complement())
+                .intersect(&moon_set.complement())
+        };
+        HeadOrbit {
+            rate_rad_s: orbit.rate_rad_s(),
+            available,
+            earth_blocked,
+            sun_arc,
+            moon_set,
+            stars,
+        }
+    }
+}
+
+/// One head's availability over one orbit, as sets of orbit angle.
+#[derive(Debug, Clone, PartialEq)]
+pub struct HeadOrbit {
+    /// Orbit rate ω₀, rad/s.
+    pub rate_rad_s: f64,
+    /// Orbit angles with an attitude.
+    pub available: ArcSet,
+    /// Whether the earth blinds the boresight all orbit.
+    pub earth_blocked: bool,
+    /// Orbit angles within the sun exclusion.
+    pub sun_arc: ArcSet,
+    /// Orbit angles within the moon exclusion (sampled steps).
+    pub moon_set: ArcSet,
+    /// The star coverage.
+    pub stars: StarCoverage,
+}
+
+impl HeadOrbit {
+    /// Fraction of the orbit with an attitude.
+    pub fn available_fraction(&self) -> f64 {
+        self.available.measure() / TAU
+    }
+
+    /// Longest outage, s (an outage through the node counts as one).
+    pub fn max_outage_s(&self) -> f64 {
+        longest_circular_gap(&self.available.complement()) / self.rate_rad_s
+    }
+
+    /// The outage intervals in orbit order, with the cause at each one's middle.
+    pub fn outages(&self) -> Vec<Outage> {
+        let w0 = self.rate_rad_s;
+        self.available
+            .complement()
+            .arcs()
+            .iter()
+            .map(|&(s, e)| {
+                let mid = 0.5 * (s + e);
+                let cause = if self.earth_blocked {
+                    OutageCause::Earth
+                } else if self.sun_arc.contains(mid) {
+                    OutageCause::Sun
+                } else if self.moon_set.contains(mid) {
+                    OutageCause::Moon
+                } else {
+                    OutageCause::TooFewStars
+                };
+                Outage {
+                    start_deg: s.to_degrees(),
+                    end_deg: e.to_degrees(),
+                    start_s: s / w0,
+                    duration_s: (e - s) / w0,
+                    cause,
+                }
+            })
+            .collect()
+    }
+
+    /// Outage time by cause (see [`OutageTimes`]).
+    pub fn outage_times(&self) -> OutageTimes {
+        let w0 = self.rate_rad_s;
+        if self.earth_blocked {
+            return OutageTimes {
+                earth_s: TAU / w0,
+                ..OutageTimes::default()
+            };
+        }
+        let not_sun = self.sun_arc.complement();
+        // `+ 0.0`: an empty set's measure is −0.0.
+        let time = |set: &ArcSet| set.measure() / w0 + 0.0;
+        OutageTimes {
+            sun_s: time(&self.sun_arc),
+            earth_s: 0.0,
+            moon_s: time(&self.moon_set.intersect(&not_sun)),
+            too_few_stars_s: time(
+                &self
+                    .stars
+                    .enough
+                    .complement()
+                    .intersect(&not_sun)
+                    .intersect(&self.moon_set.complement()),
+            ),
+        }
+    }
+}
+
 /// Availability of one head.
 pub fn head_availability(
     orbit: &Orbit,
@@ -186,98 +552,42 @@ pub fn head_availability(
     epoch: Option<&Epoch>,
     catalog: &PreparedCatalog<'_>,
 ) -> (HeadAvailability, ArcSet) {
-    let b = head.boresight();
-    let w0 = orbit.rate_rad_s();
-    let cos_half_fov = (0.5 * head.fov_deg).to_radians().cos();
-    let count = catalog.count_brighter_than(head.mag_limit);
-    let arcs: Vec<(f64, f64)> = (0..count)
-        .filter_map(|k| {
-            let (a, r, phi) = cone_coefficients(orbit, &b, &catalog.unit(k));
-            cosine_arc(a, r, phi, cos_half_fov)
-        })
-        .collect();
-    let (enough, mean_stars, fewest) = ArcSet::at_least(&arcs, head.min_stars);
+    let stars = OrbitStars::new(orbit, catalog, head.mag_limit);
+    let exclusions = OrbitExclusions::new(orbit, sun, epoch, head.moon_exclusion_deg.is_some());
+    head_availability_on(&stars, &exclusions, head, index, &mut HeadScratch::default())
+}
 
-    // Sun: excluded where s·u > cos(exclusion).
-    let (a, r, phi) = cone_coefficients(orbit, &b, sun);
-    let sun_arc = cosine_arc(a, r, phi, head.sun_exclusion_deg.to_radians().cos())
-        .map_or_else(ArcSet::empty, |(c, h)| ArcSet::centred(c, h));
-    // Earth: the boresight's angle from nadir (+z_r) is fixed.
-    let nadir_angle_deg = b.z.clamp(-1.0, 1.0).acos().to_degrees();
-    let earth_blocked = nadir_angle_deg < orbit.earth_angular_radius_deg() + head.earth_margin_deg;
-    // Moon: sampled.
-    let moon_set = match (head.moon_exclusion_deg, epoch) {
-        (Some(excl), Some(e)) => {
-            let cos_excl = excl.to_radians().cos();
-            let steps = (360.0 / MOON_STEP_DEG).round() as usize;
-            let h = TAU / steps as f64;
-            let mut blocked = ArcSet::empty();
-            for i in 0..steps {
-                let alpha = (i as f64 + 0.5) * h;
-                let t = e.plus_seconds(alpha / w0);
-                let moon_km = moon::moon_direction(&t) * moon::moon_distance_km(&t);
-                let dir = (moon_km - orbit.zenith_at(alpha) * orbit.radius_km).normalize();
-                if boresight_inertial(orbit, &b, alpha).dot(&dir) > cos_excl {
-                    blocked = union(&blocked, &ArcSet::centred(alpha, 0.5 * h));
-                }
-            }
-            blocked
-        }
-        _ => ArcSet::empty(),
-    };
-    let available = if earth_blocked {
-        ArcSet::empty()
-    } else {
-        enough
-            .intersect(&sun_arc.complement())
-            .intersect(&moon_set.complement())
-    };
-    let outage_set = available.complement();
-    let outages = outage_set
-        .arcs()
-        .iter()
-        .map(|&(s, e)| {
-            let mid = 0.5 * (s + e);
-            let cause = if earth_blocked {
-                OutageCause::Earth
-            } else if sun_arc.contains(mid) {
-                OutageCause::Sun
-            } else if moon_set.contains(mid) {
-                OutageCause::Moon
-            } else {
-                OutageCause::TooFewStars
-            };
-            Outage {
-                start_deg: s.to_degrees(),
-                end_deg: e.to_degrees(),
-                start_s: s / w0,
-                duration_s: (e - s) / w0,
-                cause,
-            }
-        })
-        .collect();
-    let period = orbit.period_s();
+/// Availability of one head from an orbit's prepared stars and exclusions.
+pub fn head_availability_on(
+    stars: &OrbitStars,
+    exclusions: &OrbitExclusions,
+    head: &HeadConfig,
+    index: usize,
+    scratch: &mut HeadScratch,
+) -> (HeadAvailability, ArcSet) {
+    let b = head.boresight();
+    let cover = stars.coverage(&b, head, true, scratch);
+    let ho = exclusions.head_orbit(&b, head, cover);
+    let w0 = ho.rate_rad_s;
+    let period = exclusions.orbit().period_s();
     let n_updates = (period / head.update_period_s).ceil() as usize;
     let update_times_s = (0..n_updates)
         .map(|j| j as f64 * head.update_period_s)
-        .filter(|&t| t < period && available.contains(t * w0))
+        .filter(|&t| t < period && ho.available.contains(t * w0))
         .collect();
     (
         HeadAvailability {
             head: index,
-            available_fraction: available.measure() / TAU,
-            mean_stars_in_fov: mean_stars,
-            min_stars_in_fov: fewest,
-            outages,
-            max_outage_s: longest_circular_gap(&outage_set) / w0,
+            available_fraction: ho.available_fraction(),
+            mean_stars_in_fov: ho.stars.mean_stars_in_fov,
+            min_stars_in_fov: ho.stars.min_stars_in_fov,
+            outages: ho.outages(),
+            outage_by_cause: ho.outage_times(),
+            max_outage_s: ho.max_outage_s(),
             update_times_s,
         },
-        available,
+        ho.available,
     )
-}
-
-fn union(a: &ArcSet, b: &ArcSet) -> ArcSet {
-    a.complement().intersect(&b.complement()).complement()
 }
 
 /// Availability of every head and of the heads combined.
@@ -288,11 +598,16 @@ pub fn availability(
     epoch: Option<&Epoch>,
     catalog: &PreparedCatalog<'_>,
 ) -> FixedHeadAvailability {
+    let mag_limit = heads.iter().map(|h| h.mag_limit).fold(f64::NEG_INFINITY, f64::max);
+    let stars = OrbitStars::new(orbit, catalog, mag_limit);
+    let with_moon = heads.iter().any(|h| h.moon_exclusion_deg.is_some());
+    let exclusions = OrbitExclusions::new(orbit, sun, epoch, with_moon);
+    let mut scratch = HeadScratch::default();
     let mut any = ArcSet::empty();
     let mut out = Vec::with_capacity(heads.len());
     for (i, h) in heads.iter().enumerate() {
-        let (ha, set) = head_availability(orbit, h, i, sun, epoch, catalog);
-        any = union(&any, &set);
+        let (ha, set) = head_availability_on(&stars, &exclusions, h, i, &mut scratch);
+        any = any.union(&set);
         out.push(ha);
     }
     FixedHeadAvailability {
@@ -339,6 +654,7 @@ mod tests {
         let b = head.boresight();
         let steps = 20_000;
         let mut agree = 0;
+        let (mut sun_samples, mut star_samples) = (0usize, 0usize);
         for i in 0..steps {
             let alpha = (i as f64 + 0.5) * TAU / steps as f64;
             let u = boresight_inertial(&orbit, &b, alpha);
@@ -352,7 +668,23 @@ mod tests {
             if direct == available.contains(alpha) {
                 agree += 1;
             }
+            if !sun_ok {
+                sun_samples += 1;
+            } else if in_fov < 2 {
+                star_samples += 1;
+            }
         }
+        // Outage time by cause (earth, sun, moon, stars in that order) against the sampled
+        // causes: within a sample per arc end.
+        let period = orbit.period_s();
+        let tol = (2 * (ha.outages.len() + 2)) as f64 / steps as f64;
+        let times = ha.outage_by_cause;
+        assert!((times.sun_s / period - sun_samples as f64 / steps as f64).abs() <= tol);
+        assert!((times.too_few_stars_s / period - star_samples as f64 / steps as f64).abs() <= tol);
+        assert!(times.sun_s > 0.0 && times.too_few_stars_s > 0.0, "{times:?}");
+        assert_eq!((times.earth_s, times.moon_s), (0.0, 0.0));
+        let sum = times.sun_s + times.earth_s + times.moon_s + times.too_few_stars_s;
+        assert!((sum / period + ha.available_fraction - 1.0).abs() < 1e-9);
         // Disagreement only within a sampling step of an arc end: a handful of samples.
         assert!(
             steps - agree <= 2 * (ha.outages.len() + 2),
@@ -361,7 +693,6 @@ mod tests {
         );
         assert!(ha.available_fraction > 0.0 && ha.available_fraction <= 1.0);
         let outage_total: f64 = ha.outages.iter().map(|o| o.duration_s).sum();
-        let period = orbit.period_s();
         assert!((outage_total / period + ha.available_fraction - 1.0).abs() < 1e-9);
         for t in &ha.update_times_s {
             assert!(available.contains(t * orbit.rate_rad_s()));
@@ -399,5 +730,83 @@ mod tests {
         assert!((r.heads[0].mean_stars_in_fov - 2.0).abs() < 1e-12);
         assert_eq!(r.heads[0].min_stars_in_fov, 2);
         assert!(r.heads[0].outages.is_empty());
+    }
+
+    /// The moon test samples every [`MOON_STEP_DEG`]: a passage of the moon through the
+    /// exclusion is one outage as long as its run of blocked steps (the union of per-step
+    /// arcs it replaced left 1e-14 rad slivers of "availability" between steps, so a 700 s moon
+    /// outage was reported as 21 outages of ≤ 39 s). Compared with a direct count of blocked
+    /// steps; exact up to rounding of the step edges.
+    #[test]
+    fn a_moon_passage_is_one_outage() {
+        let orbit = Orbit::circular(6878.137, 97.4, 0.0);
+        let epoch = Epoch::parse_iso8601("2026-06-21T06:00:00Z").unwrap();
+        let head = HeadConfig {
+            boresight_body: [-0.6, 0.2, -0.7],
+            mag_limit: 5.0,
+            moon_exclusion_deg: Some(30.0),
+            ..HeadConfig::example()
+        };
+        let cat = Catalog::hipparcos();
+        let prepared = cat.prepare(Some(&epoch));
+        let sun = crate::astro::sun::sun_direction(&epoch);
+        let (ha, _) = head_availability(&orbit, &head, 0, &sun, Some(&epoch), &prepared);
+        let steps = (360.0 / MOON_STEP_DEG).round() as usize;
+        let h = TAU / steps as f64;
+        let b = head.boresight();
+        let blocked: Vec<bool> = (0..steps)
+            .map(|i| {
+                let alpha = (i as f64 + 0.5) * h;
+                let t = epoch.plus_seconds(alpha / orbit.rate_rad_s());
+                let moon_km = moon::moon_direction(&t) * moon::moon_distance_km(&t);
+                let dir = (moon_km - orbit.zenith_at(alpha) * orbit.radius_km).normalize();
+                boresight_inertial(&orbit, &b, alpha).dot(&dir) > 30f64.to_radians().cos()
+            })
+            .collect();
+        let runs = (0..steps)
+            .filter(|&i| blocked[i] && !blocked[(i + steps - 1) % steps])
+            .count();
+        let n_blocked = blocked.iter().filter(|&&x| x).count();
+        assert!(n_blocked > 10, "the case must have a moon passage");
+        let moon: Vec<&Outage> = ha
+            .outages
+            .iter()
+            .filter(|o| o.cause == OutageCause::Moon)
+            .collect();
+        assert_eq!(moon.len(), runs);
+        let moon_s: f64 = moon.iter().map(|o| o.duration_s).sum();
+        let expected_s = n_blocked as f64 * h / orbit.rate_rad_s();
+        assert!((moon_s - expected_s).abs() < 1e-9, "{moon_s} vs {expected_s}");
+        assert!((ha.outage_by_cause.moon_s - expected_s).abs() < 1e-9);
+        assert!((ha.max_outage_s - expected_s).abs() < 1e-9);
+    }
+
+    /// The band index finds exactly the stars the full scan finds: every figure is equal (not
+    /// close) for boresights all over the sphere, fields of 1°–60°, and magnitude limits that
+    /// cut the prepared list.
+    #[test]
+    fn the_band_index_equals_the_full_scan() {
+        let orbit = Orbit::circular(7000.0, 51.6, 33.0);
+        let cat = Catalog::hipparcos();
+        let prepared = cat.prepare(None);
+        let full = OrbitStars::new(&orbit, &prepared, 6.5);
+        let indexed = OrbitStars::indexed(&orbit, &prepared, 6.5);
+        let mut scratch = HeadScratch::default();
+        for i in 0..200 {
+            let y = 1.0 - (2 * i + 1) as f64 / 200.0;
+            let r = (1.0 - y * y).sqrt();
+            let lon = i as f64 * 2.399_963;
+            let head = HeadConfig {
+                boresight_body: [r * lon.cos(), y, r * lon.sin()],
+                fov_deg: [1.0, 8.0, 20.0, 60.0][i % 4],
+                mag_limit: [4.0, 5.5, 6.5][i % 3],
+                min_stars: 1 + i % 4,
+                ..HeadConfig::example()
+            };
+            let b = head.boresight();
+            let a = full.coverage(&b, &head, true, &mut scratch);
+            let c = indexed.coverage(&b, &head, true, &mut scratch);
+            assert_eq!(a, c, "boresight {b:?}");
+        }
     }
 }
