@@ -48,6 +48,10 @@ enum Command {
     Calibration(commands::calibration::Args),
     /// The gimbal encoder readout simulator (report §2.2).
     Encoder(commands::encoder::Args),
+    /// A fixed head's availability over every body direction (where to mount a tracker).
+    MountMap(commands::mount_map::Args),
+    /// The best directions for 2–4 fixed heads: joint availability, runners-up, tolerances.
+    PlaceHeads(commands::place_heads::Args),
     /// Single-axis gimbal vs two-axis gimbal vs fixed heads on one scenario.
     Compare(commands::compare::Args),
     /// Render a chart as SVG.
@@ -72,6 +76,8 @@ fn main() -> ExitCode {
         Command::Budget(a) => commands::budget::run(a),
         Command::Calibration(a) => commands::calibration::run(a),
         Command::Encoder(a) => commands::encoder::run(a),
+        Command::MountMap(a) => commands::mount_map::run(a),
+        Command::PlaceHeads(a) => commands::place_heads::run(a),
         Command::Compare(a) => commands::compare::run(a),
         Command::Chart(a) => commands::chart::run(a),
         Command::Catalog(a) => commands::catalog::run(a),

@@ -15,6 +15,7 @@
 
 #![warn(missing_docs)]
 
+pub mod analysis;
 pub mod astro;
 pub mod availability;
 pub mod budget;
@@ -25,8 +26,13 @@ pub mod encoder;
 pub mod error;
 pub mod gyro;
 pub mod montecarlo;
+pub mod mounting;
 pub mod orbit;
 pub mod report1974;
+/// The validation rules (re-exported from the scenario module until they move to a leaf module).
+pub mod rules {
+    pub use crate::scenario::rules::*;
+}
 pub mod scenario;
 pub mod sweep;
 pub mod tracker;

@@ -24,6 +24,8 @@ pub const EARTH_RADIUS_1974_NMI: f64 = 3_440.0;
 pub const ALTITUDE_1974_NMI: f64 = 19_300.0;
 /// Geostationary radius with the corrected constants, km (sidereal-day period).
 pub const GEO_RADIUS_KM: f64 = 42_164.17;
+/// The earth's second zonal harmonic J₂ (EGM 96, unnormalised: −√5·C̄₂₀).
+pub const J2_EARTH: f64 = 1.082_626_68e-3;
 
 /// A circular orbit about the earth.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -87,6 +89,26 @@ impl Orbit {
     /// Angular radius of the earth seen from the orbit, ρ_E = asin(R_E/a), degrees.
     pub fn earth_angular_radius_deg(&self) -> f64 {
         (self.earth_radius_km / self.radius_km).asin().to_degrees()
+    }
+
+    /// Secular drift of the ascending node from the earth's oblateness,
+    /// dΩ/dt = −(3/2) J₂ (R_E/a)² ω₀ cos i, rad/s (circular orbit; Vallado eq. 9-41). A
+    /// sun-synchronous orbit is one where this equals the sun's mean motion, +0.9856°/day.
+    pub fn j2_node_rate_rad_s(&self) -> f64 {
+        let ratio = self.earth_radius_km / self.radius_km;
+        -1.5 * J2_EARTH
+            * ratio
+            * ratio
+            * self.rate_rad_s()
+            * self.inclination_deg.to_radians().cos()
+    }
+
+    /// The same orbit with its ascending node moved by `delta_deg` (wrapped to [0°, 360°)).
+    pub fn with_node_moved_deg(&self, delta_deg: f64) -> Self {
+        Self {
+            raan_deg: (self.raan_deg + delta_deg).rem_euclid(360.0),
+            ..*self
+        }
     }
 
     /// Unit orbit normal n (direction of r × v).
@@ -169,5 +191,22 @@ mod tests {
         assert!((v - expected).norm() < 1e-6);
         let [x, _, _] = o.reference_frame_at(a);
         assert!((x + expected).norm() < 1e-6);
+    }
+
+    /// The preset "sun-synchronous" orbit (500 km, 97.4°) drifts at the sun's mean motion,
+    /// 360°/365.2422 d = 0.98565°/day: 97.4° is the sun-synchronous inclination at 500 km to
+    /// the 0.1° it is given to (dΩ/di ≈ −0.0077°/day per 0.1°, so within 0.01°/day).
+    #[test]
+    fn sun_synchronous_node_rate() {
+        let o = Orbit::circular(EARTH_RADIUS_KM + 500.0, 97.4, 0.0);
+        let deg_per_day = o.j2_node_rate_rad_s().to_degrees() * 86_400.0;
+        assert!(
+            (deg_per_day - 360.0 / 365.2422).abs() < 0.01,
+            "{deg_per_day}"
+        );
+        // Prograde orbits regress: ISS-like 420 km, 51.6° ≈ −5.0°/day.
+        let iss = Orbit::circular(EARTH_RADIUS_KM + 420.0, 51.6, 0.0);
+        let iss_deg_per_day = iss.j2_node_rate_rad_s().to_degrees() * 86_400.0;
+        assert!((iss_deg_per_day + 5.0).abs() < 0.1, "{iss_deg_per_day}");
     }
 }

@@ -10,6 +10,8 @@ pub mod covariance;
 pub mod encoder;
 pub mod io_args;
 pub mod montecarlo;
+pub mod mount_map;
+pub mod place_heads;
 pub mod rules;
 pub mod scenario;
 pub mod seed_report;

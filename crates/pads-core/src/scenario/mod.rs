@@ -489,6 +489,7 @@ pub struct RuleSection {
 pub fn rule_sections() -> Vec<RuleSection> {
     let mut arguments: Vec<&'static FieldRule> = vec![&crate::sweep::SWEEP_DAYS];
     arguments.extend_from_slice(crate::montecarlo::RULES);
+    arguments.extend_from_slice(crate::mounting::RULES);
     vec![
         RuleSection {
             title: "Scenario document",
@@ -497,7 +498,7 @@ pub fn rule_sections() -> Vec<RuleSection> {
         },
         RuleSection {
             title: "Analysis arguments",
-            context: "`pads sweep --days`, `pads montecarlo --runs --seed`, and the same arguments of the wasm API",
+            context: "`pads sweep --days`, `pads montecarlo --runs --seed`, `pads mount-map` / `pads place-heads` (`--resolution-deg --dates --span-days --heads --min-separation-deg --exclude`), and the same arguments of the wasm API",
             rules: arguments,
         },
         RuleSection {

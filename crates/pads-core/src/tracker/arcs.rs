@@ -105,18 +105,17 @@ impl ArcSet {
     /// time-average of how many overlap (their total measure / 2π), and the fewest that
     /// overlap anywhere.
     pub fn at_least(arcs: &[(f64, f64)], k: usize) -> (Self, f64, usize) {
-        Self::at_least_with(arcs, k, &mut Vec::new())
+        Self::at_least_with(arcs, k, &mut SweepBuffers::default())
     }
 
-    /// [`ArcSet::at_least`] with a caller-owned event buffer (for loops over many boresights).
+    /// [`ArcSet::at_least`] with caller-owned buffers (for loops over many boresights).
     pub fn at_least_with(
         arcs: &[(f64, f64)],
         k: usize,
-        events: &mut Vec<(f64, i32)>,
+        buffers: &mut SweepBuffers,
     ) -> (Self, f64, usize) {
         let mut always = 0usize;
-        events.clear();
-        events.reserve(2 * arcs.len() + 2);
+        buffers.clear();
         let mut total = 0.0;
         for &(c, h) in arcs {
             let (pieces, n) = centred_pieces(c, h);
@@ -127,11 +126,10 @@ impl ArcSet {
                 continue;
             }
             for &(s, e) in pieces {
-                events.push((s, 1));
-                events.push((e, -1));
+                buffers.push(s, e);
             }
         }
-        let (set, fewest) = sweep(events, always, k);
+        let (set, fewest) = buffers.sweep(always, k);
         (set, total / TAU, fewest)
     }
 
@@ -148,7 +146,7 @@ impl ArcSet {
 
     /// The set covered by at least `k` (≥ 1) of `sets`; for `k = 1` their union.
     pub fn covered_by_at_least(sets: &[&ArcSet], k: usize) -> Self {
-        let mut events = Vec::with_capacity(sets.iter().map(|s| 2 * s.arcs.len()).sum());
+        let mut buffers = SweepBuffers::default();
         let mut always = 0usize;
         for set in sets {
             if set.arcs == [(0.0, TAU)] {
@@ -156,11 +154,10 @@ impl ArcSet {
                 continue;
             }
             for &(s, e) in &set.arcs {
-                events.push((s, 1));
-                events.push((e, -1));
+                buffers.push(s, e);
             }
         }
-        sweep(&mut events, always, k.max(1)).0
+        buffers.sweep(always, k.max(1)).0
     }
 
     /// The set of the steps [i·2π/n, (i+1)·2π/n) of the circle for which `blocked` yields
@@ -184,6 +181,26 @@ impl ArcSet {
             arcs.push((edge(s), TAU));
         }
         Self { arcs }
+    }
+
+    /// Length of the longest arc, an arc through 0 (stored as two pieces) counting as one,
+    /// radians (2π for the full circle, 0 for the empty set).
+    pub fn longest_wrapping_arc(&self) -> f64 {
+        let arcs = &self.arcs;
+        if arcs.is_empty() {
+            return 0.0;
+        }
+        if arcs.len() == 1 && arcs[0] == (0.0, TAU) {
+            return TAU;
+        }
+        let mut longest = arcs.iter().map(|(a, b)| b - a).fold(0.0, f64::max);
+        // Join the pieces through 0.
+        if let (Some(first), Some(last)) = (arcs.first(), arcs.last()) {
+            if first.0 == 0.0 && last.1 == TAU && arcs.len() > 1 {
+                longest = longest.max(first.1 + (TAU - last.0));
+            }
+        }
+        longest
     }
 
     /// The union with another set.
@@ -214,43 +231,110 @@ fn measure_of(arcs: &[(f64, f64)]) -> f64 {
     arcs.iter().map(|(a, b)| b - a).sum()
 }
 
-/// Sweeps start (+1) and end (−1) events over [0, 2π) with `always` arcs covering the whole
-/// circle: the set where at least `k` overlap and the fewest overlapping anywhere.
-fn sweep(events: &mut [(f64, i32)], always: usize, k: usize) -> (ArcSet, usize) {
-    // Ends before starts at equal angles: half-open arcs [s, e) touching at a point do not
-    // overlap.
-    events.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-    let mut count = always as i64;
-    let mut fewest = if events.is_empty() {
-        always
-    } else {
-        usize::MAX
-    };
-    let mut out: Vec<(f64, f64)> = Vec::new();
-    let mut cursor = 0.0;
-    let mut idx = 0;
-    while cursor < TAU {
-        while idx < events.len() && events[idx].0 <= cursor {
-            count += events[idx].1 as i64;
-            idx += 1;
-        }
-        let next = if idx < events.len() {
-            events[idx].0
+/// Buffers of the sweep over arc ends: the start and end angles, sorted separately.
+#[derive(Debug, Clone, Default)]
+pub struct SweepBuffers {
+    starts: Vec<f64>,
+    ends: Vec<f64>,
+    tmp: Vec<f64>,
+    counts: Vec<u32>,
+}
+
+impl SweepBuffers {
+    fn clear(&mut self) {
+        self.starts.clear();
+        self.ends.clear();
+    }
+
+    /// Adds the arc [s, e) (0 ≤ s < e ≤ 2π; −0 counts as 0).
+    fn push(&mut self, s: f64, e: f64) {
+        self.starts.push(s + 0.0);
+        self.ends.push(e + 0.0);
+    }
+
+    /// Sweeps the arcs pushed, with `always` more covering the whole circle: the set where at
+    /// least `k` overlap and the fewest overlapping anywhere. Every event at an angle is applied
+    /// before the arc that follows it is counted, so arcs [s, e) touching at a point do not
+    /// overlap.
+    fn sweep(&mut self, always: usize, k: usize) -> (ArcSet, usize) {
+        sort_angles(&mut self.starts, &mut self.tmp, &mut self.counts);
+        sort_angles(&mut self.ends, &mut self.tmp, &mut self.counts);
+        let (starts, ends) = (&self.starts, &self.ends);
+        let mut count = always as i64;
+        let mut fewest = if starts.is_empty() {
+            always
         } else {
-            TAU
+            usize::MAX
         };
-        if next > cursor {
-            fewest = fewest.min(count.max(0) as usize);
-            if count >= k as i64 {
-                match out.last_mut() {
-                    Some(last) if last.1 == cursor => last.1 = next,
-                    _ => out.push((cursor, next)),
+        let mut out: Vec<(f64, f64)> = Vec::new();
+        let mut cursor = 0.0;
+        let (mut i, mut j) = (0, 0);
+        while cursor < TAU {
+            while i < starts.len() && starts[i] <= cursor {
+                count += 1;
+                i += 1;
+            }
+            while j < ends.len() && ends[j] <= cursor {
+                count -= 1;
+                j += 1;
+            }
+            let next = starts
+                .get(i)
+                .copied()
+                .unwrap_or(TAU)
+                .min(ends.get(j).copied().unwrap_or(TAU));
+            if next > cursor {
+                fewest = fewest.min(count.max(0) as usize);
+                if count >= k as i64 {
+                    match out.last_mut() {
+                        Some(last) if last.1 == cursor => last.1 = next,
+                        _ => out.push((cursor, next)),
+                    }
                 }
             }
+            cursor = next;
         }
-        cursor = next;
+        (ArcSet { arcs: out }, fewest)
     }
-    (ArcSet { arcs: out }, fewest)
+}
+
+/// Sorts angles in [0, 2π] ascending: a counting pass into about as many equal buckets as
+/// values (x ↦ ⌊x·B/2π⌋ is monotone, so buckets are in order), then insertion sort, which
+/// only has to fix the order inside buckets — linear time for the spread-out arc ends.
+fn sort_angles(v: &mut Vec<f64>, tmp: &mut Vec<f64>, counts: &mut Vec<u32>) {
+    let n = v.len();
+    if n < 64 {
+        v.sort_unstable_by(f64::total_cmp);
+        return;
+    }
+    let buckets = n.next_power_of_two();
+    let scale = buckets as f64 / TAU;
+    let bucket = |x: f64| ((x * scale) as usize).min(buckets - 1);
+    counts.clear();
+    counts.resize(buckets + 1, 0);
+    for &x in v.iter() {
+        counts[bucket(x) + 1] += 1;
+    }
+    for b in 0..buckets {
+        counts[b + 1] += counts[b];
+    }
+    tmp.clear();
+    tmp.resize(n, 0.0);
+    for &x in v.iter() {
+        let b = bucket(x);
+        tmp[counts[b] as usize] = x;
+        counts[b] += 1;
+    }
+    for i in 1..n {
+        let x = tmp[i];
+        let mut j = i;
+        while j > 0 && tmp[j - 1] > x {
+            tmp[j] = tmp[j - 1];
+            j -= 1;
+        }
+        tmp[j] = x;
+    }
+    std::mem::swap(v, tmp);
 }
 
 #[cfg(test)]
@@ -316,7 +400,11 @@ mod tests {
                 let mut s = ArcSet::empty();
                 for _ in 0..(uniform() * 4.0) as usize {
                     let c = uniform() * TAU;
-                    let h = if uniform() < 0.05 { PI } else { uniform() * 1.5 };
+                    let h = if uniform() < 0.05 {
+                        PI
+                    } else {
+                        uniform() * 1.5
+                    };
                     s = old_union(&s, &ArcSet::centred(c, h));
                 }
                 sets.push(s);
@@ -330,7 +418,10 @@ mod tests {
             );
             // At least two of three: (a∩b) ∪ (a∩c) ∪ (b∩c), in measure.
             let two = ArcSet::covered_by_at_least(&[a, b, c], 2);
-            let direct = old_union(&old_union(&a.intersect(b), &a.intersect(c)), &b.intersect(c));
+            let direct = old_union(
+                &old_union(&a.intersect(b), &a.intersect(c)),
+                &b.intersect(c),
+            );
             assert!((two.measure() - direct.measure()).abs() < 1e-12);
         }
     }
@@ -340,8 +431,38 @@ mod tests {
         let n = 8;
         let h = TAU / n as f64;
         let s = ArcSet::from_steps([true, true, false, false, true, false, true, true], n);
-        assert_eq!(s.arcs(), &[(0.0, 2.0 * h), (4.0 * h, 5.0 * h), (6.0 * h, TAU)]);
+        assert_eq!(
+            s.arcs(),
+            &[(0.0, 2.0 * h), (4.0 * h, 5.0 * h), (6.0 * h, TAU)]
+        );
         assert_eq!(ArcSet::from_steps([true; 8], n), ArcSet::full());
         assert_eq!(ArcSet::from_steps([false; 8], n), ArcSet::empty());
+    }
+
+    /// The bucket sort is a sort: equal to the comparison sort on spread, clustered, tied and
+    /// boundary (0, 2π) values.
+    #[test]
+    fn angle_sort_equals_comparison_sort() {
+        let mut x = 99u64;
+        let mut uniform = || {
+            x = x.wrapping_mul(6_364_136_223_846_793_005).wrapping_add(1);
+            (x >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut tmp, mut counts) = (Vec::new(), Vec::new());
+        for &n in &[10usize, 64, 100, 1000, 5000] {
+            let mut v: Vec<f64> = (0..n)
+                .map(|i| match i % 7 {
+                    0 => 0.0,
+                    1 => TAU,
+                    2 => 1.0 + uniform() * 1e-12,
+                    3 => 2.5,
+                    _ => uniform() * TAU,
+                })
+                .collect();
+            let mut expected = v.clone();
+            expected.sort_by(f64::total_cmp);
+            sort_angles(&mut v, &mut tmp, &mut counts);
+            assert_eq!(v, expected);
+        }
     }
 }

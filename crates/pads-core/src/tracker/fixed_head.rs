@@ -16,13 +16,14 @@
 //! outages are the rest, and their time is split by cause ([`OutageTimes`]).
 //!
 //! The work is split so that many boresights on one orbit share it (the mounting map,
-//! [`crate::mounting`]): [`OrbitStars`] holds the stars in the orbit plane's terms (optionally
-//! indexed by orbit latitude), [`OrbitExclusions`] the sun, the earth and the moon track;
+//! [`crate::mounting`]): [`OrbitStars`] holds the stars in the orbit plane's terms (sorted by
+//! orbit latitude, so a boresight only looks at the band it can see), [`OrbitExclusions`] the
+//! sun, the earth and the moon track;
 //! [`head_availability`] is the one-boresight use of the same two. Its measurement is a full attitude with noise-equivalent angles
 //! `nea_cross_arcsec` (about each axis across the boresight) and `nea_roll_arcsec` (about it),
 //! once every `update_period_s` while available.
 
-use super::arcs::{ArcSet, cosine_arc};
+use super::arcs::{ArcSet, SweepBuffers, cosine_arc};
 use crate::astro::moon;
 use crate::astro::time::Epoch;
 use crate::catalog::PreparedCatalog;
@@ -169,15 +170,10 @@ fn cone_coefficients(orbit: &Orbit, b: &Vector3<f64>, s: &Vector3<f64>) -> (f64,
     let n = orbit.normal();
     let node = orbit.ascending_node();
     let m = n.cross(&node);
-    cone_from_projections(b, s.dot(&n), s.dot(&node), s.dot(&m))
-}
-
-/// (A, R, φ) of [`cone_coefficients`] from s·n, s·N and s·(n × N).
-#[inline(always)]
-fn cone_from_projections(b: &Vector3<f64>, sn: f64, s_node: f64, sm: f64) -> (f64, f64, f64) {
+    let (s_node, sm) = (s.dot(&node), s.dot(&m));
     let p = -b.z * s_node - b.x * sm;
     let q = b.x * s_node - b.z * sm;
-    (b.y * sn, p.hypot(q), q.atan2(p))
+    (b.y * s.dot(&n), p.hypot(q), q.atan2(p))
 }
 
 /// Inertial boresight direction at orbit angle α.
@@ -186,134 +182,99 @@ pub fn boresight_inertial(orbit: &Orbit, b: &Vector3<f64>, orbit_angle_rad: f64)
     x * b.x + y * b.y + z * b.z
 }
 
-fn longest_circular_gap(outages: &ArcSet) -> f64 {
-    let arcs = outages.arcs();
-    if arcs.is_empty() {
-        return 0.0;
-    }
-    if arcs.len() == 1 && arcs[0] == (0.0, TAU) {
-        return TAU;
-    }
-    let mut longest = arcs.iter().map(|(a, b)| b - a).fold(0.0, f64::max);
-    // Join the pieces through 0.
-    if let (Some(first), Some(last)) = (arcs.first(), arcs.last()) {
-        if first.0 == 0.0 && last.1 == TAU && arcs.len() > 1 {
-            longest = longest.max(first.1 + (TAU - last.0));
-        }
-    }
-    longest
-}
-
 /// The stars of a prepared catalog in the terms of one orbit plane, prepared once for every
-/// boresight evaluated on that orbit: for each star brighter than a magnitude limit (in the
-/// catalog's magnitude order) s·n, s·N and s·(n × N), from which each boresight's field
-/// crossings follow in closed form.
+/// boresight evaluated on that orbit (one head, or every direction of a mounting map).
 ///
-/// A boresight b sweeps the cone s·n = b_y about the orbit normal, so a star of orbit latitude
-/// δ_s = asin(s·n) can enter a field of half-angle h only if |δ_s − asin(b_y)| ≤ h. With
-/// [`OrbitStars::indexed`] the stars are also sorted by s·n, and a boresight's candidates are
-/// the band found by two binary searches (a margin of 1e-6 rad keeps every star the full scan
-/// would find); the candidates are then taken in catalog order, so the arcs, and every figure
-/// built from them, are exactly the full scan's.
+/// With the star's orbit-plane components s·N + i s·(n × N) = ρ e^{iψ} and the boresight's
+/// −b_z + i b_x = β e^{iθ}, the cone coefficients of the module documentation are
+/// A = b_y (s·n), R = β ρ, φ = ψ + θ: ρ and ψ are computed once per star, so a boresight costs
+/// one arccosine per star (the arc's half-width acos((cos h − A)/R)).
+///
+/// A boresight sweeps the cone s·n = b_y about the orbit normal, so a star of orbit latitude
+/// δ_s = asin(s·n) can enter a field of half-angle h only if |δ_s − asin(b_y)| ≤ h: the stars are
+/// kept sorted by s·n and a boresight's candidates are the band found by two binary searches
+/// (with a margin of 1e-6 rad, far above rounding: stars just outside give no arc anyway).
 #[derive(Debug, Clone)]
 pub struct OrbitStars {
+    /// Per star, sorted by s·n: s·n, ρ, ψ, and the entry in the prepared catalog.
     sn: Vec<f64>,
-    s_node: Vec<f64>,
-    sm: Vec<f64>,
+    rho: Vec<f64>,
+    psi: Vec<f64>,
+    entry: Vec<u32>,
+    /// Magnitudes of the prepared catalog's first entries (the ones kept), ascending.
     mag: Vec<f64>,
-    /// (s·n, entry) sorted by s·n, when indexed.
-    band: Option<Vec<(f64, u32)>>,
 }
 
 /// Margin of the star band of [`OrbitStars`], radians (far above rounding, far below any field).
 const BAND_MARGIN_RAD: f64 = 1e-6;
 
 impl OrbitStars {
-    /// The stars of `catalog` with magnitude ≤ `mag_limit` on `orbit`, scanned in full for each
-    /// boresight (for one or a few boresights).
+    /// The stars of `catalog` with magnitude ≤ `mag_limit` on `orbit`.
     pub fn new(orbit: &Orbit, catalog: &PreparedCatalog<'_>, mag_limit: f64) -> Self {
         let n = orbit.normal();
         let node = orbit.ascending_node();
         let m = n.cross(&node);
         let count = catalog.count_brighter_than(mag_limit);
+        let mut order: Vec<(f64, u32)> = (0..count)
+            .map(|k| (catalog.unit(k).dot(&n), k as u32))
+            .collect();
+        order.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
         let mut out = Self {
             sn: Vec::with_capacity(count),
-            s_node: Vec::with_capacity(count),
-            sm: Vec::with_capacity(count),
+            rho: Vec::with_capacity(count),
+            psi: Vec::with_capacity(count),
+            entry: Vec::with_capacity(count),
             mag: catalog.mag[..count].to_vec(),
-            band: None,
         };
-        for k in 0..count {
-            let s = catalog.unit(k);
-            out.sn.push(s.dot(&n));
-            out.s_node.push(s.dot(&node));
-            out.sm.push(s.dot(&m));
+        for (sn, k) in order {
+            let s = catalog.unit(k as usize);
+            let (p, q) = (s.dot(&node), s.dot(&m));
+            out.sn.push(sn);
+            out.rho.push(p.hypot(q));
+            out.psi.push(q.atan2(p));
+            out.entry.push(k);
         }
         out
     }
 
-    /// [`OrbitStars::new`] with the band index, for many boresights (a mounting map).
-    pub fn indexed(orbit: &Orbit, catalog: &PreparedCatalog<'_>, mag_limit: f64) -> Self {
-        let mut out = Self::new(orbit, catalog, mag_limit);
-        let mut band: Vec<(f64, u32)> = out
-            .sn
-            .iter()
-            .enumerate()
-            .map(|(k, &d)| (d, k as u32))
-            .collect();
-        band.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
-        out.band = Some(band);
-        out
-    }
-
     /// The field crossings of a head with boresight `b` (unit): every star's arc as (centre,
-    /// half-width), in catalog order, into `arcs`.
-    fn arcs_into(
-        &self,
-        b: &Vector3<f64>,
-        head: &HeadConfig,
-        arcs: &mut Vec<(f64, f64)>,
-        candidates: &mut Vec<u32>,
-    ) {
+    /// half-width), in order of s·n, into `arcs`.
+    fn arcs_into(&self, b: &Vector3<f64>, head: &HeadConfig, arcs: &mut Vec<(f64, f64)>) {
         let half_fov = (0.5 * head.fov_deg).to_radians();
         let cos_half_fov = half_fov.cos();
-        let count = self.mag.partition_point(|&m| m <= head.mag_limit);
-        arcs.clear();
-        let mut push = |k: usize| {
-            let (a, r, phi) = cone_from_projections(b, self.sn[k], self.s_node[k], self.sm[k]);
-            if let Some(arc) = cosine_arc(a, r, phi, cos_half_fov) {
-                arcs.push(arc);
-            }
+        let count = self.mag.partition_point(|&m| m <= head.mag_limit) as u32;
+        let beta = b.x.hypot(b.z);
+        let theta = b.x.atan2(-b.z);
+        let lat = b.y.clamp(-1.0, 1.0).asin();
+        let (lo, hi) = (
+            lat - half_fov - BAND_MARGIN_RAD,
+            lat + half_fov + BAND_MARGIN_RAD,
+        );
+        let first = if lo <= -FRAC_PI_2 {
+            0
+        } else {
+            let lo = lo.sin();
+            self.sn.partition_point(|&d| d < lo)
         };
-        match &self.band {
-            None => (0..count).for_each(push),
-            Some(band) => {
-                let lat = b.y.clamp(-1.0, 1.0).asin();
-                let (lo, hi) = (
-                    lat - half_fov - BAND_MARGIN_RAD,
-                    lat + half_fov + BAND_MARGIN_RAD,
-                );
-                let lo = if lo <= -FRAC_PI_2 {
-                    f64::NEG_INFINITY
-                } else {
-                    lo.sin()
-                };
-                let hi = if hi >= FRAC_PI_2 {
-                    f64::INFINITY
-                } else {
-                    hi.sin()
-                };
-                let first = band.partition_point(|e| e.0 < lo);
-                let last = band.partition_point(|e| e.0 <= hi);
-                candidates.clear();
-                candidates.extend(
-                    band[first..last]
-                        .iter()
-                        .map(|e| e.1)
-                        .filter(|&k| (k as usize) < count),
-                );
-                candidates.sort_unstable();
-                candidates.iter().for_each(|&k| push(k as usize));
+        let last = if hi >= FRAC_PI_2 {
+            self.sn.len()
+        } else {
+            let hi = hi.sin();
+            self.sn.partition_point(|&d| d <= hi)
+        };
+        arcs.clear();
+        for i in first..last.max(first) {
+            if self.entry[i] >= count {
+                continue;
+            }
+            let arc = cosine_arc(
+                b.y * self.sn[i],
+                beta * self.rho[i],
+                self.psi[i] + theta,
+                cos_half_fov,
+            );
+            if let Some(arc) = arc {
+                arcs.push(arc);
             }
         }
     }
@@ -328,10 +289,10 @@ impl OrbitStars {
         sets: bool,
         scratch: &mut HeadScratch,
     ) -> StarCoverage {
-        self.arcs_into(b, head, &mut scratch.arcs, &mut scratch.candidates);
+        self.arcs_into(b, head, &mut scratch.arcs);
         if sets {
             let (enough, mean, fewest) =
-                ArcSet::at_least_with(&scratch.arcs, head.min_stars, &mut scratch.events);
+                ArcSet::at_least_with(&scratch.arcs, head.min_stars, &mut scratch.sweep);
             StarCoverage {
                 enough,
                 mean_stars_in_fov: mean,
@@ -345,14 +306,31 @@ impl OrbitStars {
             }
         }
     }
+
+    /// The candidates' arcs by a scan of every star (no band), for tests of the band.
+    #[cfg(test)]
+    fn arcs_full_scan(&self, b: &Vector3<f64>, head: &HeadConfig) -> Vec<(f64, f64)> {
+        let cos_half_fov = (0.5 * head.fov_deg).to_radians().cos();
+        let count = self.mag.partition_point(|&m| m <= head.mag_limit) as u32;
+        (0..self.sn.len())
+            .filter(|&i| self.entry[i] < count)
+            .filter_map(|i| {
+                cosine_arc(
+                    b.y * self.sn[i],
+                    b.x.hypot(b.z) * self.rho[i],
+                    self.psi[i] + b.x.atan2(-b.z),
+                    cos_half_fov,
+                )
+            })
+            .collect()
+    }
 }
 
 /// Reusable buffers of [`OrbitStars::coverage`].
 #[derive(Debug, Clone, Default)]
 pub struct HeadScratch {
     arcs: Vec<(f64, f64)>,
-    candidates: Vec<u32>,
-    events: Vec<(f64, i32)>,
+    sweep: SweepBuffers,
 }
 
 /// Where a head sees enough stars over one orbit.
@@ -393,8 +371,8 @@ impl OrbitExclusions {
                             let alpha = (i as f64 + 0.5) * h;
                             let t = e.plus_seconds(alpha / w0);
                             let moon_km = moon::moon_direction(&t) * moon::moon_distance_km(&t);
-                            let dir = (moon_km - orbit.zenith_at(alpha) * orbit.radius_km)
-                                .normalize();
+                            let dir =
+                                (moon_km - orbit.zenith_at(alpha) * orbit.radius_km).normalize();
                             let [x, y, z] = orbit.reference_frame_at(alpha);
                             [x, y, z, dir]
                         })
@@ -415,17 +393,26 @@ impl OrbitExclusions {
         &self.orbit
     }
 
+    /// Whether the earth (limb plus margin) blinds boresight `b` all orbit: its angle from
+    /// nadir (+z_r) is fixed.
+    pub fn earth_blocks(&self, b: &Vector3<f64>, head: &HeadConfig) -> bool {
+        let nadir_angle_deg = b.z.clamp(-1.0, 1.0).acos().to_degrees();
+        nadir_angle_deg < self.orbit.earth_angular_radius_deg() + head.earth_margin_deg
+    }
+
     /// A head's availability over the orbit, from its star coverage on the same orbit.
-    pub fn head_orbit(&self, b: &Vector3<f64>, head: &HeadConfig, stars: StarCoverage) -> HeadOrbit {
+    pub fn head_orbit(
+        &self,
+        b: &Vector3<f64>,
+        head: &HeadConfig,
+        stars: StarCoverage,
+    ) -> HeadOrbit {
         let orbit = &self.orbit;
         // Sun: excluded where s·u > cos(exclusion).
         let (a, r, phi) = cone_coefficients(orbit, b, &self.sun);
         let sun_arc = cosine_arc(a, r, phi, head.sun_exclusion_deg.to_radians().cos())
             .map_or_else(ArcSet::empty, |(c, h)| ArcSet::centred(c, h));
-        // Earth: the boresight's angle from nadir (+z_r) is fixed.
-        let nadir_angle_deg = b.z.clamp(-1.0, 1.0).acos().to_degrees();
-        let earth_blocked =
-            nadir_angle_deg < orbit.earth_angular_radius_deg() + head.earth_margin_deg;
+        let earth_blocked = self.earth_blocks(b, head);
         // Moon: sampled at each step's middle; runs of blocked steps are whole arcs.
         let moon_set = match (head.moon_exclusion_deg, &self.moon) {
             (Some(excl), Some(track)) => {
@@ -483,7 +470,7 @@ impl HeadOrbit {
 
     /// Longest outage, s (an outage through the node counts as one).
     pub fn max_outage_s(&self) -> f64 {
-        longest_circular_gap(&self.available.complement()) / self.rate_rad_s
+        self.available.complement().longest_wrapping_arc() / self.rate_rad_s
     }
 
     /// The outage intervals in orbit order, with the cause at each one's middle.
@@ -554,7 +541,13 @@ pub fn head_availability(
 ) -> (HeadAvailability, ArcSet) {
     let stars = OrbitStars::new(orbit, catalog, head.mag_limit);
     let exclusions = OrbitExclusions::new(orbit, sun, epoch, head.moon_exclusion_deg.is_some());
-    head_availability_on(&stars, &exclusions, head, index, &mut HeadScratch::default())
+    head_availability_on(
+        &stars,
+        &exclusions,
+        head,
+        index,
+        &mut HeadScratch::default(),
+    )
 }
 
 /// Availability of one head from an orbit's prepared stars and exclusions.
@@ -598,7 +591,10 @@ pub fn availability(
     epoch: Option<&Epoch>,
     catalog: &PreparedCatalog<'_>,
 ) -> FixedHeadAvailability {
-    let mag_limit = heads.iter().map(|h| h.mag_limit).fold(f64::NEG_INFINITY, f64::max);
+    let mag_limit = heads
+        .iter()
+        .map(|h| h.mag_limit)
+        .fold(f64::NEG_INFINITY, f64::max);
     let stars = OrbitStars::new(orbit, catalog, mag_limit);
     let with_moon = heads.iter().any(|h| h.moon_exclusion_deg.is_some());
     let exclusions = OrbitExclusions::new(orbit, sun, epoch, with_moon);
@@ -614,7 +610,7 @@ pub fn availability(
         orbit_period_s: orbit.period_s(),
         heads: out,
         any_available_fraction: any.measure() / TAU,
-        max_combined_outage_s: longest_circular_gap(&any.complement()) / orbit.rate_rad_s(),
+        max_combined_outage_s: any.complement().longest_wrapping_arc() / orbit.rate_rad_s(),
     }
 }
 
@@ -681,7 +677,10 @@ mod tests {
         let times = ha.outage_by_cause;
         assert!((times.sun_s / period - sun_samples as f64 / steps as f64).abs() <= tol);
         assert!((times.too_few_stars_s / period - star_samples as f64 / steps as f64).abs() <= tol);
-        assert!(times.sun_s > 0.0 && times.too_few_stars_s > 0.0, "{times:?}");
+        assert!(
+            times.sun_s > 0.0 && times.too_few_stars_s > 0.0,
+            "{times:?}"
+        );
         assert_eq!((times.earth_s, times.moon_s), (0.0, 0.0));
         let sum = times.sun_s + times.earth_s + times.moon_s + times.too_few_stars_s;
         assert!((sum / period + ha.available_fraction - 1.0).abs() < 1e-9);
@@ -776,22 +775,25 @@ mod tests {
         assert_eq!(moon.len(), runs);
         let moon_s: f64 = moon.iter().map(|o| o.duration_s).sum();
         let expected_s = n_blocked as f64 * h / orbit.rate_rad_s();
-        assert!((moon_s - expected_s).abs() < 1e-9, "{moon_s} vs {expected_s}");
+        assert!(
+            (moon_s - expected_s).abs() < 1e-9,
+            "{moon_s} vs {expected_s}"
+        );
         assert!((ha.outage_by_cause.moon_s - expected_s).abs() < 1e-9);
         assert!((ha.max_outage_s - expected_s).abs() < 1e-9);
     }
 
-    /// The band index finds exactly the stars the full scan finds: every figure is equal (not
-    /// close) for boresights all over the sphere, fields of 1°–60°, and magnitude limits that
-    /// cut the prepared list.
+    /// The band finds exactly the stars a scan of every star finds (the same arcs, in the same
+    /// order), for boresights all over the sphere, fields of 1°–60° and magnitude limits that
+    /// cut the prepared list; and the star-phase form of the cone coefficients (A, βρ, ψ + θ)
+    /// is [`cone_coefficients`] (to rounding: 1e-12).
     #[test]
-    fn the_band_index_equals_the_full_scan() {
+    fn the_band_equals_the_full_scan_and_the_phase_form_the_cone() {
         let orbit = Orbit::circular(7000.0, 51.6, 33.0);
         let cat = Catalog::hipparcos();
         let prepared = cat.prepare(None);
-        let full = OrbitStars::new(&orbit, &prepared, 6.5);
-        let indexed = OrbitStars::indexed(&orbit, &prepared, 6.5);
-        let mut scratch = HeadScratch::default();
+        let stars = OrbitStars::new(&orbit, &prepared, 6.5);
+        let mut found = 0;
         for i in 0..200 {
             let y = 1.0 - (2 * i + 1) as f64 / 200.0;
             let r = (1.0 - y * y).sqrt();
@@ -804,9 +806,25 @@ mod tests {
                 ..HeadConfig::example()
             };
             let b = head.boresight();
-            let a = full.coverage(&b, &head, true, &mut scratch);
-            let c = indexed.coverage(&b, &head, true, &mut scratch);
-            assert_eq!(a, c, "boresight {b:?}");
+            let mut band = Vec::new();
+            stars.arcs_into(&b, &head, &mut band);
+            assert_eq!(band, stars.arcs_full_scan(&b, &head), "boresight {b:?}");
+            found += band.len();
+        }
+        assert!(found > 10_000, "{found}");
+        let b = Vector3::new(0.3, -0.5, -0.8).normalize();
+        let n = orbit.normal();
+        let node = orbit.ascending_node();
+        let m = n.cross(&node);
+        for k in 0..500 {
+            let s = prepared.unit(k);
+            let (a, r, phi) = cone_coefficients(&orbit, &b, &s);
+            let (p, q) = (s.dot(&node), s.dot(&m));
+            let (r2, phi2) = (b.x.hypot(b.z) * p.hypot(q), q.atan2(p) + b.x.atan2(-b.z));
+            assert!((a - b.y * s.dot(&n)).abs() < 1e-15);
+            assert!((r - r2).abs() < 1e-12);
+            let d = (phi - phi2).rem_euclid(TAU);
+            assert!(d.min(TAU - d) < 1e-12, "{phi} {phi2}");
         }
     }
 }
