@@ -92,7 +92,6 @@ pub struct MountDate {
     /// UTC date-time of orbit angle 0, when the run has an epoch.
     pub date_utc: Option<String>,
     /// The epoch of orbit angle 0.
-    #[serde(skip)]
     pub epoch: Option<Epoch>,
     /// Sun ecliptic longitude, degrees.
     pub sun_longitude_deg: f64,

@@ -268,31 +268,36 @@ impl SweepBuffers {
         };
         let mut out: Vec<(f64, f64)> = Vec::new();
         let mut cursor = 0.0;
+        // One pass over the merged events; the stretch [cursor, a) before each new angle a
+        // has the count of every event before it.
+        let mut segment = |cursor: f64, next: f64, count: i64, out: &mut Vec<(f64, f64)>| {
+            fewest = fewest.min(count.max(0) as usize);
+            if count >= k as i64 {
+                match out.last_mut() {
+                    Some(last) if last.1 == cursor => last.1 = next,
+                    _ => out.push((cursor, next)),
+                }
+            }
+        };
         let (mut i, mut j) = (0, 0);
-        while cursor < TAU {
-            while i < starts.len() && starts[i] <= cursor {
+        let (ns, ne) = (starts.len(), ends.len());
+        while i < ns || j < ne {
+            let take_start = j == ne || (i < ns && starts[i] <= ends[j]);
+            let a = if take_start { starts[i] } else { ends[j] };
+            if a > cursor {
+                segment(cursor, a, count, &mut out);
+                cursor = a;
+            }
+            if take_start {
                 count += 1;
                 i += 1;
-            }
-            while j < ends.len() && ends[j] <= cursor {
+            } else {
                 count -= 1;
                 j += 1;
             }
-            let next = starts
-                .get(i)
-                .copied()
-                .unwrap_or(TAU)
-                .min(ends.get(j).copied().unwrap_or(TAU));
-            if next > cursor {
-                fewest = fewest.min(count.max(0) as usize);
-                if count >= k as i64 {
-                    match out.last_mut() {
-                        Some(last) if last.1 == cursor => last.1 = next,
-                        _ => out.push((cursor, next)),
-                    }
-                }
-            }
-            cursor = next;
+        }
+        if cursor < TAU {
+            segment(cursor, TAU, count, &mut out);
         }
         (ArcSet { arcs: out }, fewest)
     }
