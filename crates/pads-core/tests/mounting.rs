@@ -30,7 +30,7 @@ fn single(
     inputs: &MountInputs,
     date: &MountDate,
     b: [f64; 3],
-    prepared: &PreparedCatalog<'_>,
+    prepared: &PreparedCatalog,
 ) -> HeadAvailability {
     let head = HeadConfig {
         boresight_body: b,
@@ -112,7 +112,7 @@ fn every_direction_equals_the_single_head_analysis() {
                 "{json}: no moon outage"
             );
         }
-        if s.catalog == pads_core::scenario::CatalogName::Seed1974 {
+        if s.catalog == pads_core::catalog::CatalogName::Seed1974 {
             assert!(any(&|d| d.outage_by_cause.too_few_stars_s > 0.0));
         }
     }

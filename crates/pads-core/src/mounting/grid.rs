@@ -39,20 +39,45 @@ pub fn direction_count(resolution_deg: f64) -> usize {
     ((4.0 * std::f64::consts::PI / (r * r)).round() as usize).max(1)
 }
 
-/// `v / |v|` as the scenario normalises a head's boresight, repeated until it no longer
-/// changes (at most a few times), so that a direction written into a scenario resolves to the
-/// very same vector.
+/// `v / |v|` as the scenario normalises a head's boresight, made a fixed point of that step,
+/// so that a direction written into a scenario resolves to the very same vector (and
+/// `pads availability` with it gives the map's figures exactly): the step is repeated until the
+/// vector no longer changes; where it cycles between two roundings instead, the nearest vector
+/// (within 2 ulp per component) that the step leaves unchanged is taken.
 pub fn normalised(v: [f64; 3]) -> [f64; 3] {
+    let step = |u: [f64; 3]| {
+        let norm = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt();
+        [u[0] / norm, u[1] / norm, u[2] / norm]
+    };
     let mut u = v;
     for _ in 0..8 {
-        let norm = (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt();
-        let next = [u[0] / norm, u[1] / norm, u[2] / norm];
+        let next = step(u);
         if next == u {
-            break;
+            return u;
         }
         u = next;
     }
-    u
+    let nudge = |x: f64, k: i64| {
+        if x == 0.0 || k == 0 {
+            x
+        } else {
+            f64::from_bits((x.to_bits() as i64 + k) as u64)
+        }
+    };
+    let mut order: Vec<[i64; 3]> = Vec::with_capacity(125);
+    for a in -2..=2 {
+        for b in -2..=2 {
+            for c in -2..=2 {
+                order.push([a, b, c]);
+            }
+        }
+    }
+    order.sort_by_key(|k| (k[0].abs() + k[1].abs() + k[2].abs(), *k));
+    order
+        .iter()
+        .map(|k| [nudge(u[0], k[0]), nudge(u[1], k[1]), nudge(u[2], k[2])])
+        .find(|w| step(*w) == *w)
+        .unwrap_or(u)
 }
 
 /// The `count` directions of the Fibonacci lattice (unit vectors in the body frame).
@@ -141,7 +166,14 @@ mod tests {
         assert_eq!(d.len(), n);
         for v in &d {
             assert!((v[0] * v[0] + v[1] * v[1] + v[2] * v[2] - 1.0).abs() < 1e-15);
-            assert_eq!(normalised(*v), *v);
+        }
+        // Every direction of every resolution is left unchanged by the scenario's
+        // normalisation (written into a scenario, it is the same boresight).
+        for r in [1.0, 2.0, 4.0, 15.0, 30.0] {
+            for v in fibonacci_directions(direction_count(r)) {
+                let norm = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+                assert_eq!([v[0] / norm, v[1] / norm, v[2] / norm], v, "{r}°");
+            }
         }
         // A band of y has area 2π Δy: its share of the points is Δy / 2 (±1 point), whichever
         // axis the band is taken about — the lattice is not only uniform in y.

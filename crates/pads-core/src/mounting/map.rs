@@ -143,7 +143,7 @@ pub struct MountSky {
 
 impl MountSky {
     /// Prepares the dates of `inputs` against `catalog` (prepared for the first date's epoch).
-    pub fn new(inputs: &MountInputs, catalog: &PreparedCatalog<'_>) -> Self {
+    pub fn new(inputs: &MountInputs, catalog: &PreparedCatalog) -> Self {
         let head = &inputs.head;
         let mut stars: Vec<OrbitStars> = Vec::new();
         let mut star_orbits = Vec::new();
@@ -264,7 +264,7 @@ pub(crate) fn direction_figures(b: [f64; 3], orbits: &[HeadOrbit]) -> MountDirec
 /// `false` to cancel.
 pub fn mount_map(
     inputs: &MountInputs,
-    catalog: &PreparedCatalog<'_>,
+    catalog: &PreparedCatalog,
     directions: &[[f64; 3]],
     progress: &mut dyn FnMut(usize, usize) -> bool,
 ) -> Result<MountMap, Cancelled> {

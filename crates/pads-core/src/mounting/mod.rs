@@ -27,12 +27,12 @@ pub mod grid;
 pub mod map;
 pub mod placement;
 
-use crate::astro::sun::{sun_direction, sun_direction_from_ecliptic_longitude};
-use crate::astro::time::{Epoch, SECONDS_PER_DAY};
+use crate::astro::sun::sun_after_days;
+use crate::astro::time::Epoch;
 use crate::orbit::Orbit;
 use crate::rules::FieldRule;
-use crate::sweep::TROPICAL_YEAR_DAYS;
 use crate::tracker::fixed_head::HeadConfig;
+use crate::units::SECONDS_PER_DAY;
 use serde::{Deserialize, Serialize};
 
 pub use map::{MountDirection, MountMap, mount_map};
@@ -126,8 +126,8 @@ pub struct RunStart {
 }
 
 /// `count` dates spread over `span_days` (date k at k·span_days/count days; one date: the start
-/// alone). With an epoch the sun comes from the date; without one its longitude advances at the
-/// mean rate 360°/365.2422 d. Validate `count` and `span_days` with [`DATES`] and [`SPAN_DAYS`].
+/// alone); the sun as [`sun_after_days`] gives it. Validate `count` and `span_days` with
+/// [`DATES`] and [`SPAN_DAYS`].
 pub fn span_dates(
     start: &RunStart,
     count: usize,
@@ -138,28 +138,18 @@ pub fn span_dates(
     (0..count)
         .map(|k| {
             let day = k as f64 * span_days / count as f64;
-            let seconds = day * SECONDS_PER_DAY;
-            let epoch = start.epoch.map(|e| e.plus_seconds(seconds));
-            let (sun, sun_longitude_deg) = match &epoch {
-                Some(e) => (
-                    sun_direction(e),
-                    crate::astro::sun::sun_ecliptic_longitude_deg(e),
-                ),
-                None => {
-                    let l = (start.sun_longitude_deg + day * 360.0 / TROPICAL_YEAR_DAYS)
-                        .rem_euclid(360.0);
-                    (
-                        sun_direction_from_ecliptic_longitude(l, start.obliquity_rad),
-                        l,
-                    )
-                }
-            };
+            let (epoch, sun, sun_longitude_deg) = sun_after_days(
+                start.epoch.as_ref(),
+                start.sun_longitude_deg,
+                start.obliquity_rad,
+                day,
+            );
             let orbit = match node {
                 NodeMotion::Fixed => start.orbit,
                 NodeMotion::J2 if k == 0 => start.orbit,
-                NodeMotion::J2 => start
-                    .orbit
-                    .with_node_moved_deg((start.orbit.j2_node_rate_rad_s() * seconds).to_degrees()),
+                NodeMotion::J2 => start.orbit.with_node_moved_deg(
+                    (start.orbit.j2_node_rate_rad_s() * day * SECONDS_PER_DAY).to_degrees(),
+                ),
             };
             MountDate {
                 day,

@@ -567,7 +567,7 @@ impl Search<'_> {
 /// every head in order, joint figures) — for tests and tools that want the whole search.
 pub fn place_heads_observed(
     dates: &[MountDate],
-    catalog: &PreparedCatalog<'_>,
+    catalog: &PreparedCatalog,
     spec: &PlacementSpec,
     progress: &mut dyn FnMut(usize, usize) -> bool,
     observer: &mut dyn FnMut(&[[f64; 3]], &JointFigures),
@@ -832,7 +832,7 @@ pub fn place_heads_observed(
 /// Searches the free heads' directions (see the module documentation).
 pub fn place_heads(
     dates: &[MountDate],
-    catalog: &PreparedCatalog<'_>,
+    catalog: &PreparedCatalog,
     spec: &PlacementSpec,
     progress: &mut dyn FnMut(usize, usize) -> bool,
 ) -> Result<PlacementResult, PlacementError> {
@@ -842,7 +842,7 @@ pub fn place_heads(
 /// The joint figures of given heads (each with its own settings and boresight) over `dates`.
 pub fn joint_availability(
     dates: &[MountDate],
-    catalog: &PreparedCatalog<'_>,
+    catalog: &PreparedCatalog,
     heads: &[HeadConfig],
 ) -> JointFigures {
     let mut scratch = HeadScratch::default();

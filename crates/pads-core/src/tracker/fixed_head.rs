@@ -210,7 +210,7 @@ const BAND_MARGIN_RAD: f64 = 1e-6;
 
 impl OrbitStars {
     /// The stars of `catalog` with magnitude ≤ `mag_limit` on `orbit`.
-    pub fn new(orbit: &Orbit, catalog: &PreparedCatalog<'_>, mag_limit: f64) -> Self {
+    pub fn new(orbit: &Orbit, catalog: &PreparedCatalog, mag_limit: f64) -> Self {
         let n = orbit.normal();
         let node = orbit.ascending_node();
         let m = n.cross(&node);
@@ -537,7 +537,7 @@ pub fn head_availability(
     index: usize,
     sun: &Vector3<f64>,
     epoch: Option<&Epoch>,
-    catalog: &PreparedCatalog<'_>,
+    catalog: &PreparedCatalog,
 ) -> (HeadAvailability, ArcSet) {
     let stars = OrbitStars::new(orbit, catalog, head.mag_limit);
     let exclusions = OrbitExclusions::new(orbit, sun, epoch, head.moon_exclusion_deg.is_some());
@@ -589,7 +589,7 @@ pub fn availability(
     heads: &[HeadConfig],
     sun: &Vector3<f64>,
     epoch: Option<&Epoch>,
-    catalog: &PreparedCatalog<'_>,
+    catalog: &PreparedCatalog,
 ) -> FixedHeadAvailability {
     let mag_limit = heads
         .iter()
