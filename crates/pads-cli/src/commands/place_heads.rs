@@ -80,41 +80,33 @@ pub fn run(args: Args) -> Result<(), CliError> {
     if let Err(e) = HEADS.check(args.heads as f64) {
         errors.push(e);
     }
-    let fixed: Vec<[f64; 3]> = args
-        .fixed
-        .iter()
-        .enumerate()
-        .filter_map(|(i, t)| {
-            numbers(
-                &format!("fixed[{i}]"),
-                t,
-                3,
-                "three numbers x,y,z (a direction)",
-            )
-            .map_err(|e| errors.push(e))
-            .ok()
-            .map(|v| [v[0], v[1], v[2]])
-        })
-        .collect();
-    let exclusions: Vec<ExclusionCone> = args
-        .exclude
-        .iter()
-        .enumerate()
-        .filter_map(|(i, t)| {
-            numbers(
-                &format!("exclude[{i}]"),
-                t,
-                4,
-                "four numbers x,y,z,half_angle_deg",
-            )
-            .map_err(|e| errors.push(e))
-            .ok()
-            .map(|v| ExclusionCone {
-                axis_body: [v[0], v[1], v[2]],
-                half_angle_deg: v[3],
+    let mut lists = |name: &str, texts: &[String], n: usize, what: &str| -> Vec<Vec<f64>> {
+        texts
+            .iter()
+            .enumerate()
+            .filter_map(|(i, t)| {
+                numbers(&format!("{name}[{i}]"), t, n, what)
+                    .map_err(|e| errors.push(e))
+                    .ok()
             })
-        })
+            .collect()
+    };
+    let fixed: Vec<[f64; 3]> = lists("fixed", &args.fixed, 3, "three numbers x,y,z (a direction)")
+        .into_iter()
+        .map(|v| [v[0], v[1], v[2]])
         .collect();
+    let exclusions: Vec<ExclusionCone> = lists(
+        "exclude",
+        &args.exclude,
+        4,
+        "four numbers x,y,z,half_angle_deg",
+    )
+    .into_iter()
+    .map(|v| ExclusionCone {
+        axis_body: [v[0], v[1], v[2]],
+        half_angle_deg: v[3],
+    })
+    .collect();
     if errors.is_empty() && args.fixed.len() >= args.heads {
         errors.push(ScenarioError::new(
             "fixed",

@@ -157,17 +157,11 @@ impl PlacementSpec {
                 "nothing to place",
             ));
         }
-        for (i, h) in self.heads.iter().enumerate() {
-            let b = h.config.boresight_body;
-            let norm = (b[0] * b[0] + b[1] * b[1] + b[2] * b[2]).sqrt();
-            if h.fixed && !(norm.is_finite() && norm > 1e-6) {
-                e.push(ScenarioError::new(
-                    format!("fixed[{i}]"),
-                    format!("{b:?}"),
-                    "a direction (finite, length > 1e-6)",
-                    "no direction",
-                ));
-            }
+        for (i, h) in self.heads.iter().enumerate().filter(|(_, h)| h.fixed) {
+            e.extend(not_a_direction(
+                &format!("fixed[{i}]"),
+                h.config.boresight_body,
+            ));
         }
         if let Err(err) = MIN_SEPARATION.check(self.min_separation_deg) {
             e.push(err);
@@ -178,16 +172,10 @@ impl PlacementSpec {
             {
                 e.push(err);
             }
-            let a = c.axis_body;
-            let norm = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
-            if !(norm.is_finite() && norm > 1e-6) {
-                e.push(ScenarioError::new(
-                    format!("exclude[{i}].axis_body"),
-                    format!("{a:?}"),
-                    "a direction (finite, length > 1e-6)",
-                    "no direction",
-                ));
-            }
+            e.extend(not_a_direction(
+                &format!("exclude[{i}].axis_body"),
+                c.axis_body,
+            ));
         }
         if self.candidates.is_empty() {
             e.push(ScenarioError::new(
@@ -258,6 +246,19 @@ impl PlacementSpec {
         };
         (n * dates * kinds, evaluations * dates)
     }
+}
+
+/// The error for a vector that is no direction (zero, tiny or not finite), if it is one.
+fn not_a_direction(field: &str, v: [f64; 3]) -> Option<ScenarioError> {
+    let norm = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    (!(norm.is_finite() && norm > 1e-6)).then(|| {
+        ScenarioError::new(
+            field,
+            format!("{v:?}"),
+            "a direction (finite, length > 1e-6)",
+            "no direction",
+        )
+    })
 }
 
 /// The settings of a head other than its boresight, as a comparable key.
