@@ -71,9 +71,9 @@ pub struct Args {
     pub format: OutputFormat,
 }
 
-/// The conventions, printed with the map.
+/// The conventions, printed with the map and the placements.
 #[derive(Serialize)]
-struct Conventions {
+pub struct Conventions {
     body_frame: &'static str,
     azimuth: &'static str,
     elevation: &'static str,
@@ -81,7 +81,7 @@ struct Conventions {
     dates: &'static str,
 }
 
-const CONVENTIONS: Conventions = Conventions {
+pub const CONVENTIONS: Conventions = Conventions {
     body_frame: "orbit frame r of an earth-pointing spacecraft: +z nadir, +y orbit normal, +x = y × z (against the velocity)",
     azimuth: "in the local horizontal plane from the orbit normal (+y) toward the velocity (−x), 0–360°: 0 orbit normal, 90 ram, 180 anti-normal, 270 anti-ram",
     elevation: "above the local horizontal toward the zenith (−z): +90 zenith, −90 nadir",

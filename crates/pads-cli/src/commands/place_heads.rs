@@ -6,7 +6,7 @@
 //! from every other head and outside every `--exclude x,y,z,half_angle_deg` cone.
 
 use crate::commands::io_args::ScenarioArgs;
-use crate::commands::mount_map::GridArgs;
+use crate::commands::mount_map::{CONVENTIONS, Conventions, GridArgs};
 use crate::io::{CliError, catalog_for, print_json, read_resolved, read_user_catalog};
 use pads_core::ScenarioError;
 use pads_core::analysis::mounting::mount_inputs;
@@ -24,7 +24,7 @@ pub struct Args {
     /// Number of heads, fixed ones included (2–4).
     #[arg(long, default_value_t = 2)]
     pub heads: usize,
-    /// Smallest angle between any two heads, degrees.
+    /// Smallest angle between a free head and any other head, degrees.
     #[arg(long, default_value_t = 0.0)]
     pub min_separation_deg: f64,
     /// A head with a given boresight `x,y,z` (body frame; repeatable).
@@ -53,6 +53,14 @@ pub enum ObjectiveArg {
     AtLeastOne,
     /// At least two heads available.
     AtLeastTwo,
+}
+
+#[derive(serde::Serialize)]
+struct Output<'a> {
+    conventions: Conventions,
+    resolution_deg: f64,
+    #[serde(flatten)]
+    result: &'a pads_core::mounting::PlacementResult,
 }
 
 /// Reads comma-separated numbers: exactly `n` finite values.
@@ -142,7 +150,11 @@ pub fn run(args: Args) -> Result<(), CliError> {
     spec.starts = args.starts;
     spec.runner_ups = args.runner_ups;
     match place_heads(&inputs.dates, &prepared, &spec, &mut |_, _| true) {
-        Ok(result) => print_json(&result),
+        Ok(result) => print_json(&Output {
+            conventions: CONVENTIONS,
+            resolution_deg: map_args.resolution_deg,
+            result: &result,
+        }),
         Err(PlacementError::Invalid(e)) => Err(input_error(e)),
         Err(PlacementError::Infeasible) => Err(input_error(vec![ScenarioError::new(
             "min_separation_deg",

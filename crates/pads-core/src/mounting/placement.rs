@@ -50,7 +50,7 @@ pub const MIN_SEPARATION: FieldRule = FieldRule::range(
     0.0,
     180.0,
     "0",
-    "place-heads: smallest angle between the boresights of any two heads",
+    "place-heads: smallest angle between a free head's boresight and any other head's (fixed heads are taken as given)",
 )
 .exclusive_max();
 
@@ -113,7 +113,8 @@ pub struct PlacementSpec {
     pub heads: Vec<PlacementHead>,
     /// Candidate directions of the free heads (body frame, unit): the map's grid.
     pub candidates: Vec<[f64; 3]>,
-    /// Smallest angle between any two heads, degrees.
+    /// Smallest angle between a free head and any other head, degrees (fixed heads are taken
+    /// as given, even if closer to each other).
     pub min_separation_deg: f64,
     /// Cones the free heads keep out of.
     pub exclusions: Vec<ExclusionCone>,
