@@ -27,6 +27,7 @@ const LAYERS: &[(&str, u8)] = &[
     ("gyro", 0),
     ("tracker", 0),
     ("encoder", 0),
+    ("hardware", 0),
     ("availability", 1),
     ("sweep", 1),
     ("mounting", 1),
