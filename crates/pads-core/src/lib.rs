@@ -37,9 +37,10 @@
 //!   [`astro`] (time, sun, moon, precession), [`orbit`], [`catalog`], [`gyro`], [`tracker`]
 //!   (single gimbal, two-axis gimbal, fixed heads), [`encoder`] (the gimbal encoder readout),
 //!   [`hardware`] (mass, power and envelope of each tracker kind);
-//! - **analyses**, on plain typed inputs: [`availability`], [`sweep`], [`covariance`],
-//!   [`montecarlo`], [`calibration`], [`budget`], [`simulation`] (nonlinear truth + EKF against
-//!   the covariance);
+//! - **analyses**, on plain typed inputs: [`availability`], [`sweep`], [`mounting`] (where to
+//!   mount fixed heads: the map over every body direction, the placement of several),
+//!   [`covariance`], [`montecarlo`], [`calibration`], [`budget`], [`simulation`] (nonlinear truth
+//!   + EKF against the covariance);
 //! - [`scenario`]: the JSON document a user writes — defaults, validation (every error names
 //!   the field, the value and the allowed range) and resolution into the analyses' inputs;
 //! - [`analysis`]: the composition — the analyses of a resolved scenario, the comparison of
@@ -76,6 +77,7 @@ pub mod fidelity;
 pub mod gyro;
 pub mod hardware;
 pub mod montecarlo;
+pub mod mounting;
 pub mod orbit;
 pub mod rules;
 pub mod scenario;

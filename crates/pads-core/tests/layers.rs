@@ -30,6 +30,7 @@ const LAYERS: &[(&str, u8)] = &[
     ("hardware", 0),
     ("availability", 1),
     ("sweep", 1),
+    ("mounting", 1),
     ("covariance", 1),
     ("montecarlo", 1),
     ("calibration", 1),

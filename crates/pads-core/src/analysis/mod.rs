@@ -12,11 +12,13 @@
 //! - [`report1974`]: the report's printed cases recomputed.
 //! - [`simulation`]: the nonlinear truth + EKF simulation of a scenario against its covariance.
 //! - [`table_trade`]: report Table 3-1 style trade tables of availability.
+//! - [`mounting`]: the mounting map and head placement of a scenario.
 //! - [`Engine`]: a stateful engine (prepared catalogs, a user catalog, a result cache) for
 //!   interactive callers — the page's `Pads` class.
 
 pub mod compare;
 mod engine;
+pub mod mounting;
 pub mod report1974;
 pub mod simulation;
 pub mod table_trade;
