@@ -127,3 +127,27 @@ fn bad_views_are_refused_with_the_field() {
         assert!(err.contains(field), "{args:?}: {err}");
     }
 }
+
+/// The attitude chart is drawn from the run `pads covariance` prints, for every tracker kind: a
+/// fixed-heads scenario charts the heads' schedule, not the single gimbal's (a past bug).
+#[test]
+fn the_attitude_chart_is_the_covariance_command_run() {
+    let doc = r#"{"catalog": "seed1974", "tracker": {"kind": "fixed_head"}}"#;
+    let out = pads(&["covariance"], doc);
+    let c = common::json(&out);
+    let m = &c["performance"]["mean_sigma_arcsec"];
+    let out = pads(&["chart", "attitude"], doc);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let svg = String::from_utf8(out.stdout).unwrap();
+    let title = format!(
+        "roll {:.2}″, pitch {:.2}″, yaw {:.2}″",
+        m[0].as_f64().unwrap(),
+        m[1].as_f64().unwrap(),
+        m[2].as_f64().unwrap()
+    );
+    assert!(svg.contains(&title), "{title} not in the chart's title");
+}

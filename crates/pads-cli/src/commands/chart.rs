@@ -19,7 +19,8 @@ use crate::commands::io_args::ScenarioArgs;
 use crate::io::{CliError, catalog_for, read_resolved, read_text, read_user_catalog};
 use pads_charts::sweep::SweepDay;
 use pads_charts::{ChartError, ChartKind, ChartSize, ChartView, size_for_width};
-use pads_core::covariance::Schedule;
+use pads_core::analysis;
+use pads_core::covariance::RunOptions;
 use pads_core::encoder::{self, EncoderInput};
 use pads_core::error::PadsError;
 use pads_core::error::ScenarioError;
@@ -170,11 +171,10 @@ pub fn run(args: Args) -> Result<(), CliError> {
             pads_charts::sweep::SweepChart::new(&points, &title, view).and_then(|c| c.svg())
         }
         Kind::Attitude => {
-            let schedule = match &scenario.schedule {
-                Some(user) => Schedule::from_user(user),
-                None => Schedule::from_availability(&result),
-            };
-            let c = pads_core::covariance::run(&scenario.covariance_config(), &schedule)?;
+            // The schedule of the scenario's tracker kind (the sky moving over dated multi-orbit
+            // runs), as `pads covariance` and the page compute it.
+            let schedule = analysis::schedule_prepared(&scenario, &prepared, Some(&result));
+            let c = analysis::covariance(&scenario, &schedule, &RunOptions::default())?;
             pads_charts::attitude::covariance_chart(
                 &c,
                 Some(scenario.budget.goal_arcsec),
