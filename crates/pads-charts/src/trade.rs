@@ -99,6 +99,33 @@ fn data_error(field: &str, value: String, allowed: String, reason: &str) -> Char
     ChartError::Data(ScenarioError::new(field, value, allowed, reason))
 }
 
+/// A typical trade chart's caption, legend and plot, for sizing ([`crate::size_for_width`]).
+pub(crate) fn sample_spec() -> crate::layout::FigureSpec {
+    use crate::layout::{AxisSpec, Block, FigureSpec, LegendEntry, PanelSpec, RowSpec};
+    FigureSpec {
+        caption: "Trade study — mean attitude 1σ (max of the axes), arcsec, over tracker.mag_limit × gyro.sigma_v_arcsec_per_sqrt_s".into(),
+        blocks: vec![
+            Block::Legend(vec![
+                LegendEntry::new("goal", Mark::Dashed(VERMILLION)),
+                LegendEntry::new("current design", Mark::Dot(VERMILLION)),
+                LegendEntry::new("invalid", Mark::Region(GREY, 0.6)),
+            ]),
+            Block::Row(RowSpec {
+                panels: vec![PanelSpec::new(
+                    "trade",
+                    AxisSpec::linear(3.0, 6.0),
+                    AxisSpec::linear(0.02, 0.4),
+                    "tracker.mag_limit",
+                    "gyro.sigma_v_arcsec_per_sqrt_s",
+                )],
+                weight: 1.0,
+                min_plot_h: 200,
+                plot_aspect: None,
+            }),
+        ],
+    }
+}
+
 /// The trade chart of `points` (any subset of the study's, in any order) of the study `plan`.
 pub fn trade_chart_svg(
     plan: &TradePlan,
@@ -677,7 +704,7 @@ impl Chart<'_> {
                         c.mix(a).filled(),
                     ))?;
                 }
-                Mark::Dashed(_) => {}
+                Mark::Dashed(_) | Mark::Ring(_) => {}
             }
             bar.draw(&Text::new(label, (x + 24, y + 7), style.clone()))?;
             y += 40;

@@ -50,6 +50,8 @@ enum Command {
     SeedReport(commands::seed_report::Args),
     /// Monte-Carlo check of the covariance (sample errors, NEES).
     Montecarlo(commands::montecarlo::Args),
+    /// Nonlinear truth + EKF runs against the covariance analysis (NEES, RMS error vs σ).
+    Simulate(commands::simulate::Args),
     /// The attitude error budget (report Tables 3-2, 3-3).
     Budget(commands::budget::Args),
     /// In-flight calibration: observability of gyro scale factors, misalignments and the
@@ -57,6 +59,10 @@ enum Command {
     Calibration(commands::calibration::Args),
     /// The gimbal encoder readout simulator (report §2.2).
     Encoder(commands::encoder::Args),
+    /// A fixed head's availability over every body direction (where to mount a tracker).
+    MountMap(commands::mount_map::Args),
+    /// The best directions for 2–4 fixed heads: joint availability, runners-up, tolerances.
+    PlaceHeads(commands::place_heads::Args),
     /// Single-axis gimbal vs two-axis gimbal vs fixed heads on one scenario.
     Compare(commands::compare::Args),
     /// Render a chart as SVG.
@@ -83,9 +89,12 @@ fn main() -> ExitCode {
         Command::Covariance(a) => commands::covariance::run(a),
         Command::SeedReport(a) => commands::seed_report::run(a),
         Command::Montecarlo(a) => commands::montecarlo::run(a),
+        Command::Simulate(a) => commands::simulate::run(a),
         Command::Budget(a) => commands::budget::run(a),
         Command::Calibration(a) => commands::calibration::run(a),
         Command::Encoder(a) => commands::encoder::run(a),
+        Command::MountMap(a) => commands::mount_map::run(a),
+        Command::PlaceHeads(a) => commands::place_heads::run(a),
         Command::Compare(a) => commands::compare::run(a),
         Command::Chart(a) => commands::chart::run(a),
         Command::Catalog(a) => commands::catalog::run(a),

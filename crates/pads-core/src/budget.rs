@@ -388,7 +388,7 @@ fn split_options() -> RunOptions {
 /// uncertainty, the tracker noise, the angle random walk and the rate random walk, each
 /// propagated alone through the run's gains (module documentation), their variances
 /// integrated over the performance window exactly as the run integrates its own (the four
-/// together: [`integrate::integrate_variances`]).
+/// together: `integrate_variances`).
 pub fn contributions_from_trace(
     covariance: &CovarianceConfig,
     run: &covariance::RunTrace,

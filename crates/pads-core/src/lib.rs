@@ -35,9 +35,12 @@
 //!
 //! - **leaf modules**: [`units`], [`rules`] (field validation rules), [`error`], [`fidelity`],
 //!   [`astro`] (time, sun, moon, precession), [`orbit`], [`catalog`], [`gyro`], [`tracker`]
-//!   (single gimbal, two-axis gimbal, fixed heads), [`encoder`] (the gimbal encoder readout);
-//! - **analyses**, on plain typed inputs: [`availability`], [`sweep`], [`covariance`],
-//!   [`montecarlo`], [`calibration`], [`budget`];
+//!   (single gimbal, two-axis gimbal, fixed heads), [`encoder`] (the gimbal encoder readout),
+//!   [`hardware`] (mass, power and envelope of each tracker kind);
+//! - **analyses**, on plain typed inputs: [`availability`], [`sweep`], [`mounting`] (where to
+//!   mount fixed heads: the map over every body direction, the placement of several),
+//!   [`covariance`], [`montecarlo`], [`calibration`], [`budget`], [`simulation`] (nonlinear truth
+//!   + EKF against the covariance);
 //! - [`scenario`]: the JSON document a user writes — defaults, validation (every error names
 //!   the field, the value and the allowed range) and resolution into the analyses' inputs;
 //! - [`analysis`]: the composition — the analyses of a resolved scenario, the comparison of
@@ -72,10 +75,13 @@ pub mod encoder;
 pub mod error;
 pub mod fidelity;
 pub mod gyro;
+pub mod hardware;
 pub mod montecarlo;
+pub mod mounting;
 pub mod orbit;
 pub mod rules;
 pub mod scenario;
+pub mod simulation;
 pub mod sweep;
 pub mod tracker;
 pub mod units;

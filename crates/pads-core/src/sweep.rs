@@ -9,9 +9,8 @@
 //! It uses the availability kernel only (counts and gaps), so a 365-day sweep costs about 365
 //! kernel passes over the stars brighter than the limit.
 
-use crate::astro::sun::{
-    sun_direction, sun_direction_from_ecliptic_longitude, sun_ecliptic_longitude_deg,
-};
+pub use crate::astro::sun::TROPICAL_YEAR_DAYS;
+use crate::astro::sun::sun_after_days;
 use crate::astro::time::Epoch;
 use crate::availability::{AvailabilityInput, RawSighting, count_and_max_gap_deg, raw_sightings};
 use crate::catalog::PreparedCatalog;
@@ -19,11 +18,7 @@ use crate::error::ScenarioError;
 use crate::orbit::Orbit;
 use crate::rules::FieldRule;
 use crate::tracker::TrackerConfig;
-use crate::units::SECONDS_PER_DAY;
 use serde::{Deserialize, Serialize};
-
-/// Mean length of the tropical year, days (the sun's mean motion is 360° per this).
-pub const TROPICAL_YEAR_DAYS: f64 = 365.242_2;
 
 /// The `days` argument of a sweep.
 pub const SWEEP_DAYS: FieldRule = FieldRule::range(
@@ -108,20 +103,12 @@ pub fn season_sweep_with_progress(
     let mut out = Vec::with_capacity(days as usize);
     let mut raw: Vec<RawSighting> = Vec::new();
     for day in 0..days {
-        let epoch = input
-            .epoch
-            .map(|e| e.plus_seconds(day as f64 * SECONDS_PER_DAY));
-        let (sun, sun_longitude_deg) = match &epoch {
-            Some(e) => (sun_direction(e), sun_ecliptic_longitude_deg(e)),
-            None => {
-                let l = (input.sun_longitude_deg + day as f64 * 360.0 / TROPICAL_YEAR_DAYS)
-                    .rem_euclid(360.0);
-                (
-                    sun_direction_from_ecliptic_longitude(l, input.obliquity_rad),
-                    l,
-                )
-            }
-        };
+        let (epoch, sun, sun_longitude_deg) = sun_after_days(
+            input.epoch.as_ref(),
+            input.sun_longitude_deg,
+            input.obliquity_rad,
+            day as f64,
+        );
         let day_input = AvailabilityInput {
             orbit: input.orbit,
             tracker: input.tracker,

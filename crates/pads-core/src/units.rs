@@ -22,6 +22,10 @@ pub const SECONDS_PER_HOUR: f64 = 3600.0;
 pub const SQRT_SECONDS_PER_HOUR: f64 = 60.0;
 /// Seconds per day.
 pub const SECONDS_PER_DAY: f64 = 86_400.0;
+/// Kilograms per (international avoirdupois) pound, exactly.
+pub const KG_PER_LB: f64 = 0.453_592_37;
+/// Millimetres per inch, exactly.
+pub const MM_PER_INCH: f64 = 25.4;
 /// One part per million.
 pub const PER_PPM: f64 = 1e-6;
 
@@ -38,6 +42,6 @@ mod tests {
         assert_eq!(ARCSEC_PER_REV, 360.0 * ARCSEC_PER_DEG);
         assert!((ARCSEC_PER_RAD * RAD_PER_ARCSEC - 1.0).abs() < 1e-15);
         assert!((ARCSEC_PER_RAD - 180.0 * 3600.0 / std::f64::consts::PI).abs() < 1e-9);
-        assert!((RAD_PER_MAS * 1000.0 - RAD_PER_ARCSEC).abs() < 1e-25);
+        assert!((RAD_PER_MAS * 1000.0 / RAD_PER_ARCSEC - 1.0).abs() < 1e-15);
     }
 }

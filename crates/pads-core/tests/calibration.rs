@@ -324,7 +324,11 @@ fn constant_rate_null_directions() {
         &CalibrationOptions::default(),
     )
     .unwrap();
-    let d = extended_dynamics(&s0.covariance_config(), &cal0, 1.0);
+    let d = extended_dynamics(
+        &s0.covariance_config(),
+        &cal0,
+        pads_core::covariance::dynamics::PHYSICAL_COUPLING_SIGN,
+    );
     let phi = d.interval(0.0, s0.filter.duration_s, &[]).phi;
     let prior = prior_sigmas(&s0.covariance_config(), &cal0);
     let dm = Mat18::from_diagonal(&Vec18::from_column_slice(&prior));

@@ -202,7 +202,7 @@ impl Analysis {
     }
 
     /// The error budget (report Table 3-2) with its covariance contributions, split from the
-    /// covariance run's trace (the run is not repeated; the result is [`super::budget`]'s).
+    /// covariance run's trace (the run is not repeated; the result is [`super::budget()`]'s).
     pub fn budget(&self) -> Result<Rc<BudgetResult>, EngineError> {
         self.budget
             .get_or_init(|| {

@@ -156,6 +156,15 @@ impl From<PadsError> for PointError {
                     c.reason,
                 )],
             ),
+            PadsError::Cancelled => Self::from_errors(
+                "cancelled",
+                vec![ScenarioError::new(
+                    "(analysis)",
+                    "",
+                    "an analysis run to its end",
+                    "cancelled",
+                )],
+            ),
         }
     }
 }

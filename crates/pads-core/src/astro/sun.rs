@@ -6,6 +6,7 @@
 //! used ε = 0.408 rad.
 
 use super::time::{Epoch, J2000_JD};
+use crate::units::SECONDS_PER_DAY;
 use nalgebra::Vector3;
 
 /// The obliquity LOOK1 used, in radians (report App. A listing: `COS(.408)`).
@@ -55,4 +56,28 @@ pub fn sun_direction(epoch: &Epoch) -> Vector3<f64> {
         sun_ecliptic_longitude_deg(epoch),
         mean_obliquity_deg(epoch).to_radians(),
     )
+}
+
+/// Mean length of the tropical year, days (the sun's mean motion is 360° per this).
+pub const TROPICAL_YEAR_DAYS: f64 = 365.242_2;
+
+/// The sun `days` after a run's start: with an epoch, the epoch moved by `days` (UTC) and the
+/// sun of that date; without one, the start's ecliptic longitude advanced at the mean rate
+/// 360°/[`TROPICAL_YEAR_DAYS`] and turned into a direction with `obliquity_rad`. Returns the
+/// epoch (if any), the unit vector to the sun and its ecliptic longitude in [0°, 360°).
+pub fn sun_after_days(
+    epoch: Option<&Epoch>,
+    sun_longitude_deg: f64,
+    obliquity_rad: f64,
+    days: f64,
+) -> (Option<Epoch>, Vector3<f64>, f64) {
+    let epoch = epoch.map(|e| e.plus_seconds(days * SECONDS_PER_DAY));
+    let (sun, longitude) = match &epoch {
+        Some(e) => (sun_direction(e), sun_ecliptic_longitude_deg(e)),
+        None => {
+            let l = (sun_longitude_deg + days * 360.0 / TROPICAL_YEAR_DAYS).rem_euclid(360.0);
+            (sun_direction_from_ecliptic_longitude(l, obliquity_rad), l)
+        }
+    };
+    (epoch, sun, longitude)
 }

@@ -563,14 +563,11 @@ pub fn information_analysis(
     }
 }
 
-/// κ of a run: the options' for a scan-plane schedule, else the physical sign (as
-/// [`crate::covariance::coupling_sign_for`]).
-fn coupling_sign(schedule: &Schedule, options: &CalibrationOptions) -> f64 {
-    if crate::covariance::is_scan_plane_schedule(schedule) {
-        options.coupling_sign
-    } else {
-        crate::covariance::dynamics::PHYSICAL_COUPLING_SIGN
-    }
+/// κ of a run: the options' (physical unless a test asks otherwise), for every schedule —
+/// with a manoeuvre the σ depend on it even in the scan plane (the body turns at ρ + ω₀
+/// physically, at ρ − ω₀ with the other sign).
+fn coupling_sign(_schedule: &Schedule, options: &CalibrationOptions) -> f64 {
+    options.coupling_sign
 }
 
 /// Runs the calibration analysis of `covariance` (gyro, filter, tracker model) with `config`

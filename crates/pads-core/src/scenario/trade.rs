@@ -395,6 +395,15 @@ pub static TRADE_FIELDS: &[TradeField] = &[
         |_, r| num(r.sun_longitude_deg)
     ),
     number_field!(
+        "sky_update_orbits",
+        "Orbits between sky updates",
+        super::SKY_UPDATE_ORBITS,
+        "0:5:1",
+        true,
+        &[],
+        |_, r| num(r.sky_update_orbits as f64)
+    ),
+    number_field!(
         "tracker.boresight_deg",
         "Boresight from zenith",
         t::BORESIGHT_DEG,
