@@ -31,7 +31,7 @@ fn a_point_equals_the_single_point_commands() {
     assert_eq!(doc["axes"][0]["path"], "tracker.gimbal_freedom_deg");
     assert_eq!(doc["axes"][1]["values"], serde_json::json!([0.05, 0.1]));
     assert_eq!(doc["axes"][0]["current"], 45.0);
-    assert_eq!(doc["metrics"].as_array().unwrap().len(), 10);
+    assert_eq!(doc["metrics"].as_array().unwrap().len(), 12);
     let points = doc["points"].as_array().unwrap();
     assert_eq!(points.len(), 4);
     assert!(doc["timing"]["seconds"].is_f64() && doc["timing"]["points"] == 4);
@@ -71,6 +71,12 @@ fn a_point_equals_the_single_point_commands() {
         .iter()
         .all(|x| x == true);
     assert_eq!(m["pass"], all);
+    // The single gimbal's hardware, as `pads compare` totals it.
+    let k = json(&pads(&["compare"], scenario));
+    let single = &k["kinds"][0];
+    assert_eq!(single["kind"], "single_gimbal");
+    assert_eq!(m["mass_kg"], single["hardware"]["mass_kg"]);
+    assert_eq!(m["power_w"], single["hardware"]["power_w"]);
     // Two threads: the same points.
     let parallel = trade(&["--jobs", "2"]);
     assert_eq!(parallel["points"], doc["points"]);

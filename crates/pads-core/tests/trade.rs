@@ -66,6 +66,13 @@ fn single_point(r: &ResolvedScenario, metrics: &[Metric]) -> PointMetrics {
     let cov = analysis::covariance(r, &schedule, &RunOptions::default()).unwrap();
     let bud = analysis::budget(r, &schedule).unwrap();
     let s = cov.mean_sigma_arcsec;
+    // The hardware of the point's kind, from the scenario's section as `pads compare` sums it.
+    let (assemblies, heads) = match r.tracker_kinds.kind {
+        TrackerKind::SingleGimbal => (&r.hardware.single_gimbal, 0),
+        TrackerKind::TwoAxis => (&r.hardware.two_axis, 0),
+        TrackerKind::FixedHead => (&r.hardware.fixed_head, r.tracker_kinds.heads.len()),
+    };
+    let hw = pads_core::hardware::totals(assemblies, heads);
     let all = PointMetrics {
         sightings_per_orbit: Some(count),
         max_gap_deg: Some(max_gap),
@@ -77,6 +84,8 @@ fn single_point(r: &ResolvedScenario, metrics: &[Metric]) -> PointMetrics {
         budget_total_arcsec: Some(bud.total_arcsec),
         pass: Some(bud.meets_goal.iter().all(|&x| x)),
         margin_arcsec: Some(bud.margin_arcsec),
+        mass_kg: Some(hw.mass_kg),
+        power_w: Some(hw.power_w),
     };
     let mut m = PointMetrics::default();
     for x in metrics {
@@ -93,6 +102,8 @@ fn single_point(r: &ResolvedScenario, metrics: &[Metric]) -> PointMetrics {
             Metric::BudgetTotalArcsec => m.budget_total_arcsec = all.budget_total_arcsec,
             Metric::Pass => m.pass = all.pass,
             Metric::MarginArcsec => m.margin_arcsec = all.margin_arcsec,
+            Metric::MassKg => m.mass_kg = all.mass_kg,
+            Metric::PowerW => m.power_w = all.power_w,
         }
     }
     m
@@ -331,4 +342,38 @@ fn cancel() {
         .run(&all, &mut context, &mut |done, _| done < 2)
         .unwrap_err();
     assert_eq!((e.done, e.total), (2, 5));
+}
+
+/// The hardware metrics over the tracker kinds equal `pads compare`'s hardware totals of each
+/// kind, and the single gimbal's are report Table 2-1's totals: 70 lb, 52 W (exact to the
+/// conversion's rounding, 1e-9).
+#[test]
+fn hardware_metrics_are_the_comparisons() {
+    let study = TradeStudy::from_json(
+        r#"{"scenario": {"catalog": "seed1974"},
+            "vary": [{"path": "tracker.kind", "values": ["single_gimbal", "two_axis", "fixed_head"]}],
+            "metrics": ["mass_kg", "power_w", "rss_mean_sigma_arcsec"]}"#,
+    )
+    .unwrap();
+    let points = run(&study, 1);
+    let base = study.point_scenario(0).unwrap().resolve().unwrap();
+    let cmp = compare::compare(&base, &Catalog::seed1974(), 0).unwrap();
+    for (p, k) in points.iter().zip(&cmp.kinds) {
+        let PointOutcome::Metrics(m) = &p.outcome else {
+            panic!("point {}: {:?}", p.index, p.outcome)
+        };
+        assert_eq!(m.mass_kg, Some(k.hardware.mass_kg), "{:?}", k.kind);
+        assert_eq!(m.power_w, Some(k.hardware.power_w), "{:?}", k.kind);
+        assert_eq!(
+            m.rss_mean_sigma_arcsec,
+            Some(k.rss_mean_sigma_arcsec),
+            "{:?}",
+            k.kind
+        );
+    }
+    let PointOutcome::Metrics(m) = &points[0].outcome else {
+        unreachable!()
+    };
+    assert!((m.mass_kg.unwrap() - 70.0 * 0.453_592_37).abs() < 1e-9);
+    assert!((m.power_w.unwrap() - 52.0).abs() < 1e-9);
 }

@@ -623,7 +623,8 @@ export interface CompareResult {
 /** A metric of a design point; per-axis metrics are [roll, pitch, yaw]. */
 export type TradeMetric =
   | "sightings_per_orbit" | "max_gap_deg" | "mean_gap_deg" | "mean_sigma_arcsec" | "rss_mean_sigma_arcsec"
-  | "worst_sigma_arcsec" | "final_bias_sigma_deg_per_h" | "budget_total_arcsec" | "pass" | "margin_arcsec";
+  | "worst_sigma_arcsec" | "final_bias_sigma_deg_per_h" | "budget_total_arcsec" | "pass" | "margin_arcsec"
+  | "mass_kg" | "power_w";
 
 /** A value of a varied input: a number, or a name of a choice field. */
 export type TradeValue = number | string;
@@ -698,11 +699,15 @@ export interface PointMetrics {
   budget_total_arcsec?: Axes;
   pass?: boolean;
   margin_arcsec?: Axes;
+  /** Hardware mass of the point's tracker kind (the scenario's `hardware`), kg. */
+  mass_kg?: number;
+  /** Hardware power of the point's tracker kind, W. */
+  power_w?: number;
 }
 
 /** Why a point has no metrics: the first field error, and all of them. */
 export interface PointError {
-  kind: "validation" | "no_user_catalog" | "catalog";
+  kind: "validation" | "no_user_catalog" | "catalog" | "cancelled";
   field: string;
   value: string;
   allowed: string;

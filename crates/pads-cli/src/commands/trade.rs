@@ -40,7 +40,7 @@ pub struct StudyArgs {
     pub vary: Vec<String>,
     /// The metrics, comma-separated (default: all): sightings_per_orbit, max_gap_deg,
     /// mean_gap_deg, mean_sigma_arcsec, rss_mean_sigma_arcsec, worst_sigma_arcsec,
-    /// final_bias_sigma_deg_per_h, budget_total_arcsec, pass, margin_arcsec.
+    /// final_bias_sigma_deg_per_h, budget_total_arcsec, pass, margin_arcsec, mass_kg, power_w.
     #[arg(long, value_name = "M1,M2,...")]
     pub metrics: Option<String>,
     /// A trade definition (JSON: `{"scenario": {…}, "vary": [{"path", "values"}], "metrics"}`,

@@ -67,6 +67,22 @@ pub struct CompareResult {
     pub notes: Vec<String>,
 }
 
+/// The hardware totals of tracker kind `kind` on scenario `s` (its `hardware` section; a fixed
+/// head's per-head assemblies counted once per head of `tracker.heads`).
+pub fn kind_hardware(s: &ResolvedScenario, kind: TrackerKind) -> HardwareTotals {
+    let assemblies = match kind {
+        TrackerKind::SingleGimbal => &s.hardware.single_gimbal,
+        TrackerKind::TwoAxis => &s.hardware.two_axis,
+        TrackerKind::FixedHead => &s.hardware.fixed_head,
+    };
+    let heads = if kind == TrackerKind::FixedHead {
+        s.tracker_kinds.heads.len()
+    } else {
+        0
+    };
+    hardware::totals(assemblies, heads)
+}
+
 /// Largest interval between consecutive measurement times of a repeating schedule, s.
 pub fn max_gap_s(schedule: &Schedule) -> f64 {
     let s = &schedule.sightings;
@@ -110,16 +126,6 @@ pub fn summarise(
                 .to_string(),
         );
     }
-    let assemblies = match kind {
-        TrackerKind::SingleGimbal => &s.hardware.single_gimbal,
-        TrackerKind::TwoAxis => &s.hardware.two_axis,
-        TrackerKind::FixedHead => &s.hardware.fixed_head,
-    };
-    let heads = if kind == TrackerKind::FixedHead {
-        s.tracker_kinds.heads.len()
-    } else {
-        0
-    };
     Ok(KindSummary {
         kind,
         sightings_per_orbit: schedule.sightings.len(),
@@ -138,7 +144,7 @@ pub fn summarise(
             .map(|x| x * x)
             .sum::<f64>()
             .sqrt(),
-        hardware: hardware::totals(assemblies, heads),
+        hardware: kind_hardware(&s, kind),
         on_mass_frontier: true,
         on_power_frontier: true,
         notes,

@@ -441,6 +441,7 @@ impl Engine {
         Ok(trade::PointAnalysis::of(
             &crate::scenario::trade::Metric::ALL,
             &av,
+            &super::compare::kind_hardware(r, r.tracker_kinds.kind),
             Some(&cov),
             Some(&bud),
         ))

@@ -26,6 +26,7 @@ use crate::catalog::PreparedCatalog;
 use crate::covariance::{self, CovarianceResult, RunOptions, Schedule};
 use crate::error::{PadsError, ScenarioError, ValidationErrors};
 use crate::fidelity::Fidelity;
+use crate::hardware::HardwareTotals;
 use crate::scenario::ResolvedScenario;
 use crate::scenario::trade::{
     CheckedDefinition, FieldKind, Metric, MetricNeeds, TradeDefinition, TradeValue,
@@ -69,6 +70,12 @@ pub struct PointMetrics {
     /// Goal − total per axis, arcsec.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub margin_arcsec: Option<[f64; 3]>,
+    /// Hardware mass of the point's tracker kind, kg.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub mass_kg: Option<f64>,
+    /// Hardware power of the point's tracker kind, W.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub power_w: Option<f64>,
 }
 
 impl PointMetrics {
@@ -86,6 +93,8 @@ impl PointMetrics {
             Metric::BudgetTotalArcsec => self.budget_total_arcsec.map(|v| json!(v)),
             Metric::Pass => self.pass.map(|v| json!(v)),
             Metric::MarginArcsec => self.margin_arcsec.map(|v| json!(v)),
+            Metric::MassKg => self.mass_kg.map(|v| json!(v)),
+            Metric::PowerW => self.power_w.map(|v| json!(v)),
         };
         v.unwrap_or(serde_json::Value::Null)
     }
@@ -103,6 +112,8 @@ impl PointMetrics {
             Metric::FinalBiasSigmaDegPerH => self.final_bias_sigma_deg_per_h.map(|v| v.to_vec()),
             Metric::BudgetTotalArcsec => self.budget_total_arcsec.map(|v| v.to_vec()),
             Metric::MarginArcsec => self.margin_arcsec.map(|v| v.to_vec()),
+            Metric::MassKg => self.mass_kg.map(|v| vec![v]),
+            Metric::PowerW => self.power_w.map(|v| vec![v]),
         }
     }
 }
@@ -255,6 +266,9 @@ pub struct PointAnalysis {
 }
 
 /// One evaluated point: its metrics, or its error.
+// Most points of a study have metrics: boxing them would add an allocation per point to save
+// space only on the (rare) error points.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum PointOutcome {
@@ -834,6 +848,7 @@ fn analyse_point(
     Ok(PointAnalysis::of(
         metrics,
         &g.availability,
+        &compare::kind_hardware(r, r.tracker_kinds.kind),
         cov.as_ref(),
         bud.as_ref(),
     ))
@@ -845,6 +860,7 @@ impl PointAnalysis {
     pub fn of(
         metrics: &[Metric],
         availability: &AvailabilitySummary,
+        hardware: &HardwareTotals,
         cov: Option<&CovarianceResult>,
         bud: Option<&BudgetResult>,
     ) -> Self {
@@ -871,6 +887,8 @@ impl PointAnalysis {
                 Metric::BudgetTotalArcsec => m.budget_total_arcsec = bud.map(|b| b.total_arcsec),
                 Metric::Pass => m.pass = bud.map(|b| b.meets_goal.iter().all(|&x| x)),
                 Metric::MarginArcsec => m.margin_arcsec = bud.map(|b| b.margin_arcsec),
+                Metric::MassKg => m.mass_kg = Some(hardware.mass_kg),
+                Metric::PowerW => m.power_w = Some(hardware.power_w),
             }
         }
         Self {

@@ -83,6 +83,10 @@ pub enum Metric {
     Pass,
     /// Goal − budget total, arcsec, per axis.
     MarginArcsec,
+    /// Total mass of the point's tracker kind's hardware (the scenario's `hardware`), kg.
+    MassKg,
+    /// Total power of the point's tracker kind's hardware, W.
+    PowerW,
 }
 
 /// What a metric needs computed.
@@ -98,7 +102,7 @@ pub enum MetricNeeds {
 
 impl Metric {
     /// Every metric, in the order results list them.
-    pub const ALL: [Metric; 10] = [
+    pub const ALL: [Metric; 12] = [
         Self::SightingsPerOrbit,
         Self::MaxGapDeg,
         Self::MeanGapDeg,
@@ -109,6 +113,8 @@ impl Metric {
         Self::BudgetTotalArcsec,
         Self::Pass,
         Self::MarginArcsec,
+        Self::MassKg,
+        Self::PowerW,
     ];
 
     /// The metric's name in documents and results.
@@ -124,6 +130,8 @@ impl Metric {
             Self::BudgetTotalArcsec => "budget_total_arcsec",
             Self::Pass => "pass",
             Self::MarginArcsec => "margin_arcsec",
+            Self::MassKg => "mass_kg",
+            Self::PowerW => "power_w",
         }
     }
 
@@ -145,6 +153,8 @@ impl Metric {
             Self::BudgetTotalArcsec => "Budget total (arcsec)",
             Self::Pass => "Meets the goal",
             Self::MarginArcsec => "Margin to the goal (arcsec)",
+            Self::MassKg => "Hardware mass (kg)",
+            Self::PowerW => "Hardware power (W)",
         }
     }
 
@@ -163,9 +173,12 @@ impl Metric {
     /// What it needs computed.
     pub fn needs(self) -> MetricNeeds {
         match self {
-            Self::SightingsPerOrbit | Self::MaxGapDeg | Self::MeanGapDeg => {
-                MetricNeeds::Availability
-            }
+            // The hardware totals need only the document: the least the evaluation does.
+            Self::SightingsPerOrbit
+            | Self::MaxGapDeg
+            | Self::MeanGapDeg
+            | Self::MassKg
+            | Self::PowerW => MetricNeeds::Availability,
             Self::MeanSigmaArcsec
             | Self::RssMeanSigmaArcsec
             | Self::WorstSigmaArcsec
