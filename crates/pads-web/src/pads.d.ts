@@ -9,6 +9,8 @@ export interface Scenario {
   epoch_utc?: string;
   /** Sun ecliptic longitude, deg: spring 0, summer 90, autumn 180, winter 270. */
   sun_longitude_deg?: number;
+  /** With epoch_utc: the star schedule is rebuilt from the date every this many orbits (0–1000, whole; default 1; 0: the first orbit repeats). */
+  sky_update_orbits?: number;
   catalog?: "hipparcos" | "seed1974" | "user";
   tracker?: TrackerInput;
   gyro?: GyroInput;
@@ -199,6 +201,8 @@ export interface ResolvedScenario {
   orbit: { radius_km: number; mu_km3_s2: number; earth_radius_km: number; inclination_deg: number; raan_deg: number };
   epoch: unknown | null;
   sun_longitude_deg: number;
+  /** Omitted when 1 (the default). */
+  sky_update_orbits?: number;
   obliquity_rad: number;
   catalog: "hipparcos" | "seed1974" | "user";
   tracker: {
