@@ -23,6 +23,8 @@
 //!   against its χ² interval.
 //! - [`trade`]: a trade study — a metric against one input (lines per axis, the goal, the
 //!   current design), or a heat map over two (the pass/fail boundary), small multiples for three.
+//! - [`mount`]: the mounting map — a fixed head's available fraction at every body direction
+//!   (Hammer–Aitoff), with the reference directions and the current heads.
 //!
 //! Text is laid out with fixed metrics ([`backend`]), so the same inputs give byte-identical SVG
 //! natively (CLI, tests) and in WebAssembly (page, Web Worker); tick values and labels are exact
@@ -42,6 +44,7 @@ pub mod gaps;
 pub mod gyro;
 pub mod layout;
 pub mod montecarlo;
+pub mod mount;
 pub mod pick;
 mod plot;
 pub mod sky;
@@ -254,11 +257,13 @@ pub enum ChartKind {
     EncoderError,
     /// [`trade`] studies.
     Trade,
+    /// [`mount`]ing maps.
+    MountMap,
 }
 
 impl ChartKind {
     /// Every chart.
-    pub const ALL: [ChartKind; 11] = [
+    pub const ALL: [ChartKind; 12] = [
         Self::Sky,
         Self::Celestial,
         Self::Gaps,
@@ -270,6 +275,7 @@ impl ChartKind {
         Self::EncoderHistogram,
         Self::EncoderError,
         Self::Trade,
+        Self::MountMap,
     ];
 
     /// The name ("sky", "encoder-histogram", …).
@@ -286,6 +292,7 @@ impl ChartKind {
             Self::EncoderHistogram => "encoder-histogram",
             Self::EncoderError => "encoder-error",
             Self::Trade => "trade",
+            Self::MountMap => "mount-map",
         }
     }
 
@@ -314,6 +321,7 @@ impl ChartKind {
             Self::Sweep | Self::Compare => 0.5,
             Self::Montecarlo | Self::EncoderHistogram | Self::EncoderError => 0.5625,
             Self::Trade => 0.6,
+            Self::MountMap => 0.58,
         }
     }
 
@@ -331,6 +339,7 @@ impl ChartKind {
             Self::EncoderHistogram => encoder::sample_histogram_spec(),
             Self::EncoderError => encoder::sample_error_spec(),
             Self::Trade => trade::sample_spec(),
+            Self::MountMap => mount::sample_spec(),
         }
     }
 }

@@ -195,11 +195,28 @@ fn every_chart_at_phone_and_desktop_widths() {
         .resolve()
         .unwrap(),
     );
+    let map_args = pads_core::mounting::MapArgs {
+        resolution_deg: 10.0,
+        ..Default::default()
+    };
+    let mount = pads_core::mounting::mount_map(
+        &pads_core::analysis::mounting::mount_inputs(&s, &map_args),
+        &prepared,
+        &map_args.directions(),
+        &mut |_, _| true,
+    )
+    .unwrap();
     for width in WIDTHS {
         for k in ChartKind::ALL {
             let size: ChartSize = size_for_width(k, width as f64).unwrap();
             let name = format!("{}-{width}", k.name());
             let (layout, svg) = match k {
+                ChartKind::MountMap => {
+                    let ch =
+                        pads_charts::mount::MountMapChart::new(&mount, &[[0.0, 0.0, -1.0]], size)
+                            .unwrap();
+                    (ch.layout().clone(), ch.svg().unwrap())
+                }
                 ChartKind::Sky => {
                     let ch = pads_charts::sky::SkyChart::new(&input, &prepared, &a, size);
                     (ch.layout().clone(), ch.svg().unwrap())

@@ -51,6 +51,7 @@ fn every_chart_draws_at_320_px() {
         (ChartKind::Attitude, "attitude"),
         (ChartKind::Gyro, "gyro"),
         (ChartKind::Sweep, "sweep"),
+        (ChartKind::MountMap, "mount-map"),
     ] {
         let svg = svg_of(&["chart", name, "--width", "320", "--days", "3"]);
         let size = size_for_width(kind, 320.0).unwrap();
@@ -150,4 +151,31 @@ fn the_attitude_chart_is_the_covariance_command_run() {
         m[2].as_f64().unwrap()
     );
     assert!(svg.contains(&title), "{title} not in the chart's title");
+}
+
+/// `mount-map` is the library's mounting map of the scenario's first head's settings, the
+/// scenario's heads drawn on it, with the grid options of `pads mount-map`.
+#[test]
+fn mount_map_is_the_library_chart() {
+    use pads_core::mounting::{MapArgs, mount_map};
+    let s = Scenario::from_json(SCENARIO).unwrap().resolve().unwrap();
+    let prepared = Catalog::seed1974().prepare(s.epoch.as_ref());
+    let args = MapArgs {
+        resolution_deg: 12.0,
+        ..Default::default()
+    };
+    let inputs = pads_core::analysis::mounting::mount_inputs(&s, &args);
+    let map = mount_map(&inputs, &prepared, &args.directions(), &mut |_, _| true).unwrap();
+    let heads: Vec<[f64; 3]> = s
+        .tracker_kinds
+        .heads
+        .iter()
+        .map(|h| h.boresight_body)
+        .collect();
+    let size = size_for_width(ChartKind::MountMap, 500.0).unwrap();
+    let expected = pads_charts::mount::mount_map_svg(&map, &heads, size).unwrap();
+    assert_eq!(
+        svg_of(&["chart", "mount-map", "--width", "500", "--resolution-deg", "12"]),
+        format!("{expected}\n")
+    );
 }

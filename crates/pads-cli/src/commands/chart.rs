@@ -48,6 +48,10 @@ pub enum Kind {
     /// A trade study (`--vary PATH=SPEC`, 1–3 inputs; `--metric`): a metric against one input,
     /// a heat map over two with the pass/fail boundary, small multiples over three.
     Trade,
+    /// The mounting map: a fixed head's available fraction at every body direction
+    /// (Hammer–Aitoff), the scenario's heads drawn on it (`--resolution-deg`, `--dates`, … as
+    /// `pads mount-map`).
+    MountMap,
 }
 
 /// Arguments.
@@ -83,6 +87,9 @@ pub struct Args {
     /// yaw.
     #[arg(long, default_value = "max")]
     pub component: String,
+    /// The grid and dates of a `mount-map` chart.
+    #[command(flatten)]
+    pub grid: crate::commands::mount_map::GridArgs,
 }
 
 fn chart_error(e: ChartError) -> CliError {
@@ -105,6 +112,7 @@ impl Kind {
             Self::EncoderHistogram => ChartKind::EncoderHistogram,
             Self::EncoderError => ChartKind::EncoderError,
             Self::Trade => ChartKind::Trade,
+            Self::MountMap => ChartKind::MountMap,
         }
     }
 }
@@ -162,6 +170,25 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let user = read_user_catalog(args.input.catalog_csv.as_deref())?;
     let catalog = catalog_for(scenario.catalog, user.as_ref())?;
     let prepared = catalog.prepare(scenario.epoch.as_ref());
+    if args.kind == Kind::MountMap {
+        let map_args = args.grid.map_args()?;
+        let inputs = pads_core::analysis::mounting::mount_inputs(&scenario, &map_args);
+        let map = pads_core::mounting::mount_map(
+            &inputs,
+            &prepared,
+            &map_args.directions(),
+            &mut |_, _| true,
+        )
+        .map_err(|e| CliError::Io(e.to_string()))?;
+        let heads: Vec<[f64; 3]> = scenario
+            .tracker_kinds
+            .heads
+            .iter()
+            .map(|h| h.boresight_body)
+            .collect();
+        let svg = pads_charts::mount::mount_map_svg(&map, &heads, size).map_err(chart_error)?;
+        return write_svg(&svg);
+    }
     let result = availability::compute(&scenario.availability_input(), &prepared);
     let svg = match args.kind {
         Kind::Sky => pads_charts::sky::sky_map_svg(&scenario, &prepared, &result, size),
@@ -202,7 +229,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
         }
         Kind::Gyro => pads_charts::gyro::gyro_model_svg(&scenario.gyro, size),
         // Drawn from the encoder document or the study, above.
-        Kind::EncoderHistogram | Kind::EncoderError | Kind::Trade => {
+        Kind::EncoderHistogram | Kind::EncoderError | Kind::Trade | Kind::MountMap => {
             return Err(CliError::Io("an encoder chart needs --config".into()));
         }
     }
