@@ -6,7 +6,7 @@
 SHELL := /bin/bash
 .DEFAULT_GOAL := help
 
-.PHONY: help serve wasm test fmt-check clippy doc-check test-native test-wasm typecheck test-e2e fuzz-smoke fuzz-long catalog-check
+.PHONY: help serve wasm test fmt-check clippy doc-check test-native test-wasm typecheck test-e2e fuzz-smoke fuzz-long catalog-check python test-python
 
 help:
 	@echo "make serve   build the wasm and serve the page on http://127.0.0.1:8080"
@@ -20,7 +20,7 @@ serve: wasm
 wasm:
 	bash scripts/build-wasm.sh
 
-test: fmt-check clippy doc-check test-native catalog-check fuzz-smoke test-wasm typecheck test-e2e
+test: fmt-check clippy doc-check test-native catalog-check fuzz-smoke test-wasm typecheck test-e2e test-python
 
 fmt-check:
 	cargo fmt --all -- --check
@@ -58,3 +58,13 @@ fuzz-smoke:
 
 fuzz-long:
 	scripts/fuzz.sh 1800
+
+# The Python package `pads` (crates/pads-py, PyO3): a wheel in target/wheels/, installed into
+# the venv target/python-venv (created, with maturin, numpy, pytest, dask, matplotlib, if needed).
+python:
+	bash scripts/python.sh
+
+# Its pytest suite against the CLI (builds the wheel first; the Dask test starts 2 processes).
+test-python:
+	bash scripts/test-python.sh
+

@@ -93,3 +93,22 @@ ensure_brotli() {
   python3 -m pip install --quiet --disable-pip-version-check "brotli==$BROTLI_VERSION" \
     || echo "brotli not installed: the server sends gzip" >&2
 }
+
+# The Python virtual environment of the Python package's build and tests (target/python-venv),
+# with the pinned packages of crates/pads-py/requirements-dev.txt (maturin, numpy, pytest,
+# dask[distributed], matplotlib), reinstalled only when that file changes. Sets PY_VENV.
+PY_VENV="$ROOT/target/python-venv"
+ensure_python_venv() {
+  command -v python3 >/dev/null || ensure_apt python3
+  if [ ! -x "$PY_VENV/bin/python" ]; then
+    python3 -c 'import ensurepip, venv' 2>/dev/null || ensure_apt python3-venv
+    python3 -m venv "$PY_VENV"
+  fi
+  local req="$ROOT/crates/pads-py/requirements-dev.txt" stamp="$PY_VENV/.requirements.sha256" want
+  want="$(sha256sum "$req" | cut -d' ' -f1)"
+  if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
+    echo "installing the Python build and test packages into $PY_VENV (once)" >&2
+    "$PY_VENV/bin/pip" install --quiet --disable-pip-version-check -r "$req"
+    echo "$want" >"$stamp"
+  fi
+}

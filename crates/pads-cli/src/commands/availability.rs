@@ -4,9 +4,6 @@
 
 use crate::commands::io_args::ScenarioArgs;
 use crate::io::{CliError, catalog_for, print_json, read_resolved, read_user_catalog};
-use pads_core::availability;
-use pads_core::tracker::kinds::TrackerKind;
-use pads_core::tracker::{fixed_head, two_axis};
 
 /// Arguments.
 #[derive(clap::Args, Debug)]
@@ -21,25 +18,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let user = read_user_catalog(args.input.catalog_csv.as_deref())?;
     let catalog = catalog_for(scenario.catalog, user.as_ref())?;
     let prepared = catalog.prepare(scenario.epoch.as_ref());
-    let k = &scenario.tracker_kinds;
-    match k.kind {
-        TrackerKind::SingleGimbal => print_json(&availability::compute(
-            &scenario.availability_input(),
-            &prepared,
-        )),
-        TrackerKind::FixedHead => print_json(&fixed_head::availability(
-            &scenario.orbit,
-            &k.heads,
-            &scenario.sun_direction(),
-            scenario.epoch.as_ref(),
-            &prepared,
-        )),
-        TrackerKind::TwoAxis => print_json(&two_axis::update_slots(
-            &scenario.orbit,
-            &k.two_axis,
-            &scenario.sun_direction(),
-            scenario.epoch.as_ref(),
-            &prepared,
-        )),
-    }
+    print_json(&pads_core::analysis::kind_availability(
+        &scenario, &prepared,
+    ))
 }

@@ -95,6 +95,49 @@ pub fn fidelity_variant(base: &Scenario, fidelity: Fidelity) -> Scenario {
     s
 }
 
+/// The availability of a scenario's tracker kind over one orbit, as `pads availability`
+/// prints it: the single gimbal's sightings and gaps, each fixed head's availability and
+/// outages, or the two-axis tracker's candidate stars at each update time.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[serde(untagged)]
+pub enum KindAvailability {
+    /// `"tracker": {"kind": "single_gimbal"}` (the default).
+    SingleGimbal(Box<AvailabilityResult>),
+    /// `"fixed_head"`.
+    FixedHead(Box<fixed_head::FixedHeadAvailability>),
+    /// `"two_axis"`: the update slots.
+    TwoAxis(Vec<two_axis::UpdateSlot>),
+}
+
+/// The availability of `scenario`'s tracker kind ([`KindAvailability`]) over `prepared`.
+pub fn kind_availability(
+    scenario: &ResolvedScenario,
+    prepared: &PreparedCatalog,
+) -> KindAvailability {
+    let k = &scenario.tracker_kinds;
+    let sun = scenario.sun_direction();
+    let epoch = scenario.epoch.as_ref();
+    match k.kind {
+        TrackerKind::SingleGimbal => KindAvailability::SingleGimbal(Box::new(
+            availability::compute(&scenario.availability_input(), prepared),
+        )),
+        TrackerKind::FixedHead => KindAvailability::FixedHead(Box::new(fixed_head::availability(
+            &scenario.orbit,
+            &k.heads,
+            &sun,
+            epoch,
+            prepared,
+        ))),
+        TrackerKind::TwoAxis => KindAvailability::TwoAxis(two_axis::update_slots(
+            &scenario.orbit,
+            &k.two_axis,
+            &sun,
+            epoch,
+            prepared,
+        )),
+    }
+}
+
 /// The availability schedule of tracker `kind` on `scenario` (ignoring any user list), with the
 /// catalog prepared for the scenario's epoch and the single gimbal's availability when already
 /// computed: the single gimbal's sightings with its tracking passes, the two-axis tracker's
