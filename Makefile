@@ -6,7 +6,7 @@
 SHELL := /bin/bash
 .DEFAULT_GOAL := help
 
-.PHONY: help serve wasm test fmt-check clippy doc-check test-native test-wasm typecheck test-e2e fuzz-smoke fuzz-long catalog-check python test-python
+.PHONY: help serve wasm test fmt-check clippy doc-check test-native test-wasm typecheck test-e2e fuzz-smoke fuzz-long catalog-check python test-python npm-package test-npm
 
 help:
 	@echo "make serve   build the wasm and serve the page on http://127.0.0.1:8080"
@@ -20,7 +20,7 @@ serve: wasm
 wasm:
 	bash scripts/build-wasm.sh
 
-test: fmt-check clippy doc-check test-native catalog-check fuzz-smoke test-wasm typecheck test-e2e test-python
+test: fmt-check clippy doc-check test-native catalog-check fuzz-smoke test-wasm typecheck test-e2e test-python test-npm
 
 fmt-check:
 	cargo fmt --all -- --check
@@ -68,3 +68,11 @@ python:
 test-python:
 	bash scripts/test-python.sh
 
+# The npm package `pads-web`: target/npm/pads-web-<version>.tgz (npm pack) from the wasm build.
+npm-package: wasm
+	PADS_SKIP_WASM=1 bash scripts/npm-package.sh
+
+# The tarball installed offline into an empty project: a tsc --strict consumer in Node and a
+# page with an import map in Chromium, against the CLI.
+test-npm: npm-package
+	bash scripts/test-npm.sh
