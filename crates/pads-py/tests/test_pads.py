@@ -115,6 +115,27 @@ def test_trade_point_errors_are_points():
     assert math.isnan(grid[0]) and grid[1] == good["metrics"]["max_gap_deg"]
 
 
+def test_user_catalog_equals_cli(tmp_path):
+    """A user catalog (the shipped one to V = 5, written by `pads catalog` as CSV) given as text
+    equals the CLI's --catalog-csv FILE; a bad row's error names its line and column."""
+    csv = subprocess.run([PADS_BIN, "catalog", "--mag-limit", "5"], capture_output=True, check=True).stdout
+    path = tmp_path / "user.csv"
+    path.write_bytes(csv)
+    scenario = {"catalog": "user", "tracker": {"mag_limit": 5.0}}
+    got = pads.availability(scenario, catalog_csv=csv.decode())
+    want = cli("availability", "--catalog-csv", str(path), scenario=scenario)
+    assert len(got["sightings"]) > 100
+    # The catalog's name is the file's stem on the CLI and "user" here; the rest is equal.
+    got_json, want_json = pads.to_json(got), want
+    assert got_json["catalog"].pop("name") == "user" and want_json["catalog"].pop("name") == "user"
+    assert got_json == want_json
+    bad = csv.decode().splitlines()
+    bad[3] = bad[3].replace(bad[3].split(",")[2], "north", 1)
+    with pytest.raises(pads.PadsError) as info:
+        pads.availability(scenario, catalog_csv="\n".join(bad))
+    assert info.value.kind == "catalog" and info.value.field.startswith("(catalog line 4)")
+
+
 def test_errors_carry_the_field():
     bad = {"tracker": {"gimbal_max_deg": 500}, "orbit": {"altitude_km": -5}}
     with pytest.raises(pads.PadsError) as info:
