@@ -23,6 +23,7 @@ import { initDocumentIo } from './document-io.js';
 import { initEncoder } from './encoder.js';
 import { engine, errorText } from './engine.js';
 import { initMonteCarlo, montecarloScenarioDrawn } from './montecarlo.js';
+import { initPins, restorePins } from './pins.js';
 import { initSightings } from './sightings.js';
 import { state } from './state.js';
 import { attachStorage, restore, save } from './storage.js';
@@ -119,11 +120,13 @@ async function main() {
   const restored = await restore();
   state.scenario = restored.scenario || defaultDoc;
   state.lastValid = restored.lastValid || null;
+  await restorePins();
   writeControls();
   // The views, cheap ones first (the order they are drawn in when all are in view).
   initAvailability();
   initCovariance();
   initBudget();
+  initPins(loadDocument);
   initFidelityComparison();
   initSightings();
   initSweep();

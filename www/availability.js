@@ -4,6 +4,7 @@
 
 import { ChartView } from './charts.js';
 import { errorText } from './engine.js';
+import { pinOverlay } from './pins.js';
 import { state } from './state.js';
 import { $, fillTable, fmt } from './tables.js';
 import { registerChart, registerView } from './views.js';
@@ -53,7 +54,7 @@ export function initAvailability() {
     fail(e) { $('sighting-count').textContent = errorText(e); },
   });
   registerChart(new ChartView('sky', 0.52), 'skyMapSvg');
-  registerChart(new ChartView('gaps', 0.55), 'gapChartSvg');
+  registerChart(new ChartView('gaps', 0.55), 'gapChartOverlaySvg', pinOverlay());
 }
 
 /** The 1974-vs-corrected comparison (two more availability and covariance runs: after the

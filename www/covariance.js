@@ -6,6 +6,7 @@
 import { download } from './charts-io.js';
 import { ChartView } from './charts.js';
 import { errorText } from './engine.js';
+import { pinOverlay } from './pins.js';
 import { state } from './state.js';
 import { $, csvText, fmt } from './tables.js';
 import { registerChart, registerView } from './views.js';
@@ -27,7 +28,7 @@ function covarianceCsv(c) {
 }
 
 export function initCovariance() {
-  registerChart(new ChartView('attitude', 0.55), 'attitudeHistorySvg');
+  registerChart(new ChartView('attitude', 0.55), 'attitudeHistoryOverlaySvg', pinOverlay());
   registerView({
     id: 'covariance',
     card: $('card-attitude'),
@@ -42,7 +43,7 @@ export function initCovariance() {
     },
   });
   // The gyro chart depends on the resolved gyro model only.
-  registerChart(new ChartView('gyro', 0.42), 'gyroCurveSvg', { key: (v) => v.resolved && v.resolved.gyro });
+  registerChart(new ChartView('gyro', 0.42), 'gyroCurveOverlaySvg', pinOverlay((v) => v.resolved && v.resolved.gyro));
   $('download-covariance-csv').addEventListener('click', () => {
     if (state.covariance) download('pads-covariance.csv', 'text/csv', covarianceCsv(state.covariance));
   });

@@ -14,9 +14,16 @@ export const STORAGE_KEY = 'pads.scenario.v1';
 
 let storeHandle = 0;
 
+/** What follows the scenario in the link (`&p=…`: the pinned designs, pins.js). */
+let hashExtra = () => '';
+/** @param {() => string} f */
+export function setHashExtra(f) {
+  hashExtra = f;
+}
+
 /** The document in the URL now, in localStorage soon. */
 export function save() {
-  const hash = `#s=${encodeURIComponent(JSON.stringify(state.scenario))}`;
+  const hash = `#s=${encodeURIComponent(JSON.stringify(state.scenario))}${hashExtra()}`;
   if (location.hash !== hash) history.replaceState(null, '', hash);
   if (!storeHandle) {
     storeHandle = typeof requestIdleCallback === 'function'
@@ -60,7 +67,7 @@ export async function restore() {
       stored = JSON.parse(text);
     }
   } catch (_) { stored = null; }
-  const m = location.hash.match(/^#s=(.*)$/);
+  const m = location.hash.match(/^#s=([^&]*)/);
   if (m) {
     try {
       // The same size and nesting limits as an imported file, before parsing.

@@ -11,6 +11,7 @@
 use crate::layout::{
     AxisSpec, Block, ChartLayout, Figure, FigureSpec, LegendEntry, PanelSpec, RowSpec, layout,
 };
+use crate::overlay::{OverlaySeries, check_series, colour, dashed_entries, dashed_line};
 use crate::pick::{interpolate, nearest_index};
 use crate::plot::{
     Area, BLUE, DrawResult, GREEN, GREY, INK, Mark, ORANGE, Pen, VERMILLION, draw_over, draw_under,
@@ -118,6 +119,8 @@ struct Data {
     update_t_h: Vec<f64>,
     goal_arcsec: Option<f64>,
     settle_h: Option<f64>,
+    /// Pinned designs' RSS σ, x in hours.
+    overlays: Vec<OverlaySeries>,
 }
 
 /// What the attitude chart shows under the cursor: the values at the cursor's time
@@ -155,8 +158,10 @@ pub struct AttitudeChart {
 
 const AXES: [(&str, RGBColor); 3] = [("roll", BLUE), ("pitch", GREEN), ("yaw", ORANGE)];
 
+#[allow(clippy::too_many_arguments)]
 fn spec(
     title: &str,
+    overlays: &[OverlaySeries],
     goal_arcsec: Option<f64>,
     settle: bool,
     updates: bool,
@@ -181,6 +186,10 @@ fn spec(
     if updates {
         entries.push(LegendEntry::new("updates", Mark::Line(INK)));
     }
+    entries.extend(dashed_entries(
+        overlays.iter().map(|o| o.label.as_str()),
+        " (RSS)",
+    ));
     let mut top = PanelSpec::new(
         "attitude",
         AxisSpec::linear(x.0, x.1),
@@ -229,6 +238,7 @@ fn spec(
 pub(crate) fn sample_spec() -> FigureSpec {
     spec(
         "Attitude 1σ (corrected) — mean after 6.0 h: roll 4.72″, pitch 8.53″, yaw 6.61″; final bias 0.0030 °/h",
+        &[],
         Some(3.6),
         true,
         true,
@@ -241,7 +251,19 @@ pub(crate) fn sample_spec() -> FigureSpec {
 impl AttitudeChart {
     /// The chart of a history in a view (x range in hours).
     pub fn new(h: &AttitudeHistory<'_>, view: ChartView) -> Result<Self, ChartError> {
+        Self::with_overlays(h, view, &[])
+    }
+
+    /// The chart of a history with pinned designs' RSS σ histories (`x`: time, s; `y`:
+    /// arcsec) drawn dashed over it (at most [`crate::overlay::MAX_OVERLAYS`]); no overlays:
+    /// the chart of [`AttitudeChart::new`].
+    pub fn with_overlays(
+        h: &AttitudeHistory<'_>,
+        view: ChartView,
+        overlays: &[OverlaySeries],
+    ) -> Result<Self, ChartError> {
         check(h)?;
+        check_series(overlays)?;
         let hours = |v: &[f64]| v.iter().map(|t| t / 3600.0).collect::<Vec<f64>>();
         let data = Data {
             t_h: hours(h.t_s),
@@ -252,6 +274,14 @@ impl AttitudeChart {
             update_t_h: hours(h.update_t_s),
             goal_arcsec: h.goal_arcsec,
             settle_h: h.settle_s.map(|s| s / 3600.0),
+            overlays: overlays
+                .iter()
+                .map(|o| OverlaySeries {
+                    label: o.label.clone(),
+                    x: hours(&o.x),
+                    y: o.y.clone(),
+                })
+                .collect(),
         };
         let t0 = data.t_h[0];
         let t_end = data.t_h[data.t_h.len() - 1].max(t0 + 1e-6);
@@ -263,6 +293,10 @@ impl AttitudeChart {
             .chain([data.rss.as_slice()])
             .collect();
         let (mut lo, mut hi) = log_range(&data.t_h, &series, x);
+        for o in &data.overlays {
+            let (a, b) = log_range(&o.x, &[o.y.as_slice()], x);
+            (lo, hi) = (lo.min(a), hi.max(b));
+        }
         if let Some(g) = data.goal_arcsec {
             lo = lo.min(g / 1.3);
             hi = hi.max(g * 1.3);
@@ -273,6 +307,7 @@ impl AttitudeChart {
         });
         let spec = spec(
             h.title,
+            &data.overlays,
             data.goal_arcsec,
             data.settle_h.is_some(),
             !data.update_t_h.is_empty(),
@@ -342,6 +377,13 @@ impl AttitudeChart {
         if let Some(g) = d.goal_arcsec {
             pen.dashed((top.x.lo, g), (top.x.hi, g), VERMILLION.stroke_width(2))?;
         }
+        for (i, o) in d.overlays.iter().enumerate() {
+            dashed_line(
+                &pen,
+                o.x.iter().copied().zip(o.y.iter().copied()),
+                colour(i).stroke_width(2),
+            )?;
+        }
         for (s, (_, c)) in d.sigma.iter().zip(AXES) {
             pen.line(
                 d.t_h.iter().copied().zip(s.iter().copied()),
@@ -377,14 +419,46 @@ pub fn covariance_chart(
     settle_s: Option<f64>,
     view: ChartView,
 ) -> Result<AttitudeChart, ChartError> {
-    let Some(dense) = c.dense.as_ref() else {
-        return Err(ChartError::Data(ScenarioError::new(
+    covariance_chart_with_overlays(c, goal_arcsec, settle_s, view, &[])
+}
+
+/// The dense history of a covariance run (the error when it has none).
+fn dense_of(c: &CovarianceResult) -> Result<&pads_core::covariance::DenseHistory, ChartError> {
+    c.dense.as_ref().ok_or_else(|| {
+        ChartError::Data(ScenarioError::new(
             "dense",
             "none",
             "a covariance run with a dense history",
             "nothing to chart",
-        )));
-    };
+        ))
+    })
+}
+
+/// A pinned design's overlay on the attitude chart: the RSS of its covariance run's dense
+/// σ(t) history (time in s, arcsec), labelled `label`.
+pub fn covariance_overlay(label: &str, c: &CovarianceResult) -> Result<OverlaySeries, ChartError> {
+    let dense = dense_of(c)?;
+    Ok(OverlaySeries {
+        label: label.to_string(),
+        x: dense.t_s.clone(),
+        y: dense
+            .sigma_arcsec
+            .iter()
+            .map(|s| (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]).sqrt())
+            .collect(),
+    })
+}
+
+/// [`covariance_chart`] with pinned designs' RSS histories ([`covariance_overlay`]) dashed
+/// over it.
+pub fn covariance_chart_with_overlays(
+    c: &CovarianceResult,
+    goal_arcsec: Option<f64>,
+    settle_s: Option<f64>,
+    view: ChartView,
+    overlays: &[OverlaySeries],
+) -> Result<AttitudeChart, ChartError> {
+    let dense = dense_of(c)?;
     let axis = |i: usize| {
         dense
             .sigma_arcsec
@@ -428,7 +502,7 @@ pub fn covariance_chart(
             4
         ),
     );
-    AttitudeChart::new(
+    AttitudeChart::with_overlays(
         &AttitudeHistory {
             t_s: &dense.t_s,
             sigma_arcsec: [&roll, &pitch, &yaw],
@@ -441,6 +515,7 @@ pub fn covariance_chart(
             title: &title,
         },
         view,
+        overlays,
     )
 }
 
@@ -455,6 +530,23 @@ pub fn covariance_history_svg(
         Some(scenario.budget.goal_arcsec),
         Some(scenario.filter.settle_s),
         size.into(),
+    )?
+    .svg()
+}
+
+/// [`covariance_history_svg`] with pinned designs' RSS histories dashed over it.
+pub fn covariance_history_overlay_svg(
+    scenario: &ResolvedScenario,
+    c: &CovarianceResult,
+    overlays: &[OverlaySeries],
+    size: ChartSize,
+) -> Result<String, ChartError> {
+    covariance_chart_with_overlays(
+        c,
+        Some(scenario.budget.goal_arcsec),
+        Some(scenario.filter.settle_s),
+        size.into(),
+        overlays,
     )?
     .svg()
 }
@@ -643,5 +735,60 @@ mod tests {
             .svg()
             .unwrap();
         assert_eq!(attitude_history_svg(&h, size).unwrap(), full);
+    }
+
+    /// Overlays (pinned designs): none draws exactly the plain chart; one at a constant 100″
+    /// (far above the data) widens the σ axis to include it, gets a dashed legend entry, and is
+    /// drawn as dashes of at most 7 px (8 with rounding) with gaps between them, in the first
+    /// overlay colour, spanning the plot's width; a 5th overlay is refused naming `overlays`.
+    #[test]
+    fn overlays_are_dashed_with_a_legend_entry() {
+        let x = series(100, 864.0, |_| 2.0, |_| 0.01);
+        let h = history(&x, &[], "overlay test");
+        let size = ChartSize::new(800.0, 450.0).unwrap();
+        let plain = attitude_history_svg(&h, size).unwrap();
+        assert_eq!(
+            AttitudeChart::with_overlays(&h, size.into(), &[])
+                .unwrap()
+                .svg()
+                .unwrap(),
+            plain
+        );
+        let o = OverlaySeries {
+            label: "pin A".into(),
+            x: x.t.clone(),
+            y: vec![100.0; x.t.len()],
+        };
+        let chart =
+            AttitudeChart::with_overlays(&h, size.into(), std::slice::from_ref(&o)).unwrap();
+        let top = chart.layout().panel("attitude").unwrap().clone();
+        assert!(top.y.hi >= 100.0, "{}", top.y.hi);
+        let svg = chart.svg().unwrap();
+        assert!(
+            crate::test_util::texts(&svg)
+                .iter()
+                .any(|t| t == "pin A (RSS)")
+        );
+        let dashes: Vec<_> = crate::test_util::polylines(&svg, "#606060")
+            .into_iter()
+            .filter(|l| {
+                l.iter()
+                    .all(|p| top.plot_px.contains(p.0 as f64, p.1 as f64))
+            })
+            .collect();
+        let span = top.plot_px.width as f64;
+        assert!(dashes.len() as f64 >= 0.8 * span / 11.0, "{}", dashes.len());
+        for d in &dashes {
+            let len: f64 = d
+                .windows(2)
+                .map(|w| ((w[1].0 - w[0].0) as f64).hypot((w[1].1 - w[0].1) as f64))
+                .sum();
+            assert!(len <= 8.0, "{d:?}");
+        }
+        let five = vec![o; 5];
+        let e = AttitudeChart::with_overlays(&h, size.into(), &five)
+            .err()
+            .unwrap();
+        assert_eq!(e.field_error().unwrap().field, "overlays");
     }
 }

@@ -9,6 +9,7 @@
 use crate::layout::{
     AxisSpec, Block, ChartLayout, Figure, FigureSpec, LegendEntry, PanelSpec, RowSpec, layout,
 };
+use crate::overlay::{check_count, colour};
 use crate::pick::{SightingReadout, nearest};
 use crate::plot::{
     Area, BLUE, DrawResult, INK, Mark, Pen, VERMILLION, draw_over, draw_under, fmt_num,
@@ -77,7 +78,31 @@ pub enum GapReadout {
 pub struct GapChart<'a> {
     result: &'a AvailabilityResult,
     tracker: &'a TrackerConfig,
+    overlays: &'a [GapOverlay<'a>],
     fig: Figure,
+}
+
+/// A pinned design drawn over the gap chart: its sightings as rings along the orbit and its
+/// gap histogram as bin outlines, in its overlay colour.
+#[derive(Debug, Clone, Copy)]
+pub struct GapOverlay<'a> {
+    /// The pinned design's label.
+    pub label: &'a str,
+    /// Its availability result.
+    pub result: &'a AvailabilityResult,
+}
+
+/// The legend entry of an overlay: its label, sightings and largest gap.
+fn overlay_entry(i: usize, o: &GapOverlay<'_>) -> LegendEntry {
+    LegendEntry::new(
+        format!(
+            "{}: {} sightings, largest gap {}°",
+            o.label,
+            o.result.sightings.len(),
+            fmt_num(o.result.gaps.max_deg, 2)
+        ),
+        Mark::Ring(colour(i)),
+    )
 }
 
 fn caption(result: &AvailabilityResult) -> String {
@@ -91,15 +116,23 @@ fn caption(result: &AvailabilityResult) -> String {
     )
 }
 
-fn spec(caption: String, x: (f64, f64), gimbal: (f64, f64), hist: (f64, f64)) -> FigureSpec {
+fn spec(
+    caption: String,
+    overlays: Vec<LegendEntry>,
+    x: (f64, f64),
+    gimbal: (f64, f64),
+    hist: (f64, f64),
+) -> FigureSpec {
+    let mut entries = vec![
+        LegendEntry::new("1st crossing", Mark::Dot(BLUE)),
+        LegendEntry::new("2nd crossing", Mark::Dot(VERMILLION)),
+        LegendEntry::new("largest gap", Mark::Region(VERMILLION, 0.3)),
+    ];
+    entries.extend(overlays);
     FigureSpec {
         caption,
         blocks: vec![
-            Block::Legend(vec![
-                LegendEntry::new("1st crossing", Mark::Dot(BLUE)),
-                LegendEntry::new("2nd crossing", Mark::Dot(VERMILLION)),
-                LegendEntry::new("largest gap", Mark::Region(VERMILLION, 0.3)),
-            ]),
+            Block::Legend(entries),
             Block::Row(RowSpec {
                 panels: vec![PanelSpec::new(
                     "sightings",
@@ -132,6 +165,7 @@ fn spec(caption: String, x: (f64, f64), gimbal: (f64, f64), hist: (f64, f64)) ->
 pub(crate) fn sample_spec() -> FigureSpec {
     spec(
         "114 sightings per orbit — largest gap 19.91° (79.6 min), mean 3.16°".into(),
+        vec![],
         (0.0, 360.0),
         (-47.25, 47.25),
         (20.0, 30.0),
@@ -145,18 +179,37 @@ impl<'a> GapChart<'a> {
         tracker: &'a TrackerConfig,
         view: ChartView,
     ) -> Self {
-        let g = &result.gaps;
+        Self::build(result, tracker, view, &[])
+    }
+
+    /// The chart with pinned designs ([`GapOverlay`], at most
+    /// [`crate::overlay::MAX_OVERLAYS`]) drawn over it; none: [`GapChart::new`].
+    pub fn with_overlays(
+        result: &'a AvailabilityResult,
+        tracker: &'a TrackerConfig,
+        view: ChartView,
+        overlays: &'a [GapOverlay<'a>],
+    ) -> Result<Self, ChartError> {
+        check_count(overlays.len())?;
+        Ok(Self::build(result, tracker, view, overlays))
+    }
+
+    fn build(
+        result: &'a AvailabilityResult,
+        tracker: &'a TrackerConfig,
+        view: ChartView,
+        overlays: &'a [GapOverlay<'a>],
+    ) -> Self {
         let (lo, hi) = (tracker.gimbal_min_deg, tracker.gimbal_max_deg);
         let pad = 0.05 * (hi - lo);
-        let x_max = g
-            .histogram
-            .last()
+        let hists = std::iter::once(result).chain(overlays.iter().map(|o| o.result));
+        let x_max = hists
+            .clone()
+            .filter_map(|r| r.gaps.histogram.last())
             .map(|b| b.upper_deg)
-            .unwrap_or(1.0)
-            .max(1.0);
-        let y_max = g
-            .histogram
-            .iter()
+            .fold(1.0, f64::max);
+        let y_max = hists
+            .flat_map(|r| r.gaps.histogram.iter())
             .map(|b| b.count)
             .max()
             .unwrap_or(0)
@@ -164,6 +217,11 @@ impl<'a> GapChart<'a> {
             * 1.1;
         let spec = spec(
             caption(result),
+            overlays
+                .iter()
+                .enumerate()
+                .map(|(i, o)| overlay_entry(i, o))
+                .collect(),
             view.x_or(0.0, 360.0),
             (lo - pad, hi + pad),
             (x_max, y_max),
@@ -171,6 +229,7 @@ impl<'a> GapChart<'a> {
         Self {
             result,
             tracker,
+            overlays,
             fig: layout(&spec, view.size.width_px, view.size.height_px),
         }
     }
@@ -272,6 +331,16 @@ impl<'a> GapChart<'a> {
                 INK.mix(0.5).stroke_width(1),
             )?;
         }
+        for (i, o) in self.overlays.iter().enumerate() {
+            pen.dots(
+                o.result
+                    .sightings
+                    .iter()
+                    .map(|s| (s.orbit_angle_deg, s.gimbal_relative_deg)),
+                4,
+                colour(i).stroke_width(1),
+            )?;
+        }
         for (crossing, c) in [(Crossing::First, BLUE), (Crossing::Second, VERMILLION)] {
             pen.dots(
                 result
@@ -294,8 +363,27 @@ impl<'a> GapChart<'a> {
                 BLUE.mix(0.7).filled(),
             )?;
         }
+        for (i, o) in self.overlays.iter().enumerate() {
+            for b in o.result.gaps.histogram.iter().filter(|b| b.count > 0) {
+                hist.rect(
+                    (b.lower_deg, 0.0),
+                    (b.upper_deg, b.count as f64),
+                    colour(i).stroke_width(2),
+                )?;
+            }
+        }
         draw_over(root, fig)
     }
+}
+
+/// [`gap_chart_svg`] with pinned designs drawn over it.
+pub fn gap_chart_overlay_svg(
+    result: &AvailabilityResult,
+    tracker: &TrackerConfig,
+    overlays: &[GapOverlay<'_>],
+    size: ChartSize,
+) -> Result<String, ChartError> {
+    GapChart::with_overlays(result, tracker, size.into(), overlays)?.svg()
 }
 
 /// The gap chart of one availability run (the whole orbit).

@@ -9,6 +9,7 @@
 use crate::layout::{
     AxisSpec, Block, ChartLayout, Figure, FigureSpec, LegendEntry, PanelSpec, RowSpec, layout,
 };
+use crate::overlay::{check_count, colour, dashed_entries, dashed_line};
 use crate::pick::interpolate;
 use crate::plot::{
     Area, BLUE, DrawResult, GREEN, Mark, ORANGE, PURPLE, Pen, VERMILLION, draw_over, draw_under,
@@ -101,7 +102,18 @@ struct OwnedCurve {
 pub struct GyroChart {
     theta: Vec<OwnedCurve>,
     allan: Vec<OwnedCurve>,
+    /// Pinned designs' curves (σ_θ, Allan), drawn dashed.
+    overlays: Vec<(OwnedCurve, OwnedCurve)>,
     fig: Figure,
+}
+
+/// A pinned design's gyro drawn over the gyro chart: its label and its gyro model.
+#[derive(Debug, Clone, Copy)]
+pub struct GyroOverlay<'a> {
+    /// The pinned design's label.
+    pub label: &'a str,
+    /// Its gyro model.
+    pub model: &'a GyroModel,
 }
 
 /// Range of a panel's curves: (x range, padded y range).
@@ -122,15 +134,17 @@ fn ranges(curves: &[(&[f64], &[f64])]) -> ((f64, f64), (f64, f64)) {
 fn spec(
     title: &str,
     labels: Vec<String>,
+    overlay_labels: &[&str],
     theta: ((f64, f64), (f64, f64)),
     allan: ((f64, f64), (f64, f64)),
     width_px: i32,
 ) -> FigureSpec {
-    let entries = labels
+    let mut entries: Vec<LegendEntry> = labels
         .into_iter()
         .zip(COLOURS.iter().cycle())
         .map(|(l, c)| LegendEntry::new(l, Mark::Line(*c)))
         .collect();
+    entries.extend(dashed_entries(overlay_labels.iter().copied(), ""));
     let left = PanelSpec::new(
         "sigma_theta",
         AxisSpec::log(theta.0.0, theta.0.1),
@@ -171,6 +185,7 @@ pub(crate) fn sample_spec(width_px: i32) -> FigureSpec {
     spec(
         "Gyro: integrated-angle error σ_θ(t) and Allan deviation (report Fig. 3-3)",
         vec!["σ_v 0.05 ″/√s, σ_u 1.600e-5 ″/s^1.5".into()],
+        &[],
         ((1.0, 1e5), (0.04, 3000.0)),
         ((1.0, 1e5), (0.002, 0.06)),
         width_px,
@@ -180,6 +195,21 @@ pub(crate) fn sample_spec(width_px: i32) -> FigureSpec {
 impl GyroChart {
     /// The chart of the curves at `size`.
     pub fn new(g: &GyroCurves<'_>, size: ChartSize) -> Result<Self, ChartError> {
+        Self::with_overlays(g, &[], size)
+    }
+
+    /// The chart of the curves with pinned designs' curves (label, σ_θ curve, Allan curve)
+    /// drawn dashed over them (at most [`crate::overlay::MAX_OVERLAYS`]); none: [`Self::new`].
+    pub fn with_overlays(
+        g: &GyroCurves<'_>,
+        overlays: &[(Curve<'_>, Curve<'_>)],
+        size: ChartSize,
+    ) -> Result<Self, ChartError> {
+        check_count(overlays.len())?;
+        let theta_o: Vec<Curve<'_>> = overlays.iter().map(|o| o.0).collect();
+        let allan_o: Vec<Curve<'_>> = overlays.iter().map(|o| o.1).collect();
+        check(&theta_o, "overlays.sigma_theta_arcsec")?;
+        check(&allan_o, "overlays.allan_deg_per_h")?;
         check(g.sigma_theta_arcsec, "sigma_theta_arcsec")?;
         check(g.allan_deg_per_h, "allan_deg_per_h")?;
         let own = |c: &[Curve<'_>]| -> Vec<OwnedCurve> {
@@ -192,13 +222,14 @@ impl GyroChart {
                 .collect()
         };
         let (theta, allan) = (own(g.sigma_theta_arcsec), own(g.allan_deg_per_h));
-        let pairs = |c: &[OwnedCurve]| -> ((f64, f64), (f64, f64)) {
+        let overlays: Vec<(OwnedCurve, OwnedCurve)> =
+            own(&theta_o).into_iter().zip(own(&allan_o)).collect();
+        fn pairs<'c>(c: impl Iterator<Item = &'c OwnedCurve>) -> ((f64, f64), (f64, f64)) {
             ranges(
-                &c.iter()
-                    .map(|c| (c.x_s.as_slice(), c.y.as_slice()))
+                &c.map(|c| (c.x_s.as_slice(), c.y.as_slice()))
                     .collect::<Vec<_>>(),
             )
-        };
+        }
         // One legend entry per curve index (both panels draw curve i in colour i); a label that
         // differs between the panels gets its own entry.
         let mut labels: Vec<String> = Vec::new();
@@ -209,17 +240,21 @@ impl GyroChart {
                 }
             }
         }
+        let overlay_labels: Vec<&str> = overlays.iter().map(|o| o.0.label.as_str()).collect();
         let spec = spec(
             g.title,
             labels,
-            pairs(&theta),
-            pairs(&allan),
+            &overlay_labels,
+            pairs(theta.iter().chain(overlays.iter().map(|o| &o.0))),
+            pairs(allan.iter().chain(overlays.iter().map(|o| &o.1))),
             size.width_px as i32,
         );
+        let fig = layout(&spec, size.width_px, size.height_px);
         Ok(Self {
             theta,
             allan,
-            fig: layout(&spec, size.width_px, size.height_px),
+            overlays,
+            fig,
         })
     }
 
@@ -266,6 +301,14 @@ impl GyroChart {
                 area: root,
                 panel: fig.panel(id),
             };
+            for (i, o) in self.overlays.iter().enumerate() {
+                let c = if id == "allan" { &o.1 } else { &o.0 };
+                dashed_line(
+                    &pen,
+                    c.x_s.iter().copied().zip(c.y.iter().copied()),
+                    colour(i).stroke_width(2),
+                )?;
+            }
             for (c, colour) in curves.iter().zip(COLOURS.iter().cycle()) {
                 pen.line(
                     c.x_s.iter().copied().zip(c.y.iter().copied()),
@@ -280,14 +323,51 @@ impl GyroChart {
 /// The chart of one gyro model: σ_θ(t) without initial bias uncertainty (as report Fig. 3-3)
 /// and the Allan deviation, from the core's model curves.
 pub fn gyro_model_chart(g: &GyroModel, size: ChartSize) -> Result<GyroChart, ChartError> {
-    let curves = g
-        .curves(
-            MODEL_CURVE_T_S.0,
-            MODEL_CURVE_T_S.1,
-            MODEL_CURVE_POINTS,
-            0.0,
-        )
-        .map_err(ChartError::Data)?;
+    gyro_model_chart_with_overlays(g, &[], size)
+}
+
+/// A gyro model's σ_θ(t) and Allan deviation curves, as [`gyro_model_chart`] draws them.
+fn model_curves(g: &GyroModel) -> Result<pads_core::gyro::GyroCurves, ChartError> {
+    g.curves(
+        MODEL_CURVE_T_S.0,
+        MODEL_CURVE_T_S.1,
+        MODEL_CURVE_POINTS,
+        0.0,
+    )
+    .map_err(ChartError::Data)
+}
+
+/// [`gyro_model_chart`] with pinned designs' gyro models (their curves dashed, labelled with
+/// the pinned design's label) over it.
+pub fn gyro_model_chart_with_overlays(
+    g: &GyroModel,
+    overlays: &[GyroOverlay<'_>],
+    size: ChartSize,
+) -> Result<GyroChart, ChartError> {
+    check_count(overlays.len())?;
+    let curves = model_curves(g)?;
+    let pinned = overlays
+        .iter()
+        .map(|o| model_curves(o.model))
+        .collect::<Result<Vec<_>, _>>()?;
+    let pinned_curves: Vec<(Curve<'_>, Curve<'_>)> = overlays
+        .iter()
+        .zip(&pinned)
+        .map(|(o, c)| {
+            (
+                Curve {
+                    label: o.label,
+                    x_s: &c.t_s,
+                    y: &c.sigma_theta_arcsec,
+                },
+                Curve {
+                    label: o.label,
+                    x_s: &c.t_s,
+                    y: &c.allan_deviation_arcsec_per_s,
+                },
+            )
+        })
+        .collect();
     let label = format!(
         "σ_v {} ″/√s, σ_u {:.3e} ″/s^1.5",
         g.sigma_v_arcsec_per_sqrt_s, g.sigma_u_arcsec_per_s3_2
@@ -302,14 +382,24 @@ pub fn gyro_model_chart(g: &GyroModel, size: ChartSize) -> Result<GyroChart, Cha
         x_s: &curves.t_s,
         y: &curves.allan_deviation_arcsec_per_s,
     }];
-    GyroChart::new(
+    GyroChart::with_overlays(
         &GyroCurves {
             sigma_theta_arcsec: &theta,
             allan_deg_per_h: &allan,
             title: "Gyro: integrated-angle error σ_θ(t) and Allan deviation (report Fig. 3-3)",
         },
+        &pinned_curves,
         size,
     )
+}
+
+/// The SVG of [`gyro_model_chart_with_overlays`].
+pub fn gyro_model_overlay_svg(
+    g: &GyroModel,
+    overlays: &[GyroOverlay<'_>],
+    size: ChartSize,
+) -> Result<String, ChartError> {
+    gyro_model_chart_with_overlays(g, overlays, size)?.svg()
 }
 
 /// The SVG of [`gyro_model_chart`].

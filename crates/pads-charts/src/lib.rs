@@ -42,6 +42,7 @@ pub mod gaps;
 pub mod gyro;
 pub mod layout;
 pub mod montecarlo;
+pub mod overlay;
 pub mod pick;
 mod plot;
 pub mod sky;
@@ -340,10 +341,29 @@ impl ChartKind {
 /// plots cramped (each plot keeps its minimum height, a map its shape). Always within
 /// [`HEIGHT_RULE`]; the page and the CLI size charts with it.
 pub fn size_for_width(kind: ChartKind, width_px: f64) -> Result<ChartSize, ChartError> {
+    size_for_width_with_overlays(kind, width_px, 0)
+}
+
+/// [`size_for_width`] for a chart with `overlays` pinned designs drawn over it
+/// ([`overlay`]): their legend entries (labelled as the page labels them) may take more legend
+/// rows, so the chart may be taller. No overlays: [`size_for_width`].
+pub fn size_for_width_with_overlays(
+    kind: ChartKind,
+    width_px: f64,
+    overlays: usize,
+) -> Result<ChartSize, ChartError> {
     let w = WIDTH_RULE.check(width_px).map_err(ChartError::Size)?;
     let wi = w as i32;
     let by_aspect = (kind.aspect() * w).round() as i32;
-    let needed = layout::required_height_px(&kind.sample_spec(wi), wi);
+    let mut spec = kind.sample_spec(wi);
+    if let Some(layout::Block::Legend(entries)) = spec
+        .blocks
+        .iter_mut()
+        .find(|b| matches!(b, layout::Block::Legend(_)))
+    {
+        entries.extend(overlay::sample_entries(overlays));
+    }
+    let needed = layout::required_height_px(&spec, wi);
     let h = by_aspect
         .max(needed)
         .clamp(HEIGHT_RULE.min as i32, HEIGHT_RULE.max as i32);

@@ -286,3 +286,75 @@ fn extreme_sizes_render() {
         }
     }
 }
+
+/// The charts that take pinned designs (attitude, gaps, gyro) with the most overlays (4, with
+/// page-style labels "Design A (baseline)" …) at every width, sized by
+/// `size_for_width_with_overlays`: the
+/// same layout checks as without overlays (the legend rows grow; no box overlaps, no plot is
+/// cramped).
+#[test]
+fn charts_with_four_overlays_at_every_width() {
+    let s = Scenario::default().resolve().unwrap();
+    let prepared = Catalog::hipparcos().prepare(s.epoch.as_ref());
+    let input = s.availability_input();
+    let a = availability::compute(&input, &prepared);
+    let c = covariance::run(&s.covariance_config(), &Schedule::from_availability(&a)).unwrap();
+    let labels = [
+        "Design A (baseline)",
+        "Design B",
+        "gimbal ±30°, mag 4.5",
+        "Design D",
+    ];
+    let series: Vec<_> = labels
+        .iter()
+        .map(|l| pads_charts::attitude::covariance_overlay(l, &c).unwrap())
+        .collect();
+    let gaps: Vec<_> = labels
+        .iter()
+        .map(|l| pads_charts::gaps::GapOverlay {
+            label: l,
+            result: &a,
+        })
+        .collect();
+    let gyros: Vec<_> = labels
+        .iter()
+        .map(|l| pads_charts::gyro::GyroOverlay {
+            label: l,
+            model: &s.gyro,
+        })
+        .collect();
+    for width in WIDTHS {
+        let size = |k| pads_charts::size_for_width_with_overlays(k, width as f64, 4).unwrap();
+        let att = pads_charts::attitude::covariance_chart_with_overlays(
+            &c,
+            Some(s.budget.goal_arcsec),
+            Some(s.filter.settle_s),
+            size(ChartKind::Attitude).into(),
+            &series,
+        )
+        .unwrap();
+        check_layout(&format!("attitude-pins-{width}"), att.layout());
+        emit(
+            &format!("attitude-pins-{width}"),
+            width,
+            &att.svg().unwrap(),
+        );
+        let g = pads_charts::gaps::GapChart::with_overlays(
+            &a,
+            &s.tracker,
+            size(ChartKind::Gaps).into(),
+            &gaps,
+        )
+        .unwrap();
+        check_layout(&format!("gaps-pins-{width}"), g.layout());
+        emit(&format!("gaps-pins-{width}"), width, &g.svg().unwrap());
+        let y = pads_charts::gyro::gyro_model_chart_with_overlays(
+            &s.gyro,
+            &gyros,
+            size(ChartKind::Gyro),
+        )
+        .unwrap();
+        check_layout(&format!("gyro-pins-{width}"), y.layout());
+        emit(&format!("gyro-pins-{width}"), width, &y.svg().unwrap());
+    }
+}

@@ -590,6 +590,278 @@ impl Pads {
     }
 }
 
+// ---- pinned designs drawn over the charts (the page's "Pin as baseline") ----
+
+/// Most pinned designs drawn over one chart (the page's limit).
+pub const MAX_PINS: usize = pads_charts::overlay::MAX_OVERLAYS;
+/// Longest label of a pinned design, characters.
+pub const MAX_PIN_LABEL_CHARS: usize = 80;
+
+/// A pinned design: its label (legend text) and its scenario document.
+#[derive(Debug, Clone, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PinnedDesign {
+    /// The label drawn in the chart's legend.
+    pub label: String,
+    /// The design's scenario document.
+    pub scenario: serde_json::Value,
+}
+
+/// Parses `pins_text` (a JSON array of `{label, scenario}`, at most [`MAX_PINS`]); empty text
+/// is no pins. Errors name `pins`, `pins[i].label` or `pins[i].scenario`.
+pub fn parse_pins(pins_text: &str) -> Result<Vec<PinnedDesign>, ApiError> {
+    if pins_text.trim().is_empty() {
+        return Ok(vec![]);
+    }
+    check_scenario_text(pins_text)?;
+    let pins: Vec<PinnedDesign> = serde_json::from_str(pins_text).map_err(|e| {
+        ApiError::Argument(ScenarioError::new(
+            "pins",
+            pins_text.chars().take(60).collect::<String>(),
+            "[{\"label\": text, \"scenario\": a scenario document}, …]",
+            e.to_string(),
+        ))
+    })?;
+    if pins.len() > MAX_PINS {
+        return Err(ApiError::Argument(ScenarioError::new(
+            "pins",
+            format!("{} designs", pins.len()),
+            format!("at most {MAX_PINS}"),
+            "too many pinned designs",
+        )));
+    }
+    for (i, p) in pins.iter().enumerate() {
+        let n = p.label.chars().count();
+        if n == 0 || n > MAX_PIN_LABEL_CHARS {
+            return Err(ApiError::Argument(ScenarioError::new(
+                format!("pins[{i}].label"),
+                format!("{n} characters"),
+                format!("1 to {MAX_PIN_LABEL_CHARS} characters"),
+                "label of a pinned design",
+            )));
+        }
+    }
+    Ok(pins)
+}
+
+impl Pads {
+    /// The analyses of pinned designs (cached like any scenario's), with their labels. A
+    /// pinned design that does not validate is an error naming `pins[i].scenario`.
+    fn pinned(&self, pins_text: &str) -> Result<Vec<(String, Rc<Analysis>)>, ApiError> {
+        parse_pins(pins_text)?
+            .into_iter()
+            .enumerate()
+            .map(|(i, p)| {
+                let a = self.analysis(&p.scenario.to_string()).map_err(|e| {
+                    let first = e.field_errors().into_iter().next();
+                    ApiError::Argument(ScenarioError::new(
+                        format!("pins[{i}].scenario"),
+                        first.as_ref().map_or(String::new(), |f| f.field.clone()),
+                        "a valid scenario",
+                        e.to_string(),
+                    ))
+                })?;
+                Ok((p.label, a))
+            })
+            .collect()
+    }
+
+    /// The attitude-history chart with the pinned designs' RSS σ(t) dashed over it
+    /// (`pins_text`: see [`parse_pins`]; no pins: [`Pads::attitude_history_svg`]).
+    pub fn attitude_history_overlay_svg(
+        &self,
+        text: &str,
+        pins_text: &str,
+        width: f64,
+        height: f64,
+    ) -> Result<String, ApiError> {
+        let size = ChartSize::new(width, height)?;
+        let a = self.analysis(text)?;
+        let c = a.covariance()?;
+        let overlays = self
+            .pinned(pins_text)?
+            .iter()
+            .map(|(label, p)| {
+                let pc = p.covariance()?;
+                Ok(pads_charts::attitude::covariance_overlay(label, &pc)?)
+            })
+            .collect::<Result<Vec<_>, ApiError>>()?;
+        Ok(pads_charts::attitude::covariance_history_overlay_svg(
+            &a.resolved,
+            &c,
+            &overlays,
+            size,
+        )?)
+    }
+
+    /// The gap chart with the pinned designs' sightings and gap histograms over it.
+    pub fn gap_chart_overlay_svg(
+        &self,
+        text: &str,
+        pins_text: &str,
+        width: f64,
+        height: f64,
+    ) -> Result<String, ApiError> {
+        let size = ChartSize::new(width, height)?;
+        let a = self.analysis(text)?;
+        let pinned = self.pinned(pins_text)?;
+        let overlays: Vec<pads_charts::gaps::GapOverlay<'_>> = pinned
+            .iter()
+            .map(|(label, p)| pads_charts::gaps::GapOverlay {
+                label,
+                result: &p.availability,
+            })
+            .collect();
+        Ok(pads_charts::gaps::gap_chart_overlay_svg(
+            &a.availability,
+            &a.resolved.tracker,
+            &overlays,
+            size,
+        )?)
+    }
+
+    /// The gyro chart with the pinned designs' gyro curves dashed over it.
+    pub fn gyro_curve_overlay_svg(
+        &self,
+        text: &str,
+        pins_text: &str,
+        width: f64,
+        height: f64,
+    ) -> Result<String, ApiError> {
+        let size = ChartSize::new(width, height)?;
+        let r = parse(text)?.resolve()?;
+        let pinned = self.pinned(pins_text)?;
+        let overlays: Vec<pads_charts::gyro::GyroOverlay<'_>> = pinned
+            .iter()
+            .map(|(label, p)| pads_charts::gyro::GyroOverlay {
+                label,
+                model: &p.resolved.gyro,
+            })
+            .collect();
+        Ok(pads_charts::gyro::gyro_model_overlay_svg(
+            &r.gyro, &overlays, size,
+        )?)
+    }
+}
+
+/// Pinned designs over the charts, compared with the charts without them and with the pinned
+/// designs' own analyses (exact: the same engine, the same numbers).
+#[cfg(test)]
+mod pin_tests {
+    use super::*;
+
+    const OTHER: &str = r#"{"tracker": {"mag_limit": 3.0}}"#;
+
+    fn pins(n: usize) -> String {
+        let one = format!(r#"{{"label": "pin B", "scenario": {OTHER}}}"#);
+        format!("[{}]", vec![one; n].join(","))
+    }
+
+    /// No pins: every overlay method draws exactly the plain chart (byte-identical SVG).
+    #[test]
+    fn no_pins_is_the_plain_chart() {
+        let e = Pads::new();
+        for pins in ["", "[]"] {
+            assert_eq!(
+                e.attitude_history_overlay_svg("", pins, 800.0, 450.0)
+                    .unwrap(),
+                e.attitude_history_svg("", 800.0, 450.0).unwrap()
+            );
+            assert_eq!(
+                e.gap_chart_overlay_svg("", pins, 800.0, 450.0).unwrap(),
+                e.gap_chart_svg("", 800.0, 450.0).unwrap()
+            );
+            assert_eq!(
+                e.gyro_curve_overlay_svg("", pins, 800.0, 450.0).unwrap(),
+                e.gyro_curve_svg("", 800.0, 450.0).unwrap()
+            );
+        }
+    }
+
+    /// One pin: each chart names it in its legend, in the overlay colour (the gap chart with
+    /// the pinned design's own sighting count and largest gap), and differs from the plain
+    /// chart; the pinned design's rings on the gap chart are as many as its sightings inside
+    /// the plot (at most all of them).
+    #[test]
+    fn one_pin_is_drawn_with_its_legend() {
+        let e = Pads::new();
+        let p = pins(1);
+        let grey = r##"stroke="#606060""##;
+        let att = e
+            .attitude_history_overlay_svg("", &p, 800.0, 450.0)
+            .unwrap();
+        assert!(att.contains("pin B (RSS)"));
+        assert!(att.matches(grey).count() > 10, "dashes drawn");
+        let b = e.analysis(OTHER).unwrap();
+        let legend = format!(
+            "pin B: {} sightings, largest gap {}°",
+            b.availability.sightings.len(),
+            format!("{:.2}", b.availability.gaps.max_deg)
+        );
+        let gaps = e.gap_chart_overlay_svg("", &p, 800.0, 450.0).unwrap();
+        assert!(gaps.contains(&legend), "{legend}");
+        // Data rings are 1 px wide (the legend's swatch ring is 2 px).
+        let ring = format!(r#"fill="none" {grey} stroke-width="1"/>"#);
+        let rings = gaps
+            .split("<circle")
+            .skip(1)
+            .filter(|c| {
+                c.split("/>")
+                    .next()
+                    .is_some_and(|e| format!("{e}/>").contains(&ring))
+            })
+            .count();
+        assert!(
+            rings >= 1 && rings <= b.availability.sightings.len(),
+            "{rings} {legend}"
+        );
+        // Its histogram: one outlined bin per non-empty bin of the pinned design.
+        let bins = b
+            .availability
+            .gaps
+            .histogram
+            .iter()
+            .filter(|x| x.count > 0)
+            .count();
+        let outlines = gaps
+            .split("<rect")
+            .skip(1)
+            .filter(|c| c.split("/>").next().is_some_and(|e| e.contains(grey)))
+            .count();
+        assert_eq!(outlines, bins);
+        let gyro = e.gyro_curve_overlay_svg("", &p, 800.0, 450.0).unwrap();
+        assert!(gyro.contains(">pin B<") || gyro.contains("pin B"));
+        assert_ne!(gyro, e.gyro_curve_svg("", 800.0, 450.0).unwrap());
+    }
+
+    /// Bounds and errors: a 5th pin, an empty label, an invalid pinned scenario, unreadable
+    /// pins — each an error naming its field, never a panic.
+    #[test]
+    fn bad_pins_are_errors_naming_the_field() {
+        let e = Pads::new();
+        let field = |r: Result<String, ApiError>| r.unwrap_err().field_errors()[0].field.clone();
+        assert_eq!(
+            field(e.gyro_curve_overlay_svg("", &pins(5), 800.0, 450.0)),
+            "pins"
+        );
+        assert!(e.gyro_curve_overlay_svg("", &pins(4), 800.0, 450.0).is_ok());
+        let empty = r#"[{"label": "", "scenario": {}}]"#;
+        assert_eq!(
+            field(e.gap_chart_overlay_svg("", empty, 800.0, 450.0)),
+            "pins[0].label"
+        );
+        let bad = r#"[{"label": "x", "scenario": {"tracker": {"mag_limit": -40}}}]"#;
+        assert_eq!(
+            field(e.attitude_history_overlay_svg("", bad, 800.0, 450.0)),
+            "pins[0].scenario"
+        );
+        assert_eq!(
+            field(e.gap_chart_overlay_svg("", "{", 800.0, 450.0)),
+            "pins"
+        );
+    }
+}
+
 /// The rule of every field of the encoder document (as `pads encoder --rules` lists them).
 pub fn encoder_rules() -> Vec<RuleDoc> {
     pads_core::encoder::RULES

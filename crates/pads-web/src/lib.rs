@@ -586,3 +586,53 @@ impl Pads {
         call_plain(|| self.inner.encoder_error_curve_svg(&text, width, height))
     }
 }
+
+// ---------- pinned designs drawn over the charts (the page's "Pin as baseline") ----------
+
+#[wasm_bindgen]
+impl Pads {
+    /// The attitude-history chart (as `attitudeHistorySvg`) with the pinned designs' RSS σ(t)
+    /// dashed over it, one legend entry each. `pins` = `[{label, scenario}]`, at most 4; `[]`
+    /// draws exactly `attitudeHistorySvg`'s chart.
+    #[wasm_bindgen(js_name = attitudeHistoryOverlaySvg)]
+    pub fn attitude_history_overlay_svg(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Scenario | string")] scenario: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "PinnedDesign[] | string")] pins: JsValue,
+        width: f64,
+        height: f64,
+    ) -> Result<String, JsValue> {
+        let (text, p) = (scenario_text(&scenario)?, scenario_text(&pins)?);
+        call_plain(|| {
+            self.inner
+                .attitude_history_overlay_svg(&text, &p, width, height)
+        })
+    }
+
+    /// The gap chart (as `gapChartSvg`) with the pinned designs' sightings (rings) and gap
+    /// histograms (bin outlines) over it.
+    #[wasm_bindgen(js_name = gapChartOverlaySvg)]
+    pub fn gap_chart_overlay_svg(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Scenario | string")] scenario: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "PinnedDesign[] | string")] pins: JsValue,
+        width: f64,
+        height: f64,
+    ) -> Result<String, JsValue> {
+        let (text, p) = (scenario_text(&scenario)?, scenario_text(&pins)?);
+        call_plain(|| self.inner.gap_chart_overlay_svg(&text, &p, width, height))
+    }
+
+    /// The gyro chart (as `gyroCurveSvg`) with the pinned designs' gyro curves dashed over it.
+    #[wasm_bindgen(js_name = gyroCurveOverlaySvg)]
+    pub fn gyro_curve_overlay_svg(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Scenario | string")] scenario: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "PinnedDesign[] | string")] pins: JsValue,
+        width: f64,
+        height: f64,
+    ) -> Result<String, JsValue> {
+        let (text, p) = (scenario_text(&scenario)?, scenario_text(&pins)?);
+        call_plain(|| self.inner.gyro_curve_overlay_svg(&text, &p, width, height))
+    }
+}

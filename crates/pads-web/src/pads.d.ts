@@ -744,3 +744,12 @@ export interface PointAnalysis {
 export interface DiffResult {
   rows: { figure: string; label: string; unit: string; baseline: number | null; current: number | null; delta: number | null }[];
 }
+
+// ---------- pinned designs drawn over the charts: attitudeHistoryOverlaySvg(), … ----------
+
+/** A pinned design drawn over a chart (`attitudeHistoryOverlaySvg`, `gapChartOverlaySvg`,
+ *  `gyroCurveOverlaySvg`; at most 4): its legend label (1–80 characters) and its scenario. */
+export interface PinnedDesign {
+  label: string;
+  scenario: Scenario;
+}

@@ -173,3 +173,25 @@ fn typescript_declarations_name_every_field() {
         );
     }
 }
+
+/// The declared input of the chart overlays, `PinnedDesign {label, scenario}`, is exactly what
+/// the API reads (it refuses unknown fields): a pin written with the declared names parses, one
+/// with another field name is refused naming `pins`.
+#[test]
+fn pinned_design_declaration_matches_the_api() {
+    let dts = include_str!("../src/pads.d.ts");
+    let start = dts
+        .find("export interface PinnedDesign {")
+        .expect("PinnedDesign declared");
+    let body = &dts[start..start + dts[start..].find('}').unwrap()];
+    let fields: Vec<&str> = body
+        .lines()
+        .skip(1)
+        .filter_map(|l| l.trim().split_once(':').map(|(k, _)| k))
+        .collect();
+    assert_eq!(fields, ["label", "scenario"]);
+    let pins = api::parse_pins(r#"[{"label": "A", "scenario": {}}]"#).unwrap();
+    assert_eq!(pins[0].label, "A");
+    let e = api::parse_pins(r#"[{"name": "A", "scenario": {}}]"#).unwrap_err();
+    assert_eq!(e.field_errors()[0].field, "pins");
+}
