@@ -2,9 +2,11 @@
 // The error budget (report Table 3-2): rows by group, subtotals, the total and the verdict
 // against the goal per axis.
 
+import { ChartView } from './charts.js';
 import { errorText } from './engine.js';
+import { pinOverlay } from './pins.js';
 import { $, fillTable, fmt } from './tables.js';
-import { registerView } from './views.js';
+import { registerChart, registerView } from './views.js';
 
 /** @typedef {import('./pkg/pads_web.js').BudgetResult} BudgetResult */
 /** @typedef {import('./tables.js').Row} Row */
@@ -41,4 +43,5 @@ export function initBudget() {
       $('budget-note').textContent = errorText(e);
     },
   });
+  registerChart(new ChartView('budget', 0.45), 'budgetChartSvg', pinOverlay());
 }

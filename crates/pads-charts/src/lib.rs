@@ -21,6 +21,8 @@
 //! - [`compare`]: tracker kinds compared on one scenario, mean σ per axis as grouped bars.
 //! - [`montecarlo`]: a Monte-Carlo check, sample RMS against covariance σ per axis and the NEES
 //!   against its χ² interval.
+//! - [`budget`]: the error budget's total per axis against the goal, pinned designs beside it.
+//! - [`overlay`]: pinned designs drawn over the attitude, gap and gyro charts.
 //! - [`trade`]: a trade study — a metric against one input (lines per axis, the goal, the
 //!   current design), or a heat map over two (the pass/fail boundary), small multiples for three.
 //!
@@ -35,6 +37,7 @@
 
 pub mod attitude;
 pub mod backend;
+pub mod budget;
 pub mod celestial;
 pub mod compare;
 pub mod encoder;
@@ -255,11 +258,13 @@ pub enum ChartKind {
     EncoderError,
     /// [`trade`] studies.
     Trade,
+    /// [`budget`] totals per axis (with pinned designs).
+    Budget,
 }
 
 impl ChartKind {
     /// Every chart.
-    pub const ALL: [ChartKind; 11] = [
+    pub const ALL: [ChartKind; 12] = [
         Self::Sky,
         Self::Celestial,
         Self::Gaps,
@@ -271,6 +276,7 @@ impl ChartKind {
         Self::EncoderHistogram,
         Self::EncoderError,
         Self::Trade,
+        Self::Budget,
     ];
 
     /// The name ("sky", "encoder-histogram", …).
@@ -287,6 +293,7 @@ impl ChartKind {
             Self::EncoderHistogram => "encoder-histogram",
             Self::EncoderError => "encoder-error",
             Self::Trade => "trade",
+            Self::Budget => "budget",
         }
     }
 
@@ -315,6 +322,7 @@ impl ChartKind {
             Self::Sweep | Self::Compare => 0.5,
             Self::Montecarlo | Self::EncoderHistogram | Self::EncoderError => 0.5625,
             Self::Trade => 0.6,
+            Self::Budget => 0.45,
         }
     }
 
@@ -332,6 +340,7 @@ impl ChartKind {
             Self::EncoderHistogram => encoder::sample_histogram_spec(),
             Self::EncoderError => encoder::sample_error_spec(),
             Self::Trade => trade::sample_spec(),
+            Self::Budget => budget::sample_spec(),
         }
     }
 }

@@ -255,6 +255,11 @@ fn every_chart_at_phone_and_desktop_widths() {
                 }
                 // Not yet laid out with `layout` (it draws its own legend row): checked by its own tests.
                 ChartKind::Trade => continue,
+                ChartKind::Budget => {
+                    let ch = pads_charts::budget::BudgetChart::new(3.6, [4.7, 8.5, 6.6], &[], size)
+                        .unwrap();
+                    (ch.layout().clone(), ch.svg().unwrap())
+                }
             };
             assert_eq!(
                 (layout.width_px, layout.height_px),

@@ -720,6 +720,34 @@ impl Pads {
         )?)
     }
 
+    /// The budget total per axis against the goal as bars, the pinned designs' beside it.
+    pub fn budget_chart_svg(
+        &self,
+        text: &str,
+        pins_text: &str,
+        width: f64,
+        height: f64,
+    ) -> Result<String, ApiError> {
+        let size = ChartSize::new(width, height)?;
+        let b = self.budget(text)?;
+        let pinned = self.pinned(pins_text)?;
+        let totals = pinned
+            .iter()
+            .map(|(_, p)| Ok(p.budget()?.total_arcsec))
+            .collect::<Result<Vec<_>, ApiError>>()?;
+        let overlays: Vec<pads_charts::budget::BudgetOverlay<'_>> = pinned
+            .iter()
+            .zip(totals)
+            .map(
+                |((label, _), total_arcsec)| pads_charts::budget::BudgetOverlay {
+                    label,
+                    total_arcsec,
+                },
+            )
+            .collect();
+        Ok(pads_charts::budget::budget_chart_svg(&b, &overlays, size)?)
+    }
+
     /// The gyro chart with the pinned designs' gyro curves dashed over it.
     pub fn gyro_curve_overlay_svg(
         &self,
@@ -794,9 +822,9 @@ mod pin_tests {
         assert!(att.matches(grey).count() > 10, "dashes drawn");
         let b = e.analysis(OTHER).unwrap();
         let legend = format!(
-            "pin B: {} sightings, largest gap {}°",
+            "pin B: {} sightings, largest gap {:.2}°",
             b.availability.sightings.len(),
-            format!("{:.2}", b.availability.gaps.max_deg)
+            b.availability.gaps.max_deg
         );
         let gaps = e.gap_chart_overlay_svg("", &p, 800.0, 450.0).unwrap();
         assert!(gaps.contains(&legend), "{legend}");
@@ -829,6 +857,9 @@ mod pin_tests {
             .filter(|c| c.split("/>").next().is_some_and(|e| e.contains(grey)))
             .count();
         assert_eq!(outlines, bins);
+        let bars = e.budget_chart_svg("", &p, 800.0, 400.0).unwrap();
+        assert!(bars.contains("pin B"), "budget legend");
+        assert!(e.budget_chart_svg("", &pins(5), 800.0, 400.0).is_err());
         let gyro = e.gyro_curve_overlay_svg("", &p, 800.0, 450.0).unwrap();
         assert!(gyro.contains(">pin B<") || gyro.contains("pin B"));
         assert_ne!(gyro, e.gyro_curve_svg("", 800.0, 450.0).unwrap());

@@ -623,6 +623,20 @@ impl Pads {
         call_plain(|| self.inner.gap_chart_overlay_svg(&text, &p, width, height))
     }
 
+    /// The error budget's total per axis against the goal as bars (the current design in
+    /// blue), the pinned designs' totals beside it (`pins`: as `attitudeHistoryOverlaySvg`).
+    #[wasm_bindgen(js_name = budgetChartSvg)]
+    pub fn budget_chart_svg(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Scenario | string")] scenario: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "PinnedDesign[] | string")] pins: JsValue,
+        width: f64,
+        height: f64,
+    ) -> Result<String, JsValue> {
+        let (text, p) = (scenario_text(&scenario)?, scenario_text(&pins)?);
+        call_plain(|| self.inner.budget_chart_svg(&text, &p, width, height))
+    }
+
     /// The gyro chart (as `gyroCurveSvg`) with the pinned designs' gyro curves dashed over it.
     #[wasm_bindgen(js_name = gyroCurveOverlaySvg)]
     pub fn gyro_curve_overlay_svg(

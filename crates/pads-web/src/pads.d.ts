@@ -747,7 +747,7 @@ export interface DiffResult {
 
 // ---------- pinned designs drawn over the charts: attitudeHistoryOverlaySvg(), … ----------
 
-/** A pinned design drawn over a chart (`attitudeHistoryOverlaySvg`, `gapChartOverlaySvg`,
+/** A pinned design drawn over a chart (`attitudeHistoryOverlaySvg`, `gapChartOverlaySvg`, `budgetChartSvg`,
  *  `gyroCurveOverlaySvg`; at most 4): its legend label (1–80 characters) and its scenario. */
 export interface PinnedDesign {
   label: string;
