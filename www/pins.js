@@ -121,7 +121,7 @@ async function readPins(text, where) {
     try {
       v = await engine.call('validate', [p.scenario]);
     } catch (e) {
-      v = { valid: false, errors: [{ field: '(document)', value: '', allowed: '', reason: errorText(e) }] };
+      v = { valid: false, errors: [{ field: '(document)', value: '', allowed: '', reason: errorText(e) }], resolved: null };
     }
     if (!v.valid) {
       const first = v.errors[0];
@@ -291,10 +291,11 @@ function tableOf(/** @type {typeof TABLES[number]} */ t) {
   table.className = 'ab';
   table.dataset.testid = id;
   const head = table.createTHead().insertRow();
-  for (const h of ['figure', 'baseline', 'current', 'Δ current − baseline']) {
+  for (const h of ['figure', 'baseline', 'current', 'Δ']) {
     const th = document.createElement('th');
     th.scope = 'col';
     th.textContent = h;
+    if (h === 'Δ') th.title = 'current − baseline';
     head.appendChild(th);
   }
   table.createTBody();

@@ -170,7 +170,15 @@ test('pin, overlay, Δ from the engine, rename, switch, remove, 5th refused, rel
   const gaps = await chartWith('gaps', `Design A (baseline): ${sightings.baseline} sightings`);
   assert.ok(gaps.includes(`fill="none" stroke="${OVERLAY}"`), 'gaps: rings of the pinned sightings');
   await chartWith('gyro', 'Design A (baseline)');
+  const bars = await chartWith('budget', 'Design A (baseline)');
+  assert.ok(bars.includes(`fill="${OVERLAY}"`), 'budget: the pinned design\'s bars');
   await page.screenshot({ path: path.join(OUT, 'pins-1440x900.png'), fullPage: true });
+  for (const card of ['card-pins', 'card-summary', 'card-attitude', 'card-budget']) {
+    await page.locator(`#${card}`).screenshot({ path: path.join(OUT, `pins-1440-${card}.png`) });
+  }
+  for (const chart of ['gaps', 'gyro']) {
+    await page.locator(`#chart-${chart}`).screenshot({ path: path.join(OUT, `pins-1440-${chart}.png`) });
+  }
 
   // Rename: the legends and the table header follow.
   await page.fill('[data-testid="pin"] .pin-name', 'Spring baseline');
@@ -213,6 +221,10 @@ test('pin, overlay, Δ from the engine, rename, switch, remove, 5th refused, rel
   assert.deepEqual(await checkDelta(), d1);
   const link = page.url();
   assert.match(link, /&p=/);
+  // The bare page (no link): the pins saved in localStorage.
+  await page.goto(baseUrl);
+  await ready();
+  assert.equal(await page.evaluate(() => JSON.stringify({ list: window.padsPins.list, baseline: window.padsPins.baseline })), before);
 
   // The link alone, in a fresh browser profile (no localStorage): the same pins exactly.
   const fresh = await chromium.launch({ executablePath: CHROMIUM, args: ['--no-sandbox', '--disable-gpu'] });
@@ -236,9 +248,14 @@ test('a bad pin in a link is reported in words and dropped; the page still works
   const bad = { name: 'too faint', scenario: { ...scenario, tracker: { ...scenario.tracker, mag_limit: -40 } } };
   const p = { pins: [good, bad, { name: '', scenario }, 'junk'], baseline: 0 };
   const s = encodeURIComponent(JSON.stringify(scenario));
-  await page.goto(`${baseUrl}#s=${s}&p=${encodeURIComponent(JSON.stringify(p))}`);
-  await page.reload();
-  await ready();
+  // A full load of the link (about:blank first: a hash change alone is no load, and a reload
+  // would let the leaving page write its own link first).
+  const open = async (url) => {
+    await page.goto('about:blank');
+    await page.goto(url);
+    await ready();
+  };
+  await open(`${baseUrl}#s=${s}&p=${encodeURIComponent(JSON.stringify(p))}`);
   assert.deepEqual(await pinNames(), ['good']);
   const msg = await page.textContent('#pins-message');
   assert.match(msg, /“too faint” of the link was dropped: tracker\.mag_limit/);
@@ -246,9 +263,7 @@ test('a bad pin in a link is reported in words and dropped; the page still works
   assert.match(msg, /Pinned design 4 of the link was dropped/);
   await checkDelta();
   // Unreadable pins: reported, none pinned, the scenario still shown.
-  await page.goto(`${baseUrl}#s=${s}&p=%7Bnot-json`);
-  await page.reload();
-  await ready();
+  await open(`${baseUrl}#s=${s}&p=%7Bnot-json`);
   assert.deepEqual(await pinNames(), []);
   assert.match(await page.textContent('#pins-message'), /cannot be read/);
   assert.equal(await page.textContent('#status'), 'Up to date.');
