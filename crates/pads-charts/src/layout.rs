@@ -245,6 +245,8 @@ pub(crate) enum TickMode {
     Degrees,
     /// No ticks, labels or grid (the chart draws its own).
     None,
+    /// These ticks (a category axis: one labelled tick per name).
+    Named(Vec<Tick>),
 }
 
 /// One axis of a panel.
@@ -292,6 +294,7 @@ impl AxisSpec {
     fn ticks(&self, max_labels: usize) -> Vec<Tick> {
         match (&self.ticks, self.scale) {
             (TickMode::None, _) => vec![],
+            (TickMode::Named(t), _) => t.clone(),
             (TickMode::Degrees, _) => degree_ticks(self.lo, self.hi, max_labels),
             (TickMode::Auto, Scale::Linear) => linear_ticks(self.lo, self.hi, max_labels),
             (TickMode::Auto, Scale::Log10) => log_ticks(self.lo, self.hi, max_labels),

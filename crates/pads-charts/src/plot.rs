@@ -149,36 +149,6 @@ fn swatch(area: &Area<'_>, mark: Mark, x: i32, top: i32) -> DrawResult {
     Ok(())
 }
 
-/// A one-row legend whose right end is at `right_px`, its row's top at `top_px` (the trade
-/// chart's; the other charts lay their legends out with [`crate::layout`]).
-pub fn legend(
-    area: &Area<'_>,
-    right_px: i32,
-    top_px: i32,
-    entries: &[(String, Mark)],
-) -> DrawResult {
-    const SPACING: i32 = 14;
-    let widths: Vec<i32> = entries
-        .iter()
-        .map(|(label, _)| SWATCH_PX + SWATCH_GAP_PX + text_width_px(label, LABEL_SIZE) as i32)
-        .collect();
-    let total: i32 = widths.iter().sum::<i32>() + SPACING * (entries.len() as i32 - 1).max(0);
-    let mut x = right_px - total;
-    for ((label, mark), w) in entries.iter().zip(&widths) {
-        swatch(area, *mark, x, top_px)?;
-        text(
-            area,
-            label,
-            (x + SWATCH_PX + SWATCH_GAP_PX, top_px),
-            LABEL_SIZE,
-            HPos::Left,
-            VPos::Top,
-        )?;
-        x += w + SPACING;
-    }
-    Ok(())
-}
-
 /// Draws the caption, the legends and the grids of a laid-out figure (under the data).
 pub(crate) fn draw_under(area: &Area<'_>, fig: &Figure) -> DrawResult {
     let w = fig.layout.width_px as i32;

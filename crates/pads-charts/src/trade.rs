@@ -5,17 +5,25 @@
 //! and the current design marked; with three, one heat map per value of the third input (small
 //! multiples, one colour scale). Points not computed yet are left blank, invalid ones hatched:
 //! the page draws partial results as they arrive.
+//!
+//! [`TradeChart`] is laid out with [`crate::layout`] like every chart (caption, one legend band
+//! holding the colour scale and the marks, the panels) and picks the design point under the
+//! cursor ([`TradeChart::pick`]: its inputs and every metric, or its error).
 
-use crate::plot::{
-    Area, BLUE, CAPTION_SIZE, DrawResult, FONT, GREEN, GREY, INK, LABEL_SIZE, Mark, ORANGE,
-    VERMILLION, fmt_num, legend, render,
+use crate::layout::{
+    AxisSpec, Block, ChartLayout, Figure, FigureSpec, LegendEntry, MARGIN_PX, PanelSpec, RowSpec,
+    TickMode, layout, required_height_px,
 };
+use crate::plot::{
+    Area, BLUE, DrawResult, GREEN, GREY, INK, Mark, ORANGE, Pen, VERMILLION, draw_over, draw_under,
+    fmt_num, render_figure,
+};
+use crate::ticks::{Tick, linear_ticks, log_ticks};
 use crate::{ChartError, ChartSize};
 use pads_core::analysis::trade::{PlanAxis, PointMetrics, PointOutcome, TradePlan, TradePoint};
 use pads_core::error::ScenarioError;
 use pads_core::scenario::trade::{FieldKind, Metric, TradeValue};
 use plotters::prelude::*;
-use plotters::style::text_anchor::{HPos, Pos, VPos};
 use serde::{Deserialize, Serialize};
 
 /// Which value of a per-axis metric a heat map shows.
@@ -56,7 +64,28 @@ pub struct TradeChartOptions {
     pub component: Component,
 }
 
-/// One point as the chart reads it: its index and metrics (an error, or nothing yet: none).
+/// Why a point has no metrics, as the chart keeps it: the first field error of the point's
+/// (what `trade()` returns flattened under `"error"`).
+#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct PointFailure {
+    /// "validation", "no_user_catalog", "catalog" or "cancelled".
+    #[serde(default)]
+    pub kind: String,
+    /// The field (document path).
+    #[serde(default)]
+    pub field: String,
+    /// Its value.
+    #[serde(default)]
+    pub value: String,
+    /// The allowed values.
+    #[serde(default)]
+    pub allowed: String,
+    /// What is wrong.
+    #[serde(default)]
+    pub reason: String,
+}
+
+/// One point as the chart reads it: its index and metrics, or its error.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ChartPoint {
     /// Index in grid order.
@@ -64,18 +93,66 @@ pub struct ChartPoint {
     /// Its metrics (absent: invalid point).
     #[serde(default)]
     pub metrics: Option<PointMetrics>,
+    /// Why it has none.
+    #[serde(default)]
+    pub error: Option<PointFailure>,
 }
 
 impl From<&TradePoint> for ChartPoint {
     fn from(p: &TradePoint) -> Self {
+        let (metrics, error) = match &p.outcome {
+            PointOutcome::Metrics(m) => (Some(m.clone()), None),
+            PointOutcome::Error(e) => (
+                None,
+                Some(PointFailure {
+                    kind: e.kind.clone(),
+                    field: e.first.field.clone(),
+                    value: e.first.value.clone(),
+                    allowed: e.first.allowed.clone(),
+                    reason: e.first.reason.clone(),
+                }),
+            ),
+        };
         Self {
             index: p.index,
-            metrics: match &p.outcome {
-                PointOutcome::Metrics(m) => Some(m.clone()),
-                PointOutcome::Error(_) => None,
-            },
+            metrics,
+            error,
         }
     }
+}
+
+/// One varied input of the point under the cursor.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ReadoutInput {
+    /// Document path.
+    pub path: String,
+    /// Label.
+    pub label: String,
+    /// Unit ("" for choices).
+    pub unit: String,
+    /// The point's value.
+    pub value: TradeValue,
+}
+
+/// What the trade chart shows under the cursor: the design point there.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TradeReadout {
+    /// The panel ("trade" for one input, "map-0"… for heat maps).
+    pub panel: &'static str,
+    /// The point's index in grid order.
+    pub index: usize,
+    /// Its value of each varied input.
+    pub inputs: Vec<ReadoutInput>,
+    /// "computed", "invalid" or "pending" (not computed yet).
+    pub status: &'static str,
+    /// Every metric the study computed for it.
+    pub metrics: Option<PointMetrics>,
+    /// Why it has none (an invalid point).
+    pub error: Option<PointFailure>,
+    /// The point's centre on the chart, pixels.
+    pub x_px: f64,
+    /// The point's centre on the chart, pixels.
+    pub y_px: f64,
 }
 
 const AXES: [(&str, RGBColor); 3] = [("roll", BLUE), ("pitch", GREEN), ("yaw", ORANGE)];
@@ -91,32 +168,46 @@ const VIRIDIS: [(u8, u8, u8); 9] = [
     (170, 220, 50),
     (253, 231, 37),
 ];
-const LIGHT: RGBColor = RGBColor(235, 235, 235);
 /// Most panels of a three-input chart.
 pub const MAX_PANELS: usize = 12;
+/// The panel ids of a heat-map chart (one per value of the third input).
+const MAP_IDS: [&str; MAX_PANELS] = [
+    "map-0", "map-1", "map-2", "map-3", "map-4", "map-5", "map-6", "map-7", "map-8", "map-9",
+    "map-10", "map-11",
+];
+/// A filler panel (no frame, never picked) that keeps the last row of small multiples as wide
+/// as the others.
+const BLANK_ID: &str = "blank";
+/// The tallest chart drawn for small multiples, pixels (the engine's height bound).
+const MAX_HEIGHT_PX: i32 = 4000;
+/// A small multiple is at least this wide, pixels (more panels per row only when they fit).
+const MIN_PANEL_W_PX: i32 = 300;
 
 fn data_error(field: &str, value: String, allowed: String, reason: &str) -> ChartError {
     ChartError::Data(ScenarioError::new(field, value, allowed, reason))
 }
 
 /// A typical trade chart's caption, legend and plot, for sizing ([`crate::size_for_width`]).
-pub(crate) fn sample_spec() -> crate::layout::FigureSpec {
-    use crate::layout::{AxisSpec, Block, FigureSpec, LegendEntry, PanelSpec, RowSpec};
+pub(crate) fn sample_spec() -> FigureSpec {
+    let mut entries: Vec<LegendEntry> = ["2.0", "3.0", "4.0", "5.0", "6.0"]
+        .iter()
+        .enumerate()
+        .map(|(i, l)| LegendEntry::new(*l, Mark::Region(viridis(i as f64 / 4.0), 1.0)))
+        .collect();
+    entries.push(LegendEntry::new("pass/fail boundary", Mark::Line(INK)));
+    entries.push(LegendEntry::new("current design", Mark::Dot(VERMILLION)));
+    entries.push(LegendEntry::new("invalid", Mark::Region(GREY, 0.6)));
     FigureSpec {
-        caption: "Trade study — mean attitude 1σ (max of the axes), arcsec, over tracker.mag_limit × gyro.sigma_v_arcsec_per_sqrt_s".into(),
+        caption: "Budget total (arcsec), worst axis over Gimbal freedom × Gyro white noise σ_v (12 of 400 points)".into(),
         blocks: vec![
-            Block::Legend(vec![
-                LegendEntry::new("goal", Mark::Dashed(VERMILLION)),
-                LegendEntry::new("current design", Mark::Dot(VERMILLION)),
-                LegendEntry::new("invalid", Mark::Region(GREY, 0.6)),
-            ]),
+            Block::Legend(entries),
             Block::Row(RowSpec {
                 panels: vec![PanelSpec::new(
-                    "trade",
-                    AxisSpec::linear(3.0, 6.0),
+                    MAP_IDS[0],
+                    AxisSpec::linear(15.0, 95.0),
                     AxisSpec::linear(0.02, 0.4),
-                    "tracker.mag_limit",
-                    "gyro.sigma_v_arcsec_per_sqrt_s",
+                    "Gimbal freedom, deg",
+                    "Gyro white noise σ_v, arcsec/√s",
                 )],
                 weight: 1.0,
                 min_plot_h: 200,
@@ -124,71 +215,6 @@ pub(crate) fn sample_spec() -> crate::layout::FigureSpec {
             }),
         ],
     }
-}
-
-/// The trade chart of `points` (any subset of the study's, in any order) of the study `plan`.
-pub fn trade_chart_svg(
-    plan: &TradePlan,
-    points: &[ChartPoint],
-    options: &TradeChartOptions,
-    size: ChartSize,
-) -> Result<String, ChartError> {
-    if !plan.metrics.contains(&options.metric) {
-        let names: Vec<&str> = plan.metrics.iter().map(|m| m.name()).collect();
-        return Err(data_error(
-            "options.metric",
-            options.metric.name().into(),
-            format!("a metric of the study: {}", names.join(", ")),
-            "not computed by this study",
-        ));
-    }
-    if plan.axes.is_empty() || plan.axes.len() > 3 {
-        return Err(data_error(
-            "axes",
-            format!("{} inputs", plan.axes.len()),
-            "1 to 3 varied inputs".into(),
-            "cannot chart",
-        ));
-    }
-    if plan.axes.len() == 3 && plan.axes[2].values.len() > MAX_PANELS {
-        return Err(data_error(
-            "vary[2].values",
-            format!("{} values", plan.axes[2].values.len()),
-            format!("at most {MAX_PANELS} values of the third input (one panel each)"),
-            "too many panels",
-        ));
-    }
-    if let Some(p) = points.iter().find(|p| p.index >= plan.points) {
-        return Err(data_error(
-            "points",
-            format!("index {}", p.index),
-            format!("0 ≤ index < {}", plan.points),
-            "not a point of the study",
-        ));
-    }
-    // Each grid cell's metrics: None = not computed, Some(None) = invalid.
-    let mut grid: Vec<Option<Option<&PointMetrics>>> = vec![None; plan.points];
-    for p in points {
-        grid[p.index] = Some(p.metrics.as_ref());
-    }
-    let chart = Chart {
-        plan,
-        grid,
-        options,
-    };
-    render(size, |root| {
-        if plan.axes.len() == 1 {
-            chart.line(root)
-        } else {
-            chart.heat(root)
-        }
-    })
-}
-
-struct Chart<'a> {
-    plan: &'a TradePlan,
-    grid: Vec<Option<Option<&'a PointMetrics>>>,
-    options: &'a TradeChartOptions,
 }
 
 /// The position of an axis's value `i` on the chart: the number, or the index of a name.
@@ -224,6 +250,14 @@ fn edges(axis: &PlanAxis) -> Vec<f64> {
     e
 }
 
+/// The cell of `v` between `edges` (ascending or descending), if inside.
+fn cell_of(edges: &[f64], v: f64) -> Option<usize> {
+    (0..edges.len() - 1).find(|&i| {
+        let (a, b) = (edges[i].min(edges[i + 1]), edges[i].max(edges[i + 1]));
+        v >= a && v <= b
+    })
+}
+
 fn axis_title(axis: &PlanAxis) -> String {
     if axis.unit.is_empty() || axis.unit == "—" {
         axis.label.clone()
@@ -243,17 +277,25 @@ fn value_text(v: &TradeValue) -> String {
     }
 }
 
-fn tick_decimals(span: f64) -> usize {
-    if span >= 50.0 {
-        0
-    } else if span >= 5.0 {
-        1
-    } else if span >= 0.5 {
-        2
-    } else if span >= 0.05 {
-        3
+/// The axis of an input: its numbers (from `lo` to `hi`), or its names as category ticks.
+fn input_axis(axis: &PlanAxis, lo: f64, hi: f64) -> AxisSpec {
+    if axis.kind == FieldKind::Choice {
+        let ticks = axis
+            .values
+            .iter()
+            .enumerate()
+            .map(|(i, v)| Tick {
+                value: i as f64,
+                label: Some(value_text(v)),
+                major: true,
+            })
+            .collect();
+        AxisSpec {
+            ticks: TickMode::Named(ticks),
+            ..AxisSpec::linear(lo, hi)
+        }
     } else {
-        4
+        AxisSpec::linear(lo, hi)
     }
 }
 
@@ -271,48 +313,305 @@ fn viridis(t: f64) -> RGBColor {
     RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
 }
 
-fn dashed_h(
-    c: &mut ChartContext<
-        '_,
-        crate::backend::FixedMetricSvg<'_>,
-        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
-    >,
-    x0: f64,
-    x1: f64,
-    y: f64,
-    colour: RGBColor,
-) -> DrawResult {
-    let n = 60;
-    c.draw_series((0..n).step_by(2).map(|s| {
-        let a = x0 + (x1 - x0) * s as f64 / n as f64;
-        let b = x0 + (x1 - x0) * (s + 1) as f64 / n as f64;
-        PathElement::new(vec![(a, y), (b, y)], colour.stroke_width(2))
-    }))?;
-    Ok(())
-}
-
 /// Whether values spanning `lo..hi` are drawn on a logarithmic scale: all positive and more
 /// than a factor 30 apart (a few points of a narrow gimbal can be 100× worse than the rest).
 fn log_scale(metric: Metric, lo: f64, hi: f64) -> bool {
     !matches!(metric, Metric::Pass | Metric::MarginArcsec) && lo > 0.0 && hi / lo > 30.0
 }
 
-/// A tick label of a logarithmic axis at log₁₀ value `t`: the value to 2 significant digits.
-fn log_label(t: f64) -> String {
-    let v = 10f64.powf(t);
-    let magnitude = v.log10().floor() as i32;
-    let decimals = (1 - magnitude).clamp(0, 8) as usize;
-    fmt_num(v, decimals)
+/// The colour scale of a heat map: the metric's range over the computed points.
+#[derive(Debug, Clone, Copy)]
+struct ColourScale {
+    lo: f64,
+    hi: f64,
+    log: bool,
+    pass: bool,
 }
 
-impl Chart<'_> {
+impl ColourScale {
+    fn colour(&self, v: f64) -> RGBColor {
+        if self.pass {
+            return if v >= 0.5 { GREEN } else { VERMILLION };
+        }
+        if self.hi <= self.lo {
+            return viridis(0.5);
+        }
+        viridis(if self.log {
+            (v / self.lo).ln() / (self.hi / self.lo).ln()
+        } else {
+            (v - self.lo) / (self.hi - self.lo)
+        })
+    }
+
+    /// The legend of the scale: a swatch at each labelled tick within the range.
+    fn entries(&self, any: bool) -> Vec<LegendEntry> {
+        if self.pass {
+            return vec![
+                LegendEntry::new("pass", Mark::Region(GREEN, 1.0)),
+                LegendEntry::new("fail", Mark::Region(VERMILLION, 1.0)),
+            ];
+        }
+        if !any {
+            return vec![];
+        }
+        if self.hi <= self.lo {
+            let l = fmt_num(self.lo, 3);
+            return vec![LegendEntry::new(l, Mark::Region(viridis(0.5), 1.0))];
+        }
+        let ticks = if self.log {
+            log_ticks(self.lo, self.hi, 5)
+        } else {
+            linear_ticks(self.lo, self.hi, 5)
+        };
+        let mut out: Vec<LegendEntry> = ticks
+            .iter()
+            .filter(|t| t.value >= self.lo && t.value <= self.hi)
+            .filter_map(|t| {
+                let l = t.label.clone()?;
+                Some(LegendEntry::new(l, Mark::Region(self.colour(t.value), 1.0)))
+            })
+            .collect();
+        if out.len() < 2 {
+            out = [self.lo, self.hi]
+                .iter()
+                .map(|&v| LegendEntry::new(fmt_num(v, 3), Mark::Region(self.colour(v), 1.0)))
+                .collect();
+        }
+        out
+    }
+}
+
+/// The boundary segments of one heat-map panel, data coordinates.
+type Segments = Vec<[(f64, f64); 2]>;
+
+/// What one input is drawn as.
+enum Mode {
+    /// One input: lines over "trade"; the x range and the y axis's reference line.
+    Line {
+        x: (f64, f64),
+        y: (f64, f64),
+        log: bool,
+    },
+    /// Two or three inputs: heat maps, one per panel, with their boundaries.
+    Heat {
+        scale: ColourScale,
+        boundaries: Vec<Segments>,
+    },
+}
+
+/// The trade chart, laid out.
+pub struct TradeChart<'a> {
+    plan: &'a TradePlan,
+    /// Each grid point's chart point (none: not computed yet).
+    grid: Vec<Option<&'a ChartPoint>>,
+    options: TradeChartOptions,
+    mode: Mode,
+    fig: Figure,
+}
+
+impl<'a> TradeChart<'a> {
+    /// The chart of `points` (any subset of the study's, in any order) of the study `plan`.
+    pub fn new(
+        plan: &'a TradePlan,
+        points: &'a [ChartPoint],
+        options: &TradeChartOptions,
+        size: ChartSize,
+    ) -> Result<Self, ChartError> {
+        if !plan.metrics.contains(&options.metric) {
+            let names: Vec<&str> = plan.metrics.iter().map(|m| m.name()).collect();
+            return Err(data_error(
+                "options.metric",
+                options.metric.name().into(),
+                format!("a metric of the study: {}", names.join(", ")),
+                "not computed by this study",
+            ));
+        }
+        if plan.axes.is_empty()
+            || plan.axes.len() > 3
+            || plan.axes.iter().any(|a| a.values.is_empty())
+        {
+            return Err(data_error(
+                "axes",
+                format!("{} inputs", plan.axes.len()),
+                "1 to 3 varied inputs, each with values".into(),
+                "cannot chart",
+            ));
+        }
+        if plan.axes.len() == 3 && plan.axes[2].values.len() > MAX_PANELS {
+            return Err(data_error(
+                "vary[2].values",
+                format!("{} values", plan.axes[2].values.len()),
+                format!("at most {MAX_PANELS} values of the third input (one panel each)"),
+                "too many panels",
+            ));
+        }
+        if let Some(p) = points.iter().find(|p| p.index >= plan.points) {
+            return Err(data_error(
+                "points",
+                format!("index {}", p.index),
+                format!("0 ≤ index < {}", plan.points),
+                "not a point of the study",
+            ));
+        }
+        let mut grid: Vec<Option<&ChartPoint>> = vec![None; plan.points];
+        for p in points {
+            grid[p.index] = Some(p);
+        }
+        let mut chart = Self {
+            plan,
+            grid,
+            options: *options,
+            mode: Mode::Heat {
+                scale: ColourScale {
+                    lo: 0.0,
+                    hi: 1.0,
+                    log: false,
+                    pass: false,
+                },
+                boundaries: vec![],
+            },
+            fig: layout(
+                &FigureSpec {
+                    caption: String::new(),
+                    blocks: vec![],
+                },
+                size.width_px,
+                size.height_px,
+            ),
+        };
+        let spec = if plan.axes.len() == 1 {
+            chart.line_spec()
+        } else {
+            chart.heat_spec(size.width_px)
+        };
+        // Never cramped: at least the height its rows need (small multiples stack rows).
+        let height_px = size
+            .height_px
+            .max(required_height_px(&spec, size.width_px as i32).min(MAX_HEIGHT_PX) as u32);
+        chart.fig = layout(&spec, size.width_px, height_px);
+        Ok(chart)
+    }
+
+    /// Where the caption, the legend and the panels are: "trade" (one input: input × metric),
+    /// or "map-k" (input 1 × input 2 at the third input's value k), plus "blank" fillers.
+    pub fn layout(&self) -> &ChartLayout {
+        &self.fig.layout
+    }
+
+    /// The SVG.
+    pub fn svg(&self) -> Result<String, ChartError> {
+        render_figure(&self.fig, |root| match &self.mode {
+            Mode::Line { .. } => self.draw_line(root),
+            Mode::Heat { .. } => self.draw_heat(root),
+        })
+    }
+
+    /// The design point under the cursor (one input: the nearest value; heat maps: the cell);
+    /// `None` outside the plots.
+    pub fn pick(&self, x_px: f64, y_px: f64) -> Option<TradeReadout> {
+        let p = self.fig.layout.panel_at(x_px, y_px)?;
+        let x = p.x.from_px(x_px);
+        let index = match &self.mode {
+            Mode::Line { .. } => {
+                let axis = &self.plan.axes[0];
+                (0..axis.values.len()).min_by(|&a, &b| {
+                    (position(axis, a) - x)
+                        .abs()
+                        .total_cmp(&(position(axis, b) - x).abs())
+                })?
+            }
+            Mode::Heat { .. } => {
+                let k = MAP_IDS.iter().position(|id| *id == p.id)?;
+                let (ax, ay) = (&self.plan.axes[0], &self.plan.axes[1]);
+                let i = cell_of(&edges(ax), x)?;
+                let j = cell_of(&edges(ay), p.y.from_px(y_px))?;
+                self.grid_index(i, j, k)
+            }
+        };
+        Some(self.readout(p.id, index))
+    }
+
+    /// The readout of point `index` (its inputs, metrics or error, and where it is drawn).
+    pub fn readout(&self, panel: &'static str, index: usize) -> TradeReadout {
+        let idx = self.axis_indices(index);
+        let inputs = self
+            .plan
+            .axes
+            .iter()
+            .zip(&idx)
+            .map(|(a, &i)| ReadoutInput {
+                path: a.path.clone(),
+                label: a.label.clone(),
+                unit: a.unit.clone(),
+                value: a.values[i].clone(),
+            })
+            .collect();
+        let point = self.grid.get(index).copied().flatten();
+        let status = match point {
+            None => "pending",
+            Some(p) if p.metrics.is_some() => "computed",
+            Some(_) => "invalid",
+        };
+        let (x_px, y_px) = match &self.mode {
+            Mode::Line { .. } => {
+                let p = self.fig.panel("trade");
+                let y = self
+                    .numbers(index)
+                    .map(|v| v[0])
+                    .unwrap_or((p.y.lo + p.y.hi) / 2.0);
+                p.to_px(position(&self.plan.axes[0], idx[0]), y)
+            }
+            Mode::Heat { .. } => {
+                let k = idx.get(2).copied().unwrap_or(0);
+                let p = self.fig.panel(MAP_IDS[k]);
+                p.to_px(
+                    position(&self.plan.axes[0], idx[0]),
+                    position(&self.plan.axes[1], idx[1]),
+                )
+            }
+        };
+        TradeReadout {
+            panel,
+            index,
+            inputs,
+            status,
+            metrics: point.and_then(|p| p.metrics.clone()),
+            error: point.and_then(|p| p.error.clone()),
+            x_px,
+            y_px,
+        }
+    }
+
     fn metric(&self) -> Metric {
         self.options.metric
     }
 
+    /// The index of each axis's value at grid point `index` (row-major, the last axis fastest).
+    fn axis_indices(&self, index: usize) -> Vec<usize> {
+        let mut rest = index;
+        let mut out = vec![0; self.plan.axes.len()];
+        for (a, axis) in self.plan.axes.iter().enumerate().rev() {
+            let n = axis.values.len();
+            out[a] = rest % n;
+            rest /= n;
+        }
+        out
+    }
+
+    /// The grid index of heat-map cell (i, j) in panel k.
+    fn grid_index(&self, i: usize, j: usize, k: usize) -> usize {
+        let ny = self.plan.axes[1].values.len();
+        let nz = self.plan.axes.get(2).map_or(1, |a| a.values.len());
+        (i * ny + j) * nz + k
+    }
+
+    fn metrics(&self, i: usize) -> Option<&PointMetrics> {
+        self.grid[i]?.metrics.as_ref()
+    }
+
     /// The numbers of the metric at point `i` (invalid or not computed: none).
     fn numbers(&self, i: usize) -> Option<Vec<f64>> {
-        self.grid[i].flatten()?.numbers(self.metric())
+        self.metrics(i)?.numbers(self.metric())
     }
 
     /// The heat map's value at point `i`.
@@ -334,7 +633,7 @@ impl Chart<'_> {
 
     /// Goal − worst budget total at point `i` (≥ 0: passes), when the point has its budget.
     fn goal_margin(&self, i: usize) -> Option<f64> {
-        let m = self.grid[i].flatten()?;
+        let m = self.metrics(i)?;
         if let Some(margin) = m.margin_arcsec {
             return Some(margin.iter().copied().fold(f64::INFINITY, f64::min));
         }
@@ -343,7 +642,7 @@ impl Chart<'_> {
     }
 
     fn invalid(&self, i: usize) -> bool {
-        matches!(self.grid[i], Some(None))
+        self.grid[i].is_some_and(|p| p.metrics.is_none())
     }
 
     /// The reference line of the metric: the goal for totals, zero for margins.
@@ -378,21 +677,21 @@ impl Chart<'_> {
         format!("{what} over {}{of}", axes.join(" × "))
     }
 
-    /// One input: the metric against its values.
-    fn line(&self, root: &Area<'_>) -> DrawResult {
+    /// One input: the axes, the legend, and the mode (ranges) of the line chart.
+    fn line_spec(&mut self) -> FigureSpec {
         let axis = &self.plan.axes[0];
         let n = axis.values.len();
-        let e = edges(axis);
         let choice = axis.kind == FieldKind::Choice;
         let (x0, x1) = if choice {
             (-0.5, n as f64 - 0.5)
         } else {
+            let e = edges(axis);
             let p0 = position(axis, 0).min(position(axis, n - 1));
             let p1 = position(axis, 0).max(position(axis, n - 1));
             let pad = if p1 > p0 {
                 0.04 * (p1 - p0)
             } else {
-                (e[1] - e[0]) * 0.5
+                (e[1] - e[0]).abs() * 0.5
             };
             (p0 - pad, p1 + pad)
         };
@@ -412,13 +711,14 @@ impl Chart<'_> {
             (lo, hi) = (0.0, 1.0);
         }
         let log = !pass && log_scale(self.metric(), lo, hi);
-        // Values as drawn: log₁₀ on a logarithmic axis.
-        let y_of = |v: f64| if log { v.log10() } else { v };
         let (y0, y1) = if pass {
             (-0.25, 1.25)
         } else if log {
             let (a, b) = (lo.log10(), hi.log10());
-            (a - 0.05 * (b - a), b + 0.1 * (b - a))
+            (
+                10f64.powf(a - 0.05 * (b - a)),
+                10f64.powf(b + 0.1 * (b - a)),
+            )
         } else {
             let lo = lo.min(0.0);
             let span = (hi - lo).max(1e-9);
@@ -427,394 +727,193 @@ impl Chart<'_> {
                 hi + 0.12 * span,
             )
         };
-        let (w, _) = root.dim_in_pixel();
-        let (header, body) = root.split_vertically(56);
-        header.draw(&Text::new(
-            self.caption(),
-            ((w / 2) as i32, 8),
-            (FONT, CAPTION_SIZE)
-                .into_font()
-                .color(&INK)
-                .pos(Pos::new(HPos::Center, VPos::Top)),
-        ))?;
-        let mut c = ChartBuilder::on(&body)
-            .margin(10)
-            .margin_top(4)
-            .margin_right(20)
-            .x_label_area_size(if choice { 30 } else { 40 })
-            .y_label_area_size(64)
-            .build_cartesian_2d(x0..x1, y0..y1)?;
-        let xd = tick_decimals(x1 - x0);
-        let yd = tick_decimals(y1 - y0);
-        let x_fmt = |v: &f64| {
-            if choice {
-                String::new()
-            } else {
-                fmt_num(*v, xd)
+        let y_axis = if pass {
+            AxisSpec {
+                ticks: TickMode::Named(vec![
+                    Tick {
+                        value: 0.0,
+                        label: Some("fail".into()),
+                        major: true,
+                    },
+                    Tick {
+                        value: 1.0,
+                        label: Some("pass".into()),
+                        major: true,
+                    },
+                ]),
+                ..AxisSpec::linear(y0, y1)
             }
-        };
-        let y_fmt = |v: &f64| {
-            if pass {
-                match v.round() as i64 {
-                    1 if (v - 1.0).abs() < 1e-9 => "pass".into(),
-                    0 if v.abs() < 1e-9 => "fail".into(),
-                    _ => String::new(),
-                }
-            } else if log {
-                log_label(*v)
-            } else {
-                fmt_num(*v, yd)
-            }
+        } else if log {
+            AxisSpec::log(y0, y1)
+        } else {
+            AxisSpec::linear(y0, y1)
         };
         let y_desc = if log {
             format!("{} — log scale", self.metric().label())
         } else {
             self.metric().label().to_string()
         };
-        let mut mesh = c.configure_mesh();
-        mesh.y_desc(y_desc)
-            .label_style((FONT, LABEL_SIZE))
-            .x_label_formatter(&x_fmt)
-            .y_label_formatter(&y_fmt)
-            .light_line_style(LIGHT);
-        if !choice {
-            mesh.x_desc(axis_title(axis));
+        let mut entries: Vec<LegendEntry> = Vec::new();
+        if let Some((_, label)) = self.reference() {
+            entries.push(LegendEntry::new(label, Mark::Dashed(VERMILLION)));
         }
-        if pass {
-            mesh.y_labels(7);
-        }
-        mesh.draw()?;
-        if choice {
-            let style = (FONT, LABEL_SIZE)
-                .into_font()
-                .color(&INK)
-                .pos(Pos::new(HPos::Center, VPos::Top));
-            for (i, v) in axis.values.iter().enumerate() {
-                let (px, py) = c.backend_coord(&(i as f64, y0));
-                body.draw(&Text::new(value_text(v), (px, py + 6), style.clone()))?;
+        if self.metric().per_axis() {
+            for (name, colour) in AXES {
+                entries.push(LegendEntry::new(name, Mark::Line(colour)));
             }
         }
-        let mut entries: Vec<(String, Mark)> = Vec::new();
-        if let Some((r, label)) = self.reference() {
-            dashed_h(&mut c, x0, x1, y_of(r), VERMILLION)?;
-            entries.push((label.into(), Mark::Dashed(VERMILLION)));
+        if (0..n).any(|i| self.invalid(i)) {
+            entries.push(LegendEntry::new("invalid", Mark::Ring(GREY)));
         }
-        let components = if self.metric().per_axis() { 3 } else { 1 };
-        for k in 0..components {
-            let colour = if components == 1 { BLUE } else { AXES[k].1 };
-            // Lines between consecutive computed points; a gap at a missing or invalid one.
-            let mut run: Vec<(f64, f64)> = Vec::new();
-            let mut runs: Vec<Vec<(f64, f64)>> = Vec::new();
-            for i in 0..n {
-                match self.numbers(i) {
-                    Some(v) => run.push((position(axis, i), y_of(v[k]))),
-                    None => runs.push(std::mem::take(&mut run)),
-                }
-            }
-            runs.push(run);
-            for r in runs.iter().filter(|r| !r.is_empty()) {
-                if !pass {
-                    c.draw_series(LineSeries::new(r.iter().copied(), colour.stroke_width(2)))?;
-                }
-                c.draw_series(r.iter().map(|&(x, y)| {
-                    let fill = if pass && y < 0.5 { VERMILLION } else { colour };
-                    Circle::new((x, y), 4, fill.filled())
-                }))?;
-            }
-            if components == 3 {
-                entries.push((AXES[k].0.into(), Mark::Line(colour)));
-            }
+        if current_position(axis).is_some_and(|x| x >= x0 && x <= x1) {
+            entries.push(LegendEntry::new("current design", Mark::Dashed(INK)));
         }
-        let invalid: Vec<usize> = (0..n).filter(|&i| self.invalid(i)).collect();
-        if !invalid.is_empty() {
-            let y = y0 + 0.04 * (y1 - y0);
-            c.draw_series(
-                invalid
-                    .iter()
-                    .map(|&i| Cross::new((position(axis, i), y), 5, GREY.stroke_width(2))),
-            )?;
-            entries.push(("invalid".into(), Mark::Dot(GREY)));
-        }
-        if let Some(x) = current_position(axis) {
-            if x >= x0 && x <= x1 {
-                let n = 40;
-                c.draw_series((0..n).step_by(2).map(|s| {
-                    let a = y0 + (y1 - y0) * s as f64 / n as f64;
-                    let b = y0 + (y1 - y0) * (s + 1) as f64 / n as f64;
-                    PathElement::new(vec![(x, a), (x, b)], INK.stroke_width(1))
-                }))?;
-                entries.push(("current design".into(), Mark::Dashed(INK)));
-            }
-        }
+        let mut blocks = Vec::new();
         if !entries.is_empty() {
-            legend(&header, w as i32 - 30, 34, &entries)?;
+            blocks.push(Block::Legend(entries));
         }
-        Ok(())
+        blocks.push(Block::Row(RowSpec {
+            panels: vec![PanelSpec::new(
+                "trade",
+                input_axis(axis, x0, x1),
+                y_axis,
+                &axis_title(axis),
+                &y_desc,
+            )],
+            weight: 1.0,
+            min_plot_h: 200,
+            plot_aspect: None,
+        }));
+        self.mode = Mode::Line {
+            x: (x0, x1),
+            y: (y0, y1),
+            log,
+        };
+        FigureSpec {
+            caption: self.caption(),
+            blocks,
+        }
     }
 
-    /// Two or three inputs: heat maps (one per value of the third input).
-    fn heat(&self, root: &Area<'_>) -> DrawResult {
+    /// Two or three inputs: the colour scale, the boundaries, the legend and the panels (one
+    /// per value of the third input, as many to a row as are at least [`MIN_PANEL_W_PX`] wide).
+    fn heat_spec(&mut self, width_px: u32) -> FigureSpec {
         let pass = self.metric() == Metric::Pass;
         let values: Vec<f64> = (0..self.plan.points)
             .filter_map(|i| self.scalar(i))
             .collect();
-        let lo = values.iter().copied().fold(f64::INFINITY, f64::min);
-        let hi = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
         let (lo, hi) = if values.is_empty() {
             (0.0, 1.0)
         } else {
-            (lo, hi)
+            (
+                values.iter().copied().fold(f64::INFINITY, f64::min),
+                values.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+            )
         };
-        let log = log_scale(self.metric(), lo, hi);
-        let t = |v: f64| {
-            if log {
-                (v / lo).ln() / (hi / lo).ln()
-            } else {
-                (v - lo) / (hi - lo)
-            }
+        let scale = ColourScale {
+            lo,
+            hi,
+            log: log_scale(self.metric(), lo, hi),
+            pass,
         };
-        let colour = |v: f64| {
-            if pass {
-                if v >= 0.5 { GREEN } else { VERMILLION }
-            } else if hi > lo {
-                viridis(t(v))
-            } else {
-                viridis(0.5)
-            }
-        };
-        let (w, h) = root.dim_in_pixel();
-        let caption_h = 34;
-        let bar_w = 150;
-        let (title, body) = root.split_vertically(caption_h);
-        title.draw(&Text::new(
-            self.caption(),
-            ((w / 2) as i32, 8),
-            (FONT, CAPTION_SIZE)
-                .into_font()
-                .color(&INK)
-                .pos(Pos::new(HPos::Center, VPos::Top)),
-        ))?;
-        let (maps, bar) = body.split_horizontally(w.saturating_sub(bar_w));
-        let panels = if self.plan.axes.len() == 3 {
-            self.plan.axes[2].values.len()
-        } else {
-            1
-        };
-        let cols = (panels as f64).sqrt().ceil() as usize;
-        let rows = panels.div_ceil(cols);
-        let areas = maps.split_evenly((rows, cols));
-        let mut boundary = false;
-        let mut current = false;
-        let mut invalid = false;
-        for (k, area) in areas.iter().enumerate().take(panels) {
-            let (b, c, inv) = self.panel(area, k, panels > 1, &colour)?;
-            boundary |= b;
-            current |= c;
-            invalid |= inv;
-        }
-        // The colour scale, and under it the marks' legend.
-        let marks = [boundary, current, invalid].iter().filter(|&&b| b).count() as i32;
-        let bar_top = 40i32;
-        let bar_bottom = (h as i32 - caption_h - 40 - 40 * marks).max(bar_top + 40);
-        let x = 14i32;
-        let style = (FONT, LABEL_SIZE)
-            .into_font()
-            .color(&INK)
-            .pos(Pos::new(HPos::Left, VPos::Center));
-        if pass {
-            for (j, (label, c)) in [("pass", GREEN), ("fail", VERMILLION)].iter().enumerate() {
-                let y = bar_top + j as i32 * 26;
-                bar.draw(&Rectangle::new([(x, y), (x + 18, y + 18)], c.filled()))?;
-                bar.draw(&Text::new(
-                    label.to_string(),
-                    (x + 24, y + 9),
-                    style.clone(),
-                ))?;
-            }
-        } else {
-            let steps = 48;
-            let span = (bar_bottom - bar_top) as f64;
-            for s in 0..steps {
-                let y0 = bar_top + (span * s as f64 / steps as f64) as i32;
-                let y1 = bar_top + (span * (s + 1) as f64 / steps as f64) as i32;
-                let t = 1.0 - (s as f64 + 0.5) / steps as f64;
-                bar.draw(&Rectangle::new(
-                    [(x, y0), (x + 18, y1)],
-                    viridis(t).filled(),
-                ))?;
-            }
-            let label = |v: f64| {
-                if log {
-                    log_label(v.log10())
-                } else {
-                    fmt_num(v, tick_decimals((hi - lo).abs().max(1e-9)))
-                }
-            };
-            bar.draw(&Text::new(label(hi), (x + 24, bar_top), style.clone()))?;
-            bar.draw(&Text::new(label(lo), (x + 24, bar_bottom), style.clone()))?;
-            if log {
-                let mid = (lo * hi).sqrt();
-                let y = (bar_top + bar_bottom) / 2;
-                bar.draw(&Text::new(label(mid), (x + 24, y), style.clone()))?;
-                bar.draw(&Text::new(
-                    "log scale".to_string(),
-                    (x, bar_bottom + 14),
-                    style.clone(),
-                ))?;
-            }
-            let unit = self.metric().label();
-            let unit = unit
-                .rsplit_once('(')
-                .map(|(_, u)| u.trim_end_matches(')'))
-                .unwrap_or("");
-            bar.draw(&Text::new(
-                unit.to_string(),
-                (x, bar_top - 16),
-                style.clone(),
-            ))?;
-        }
-        let mut entries: Vec<(String, Mark)> = Vec::new();
-        if boundary {
-            entries.push((
-                "pass/fail boundary".into(),
-                Mark::Line(RGBColor(255, 255, 255)),
-            ));
-        }
-        if current {
-            entries.push(("current design".into(), Mark::Dot(VERMILLION)));
-        }
-        if invalid {
-            entries.push(("invalid".into(), Mark::Region(GREY, 0.6)));
-        }
-        let mut y = bar_bottom + if log { 40 } else { 24 };
-        for (label, mark) in entries {
-            match mark {
-                Mark::Line(_) => {
-                    bar.draw(&PathElement::new(
-                        vec![(x, y + 7), (x + 18, y + 7)],
-                        INK.stroke_width(3),
-                    ))?;
-                }
-                Mark::Dot(c) => {
-                    bar.draw(&Circle::new((x + 9, y + 7), 5, c.filled()))?;
-                }
-                Mark::Region(c, a) => {
-                    bar.draw(&Rectangle::new(
-                        [(x, y), (x + 18, y + 14)],
-                        c.mix(a).filled(),
-                    ))?;
-                }
-                Mark::Dashed(_) | Mark::Ring(_) => {}
-            }
-            bar.draw(&Text::new(label, (x + 24, y + 7), style.clone()))?;
-            y += 40;
-        }
-        Ok(())
-    }
-
-    /// One heat map: panel `k` (the third input's value k). Returns whether it drew the
-    /// boundary, the current design and invalid cells.
-    fn panel(
-        &self,
-        area: &Area<'_>,
-        k: usize,
-        titled: bool,
-        colour: &dyn Fn(f64) -> RGBColor,
-    ) -> Result<(bool, bool, bool), Box<dyn std::error::Error>> {
         let (ax, ay) = (&self.plan.axes[0], &self.plan.axes[1]);
-        let (nx, ny) = (ax.values.len(), ay.values.len());
         let nz = self.plan.axes.get(2).map_or(1, |a| a.values.len());
-        let index = |i: usize, j: usize| (i * ny + j) * nz + k;
+        let boundaries: Vec<Segments> = (0..nz).map(|k| self.boundary(k)).collect();
         let (ex, ey) = (edges(ax), edges(ay));
+        let (nx, ny) = (ax.values.len(), ay.values.len());
         let (xa, xb) = (ex[0].min(ex[nx]), ex[0].max(ex[nx]));
         let (ya, yb) = (ey[0].min(ey[ny]), ey[0].max(ey[ny]));
-        let mut b = ChartBuilder::on(area);
-        b.margin(8)
-            .x_label_area_size(if ax.kind == FieldKind::Choice { 28 } else { 40 })
-            .y_label_area_size(if ay.kind == FieldKind::Choice { 90 } else { 64 });
-        if titled {
-            let z = &self.plan.axes[2];
-            b.caption(
-                format!("{} = {}", z.label, value_text(&z.values[k])),
-                (FONT, LABEL_SIZE),
-            );
+        let mut entries = scale.entries(!values.is_empty());
+        if boundaries.iter().any(|b| !b.is_empty()) {
+            entries.push(LegendEntry::new("pass/fail boundary", Mark::Line(INK)));
         }
-        let mut c = b.build_cartesian_2d(xa..xb, ya..yb)?;
-        let (xd, yd) = (tick_decimals(xb - xa), tick_decimals(yb - ya));
-        let x_fmt = |v: &f64| {
-            if ax.kind == FieldKind::Choice {
-                String::new()
-            } else {
-                fmt_num(*v, xd)
-            }
-        };
-        let y_fmt = |v: &f64| {
-            if ay.kind == FieldKind::Choice {
-                String::new()
-            } else {
-                fmt_num(*v, yd)
-            }
-        };
-        c.configure_mesh()
-            .disable_mesh()
-            .x_desc(axis_title(ax))
-            .y_desc(axis_title(ay))
-            .label_style((FONT, LABEL_SIZE))
-            .x_label_formatter(&x_fmt)
-            .y_label_formatter(&y_fmt)
-            .draw()?;
-        let mut invalid = false;
-        for i in 0..nx {
-            for j in 0..ny {
-                let p = index(i, j);
-                let rect = [(ex[i], ey[j]), (ex[i + 1], ey[j + 1])];
-                if let Some(v) = self.scalar(p) {
-                    c.draw_series(std::iter::once(Rectangle::new(rect, colour(v).filled())))?;
-                } else if self.invalid(p) {
-                    invalid = true;
-                    c.draw_series(std::iter::once(Rectangle::new(
-                        rect,
-                        GREY.mix(0.6).filled(),
-                    )))?;
-                    c.draw_series(std::iter::once(PathElement::new(
-                        vec![rect[0], rect[1]],
-                        WHITE.stroke_width(1),
-                    )))?;
+        if (0..nz).any(|k| self.current_cell(k).is_some()) {
+            entries.push(LegendEntry::new("current design", Mark::Dot(VERMILLION)));
+        }
+        if (0..self.plan.points).any(|i| self.invalid(i)) {
+            entries.push(LegendEntry::new("invalid", Mark::Region(GREY, 0.6)));
+        }
+        let content_w = width_px as i32 - 2 * MARGIN_PX;
+        let cols = ((content_w / MIN_PANEL_W_PX).max(1) as usize).min(nz);
+        let rows = nz.div_ceil(cols);
+        let mut blocks = Vec::new();
+        if !entries.is_empty() {
+            blocks.push(Block::Legend(entries));
+        }
+        for r in 0..rows {
+            let mut panels = Vec::new();
+            for c in 0..cols {
+                let k = r * cols + c;
+                if k >= nz {
+                    let mut blank = PanelSpec::new(
+                        BLANK_ID,
+                        AxisSpec::bare(0.0, 1.0),
+                        AxisSpec::bare(0.0, 1.0),
+                        "",
+                        "",
+                    );
+                    blank.frame = false;
+                    panels.push(blank);
+                    continue;
                 }
+                let x_desc = match self.plan.axes.get(2) {
+                    Some(z) => format!(
+                        "{} — at {} = {}",
+                        axis_title(ax),
+                        z.label,
+                        value_text(&z.values[k])
+                    ),
+                    None => axis_title(ax),
+                };
+                panels.push(PanelSpec::new(
+                    MAP_IDS[k],
+                    input_axis(ax, xa, xb),
+                    input_axis(ay, ya, yb),
+                    &x_desc,
+                    &axis_title(ay),
+                ));
+            }
+            blocks.push(Block::Row(RowSpec {
+                panels,
+                weight: 1.0,
+                min_plot_h: if nz > 1 { 150 } else { 200 },
+                plot_aspect: None,
+            }));
+        }
+        self.mode = Mode::Heat { scale, boundaries };
+        let caption = if scale.log {
+            format!("{} — log colour scale", self.caption())
+        } else {
+            self.caption()
+        };
+        FigureSpec { caption, blocks }
+    }
+
+    /// The current design's cell position in panel `k`, when it is on the chart.
+    fn current_cell(&self, k: usize) -> Option<(f64, f64)> {
+        let (ax, ay) = (&self.plan.axes[0], &self.plan.axes[1]);
+        if let Some(z) = self.plan.axes.get(2) {
+            if current_position(z) != Some(position(z, k)) {
+                return None;
             }
         }
-        let label_style = (FONT, LABEL_SIZE).into_font().color(&INK);
-        if ax.kind == FieldKind::Choice {
-            for (i, v) in ax.values.iter().enumerate() {
-                let (px, py) = c.backend_coord(&(position(ax, i), ya));
-                area.draw(&Text::new(
-                    value_text(v),
-                    (px, py + 6),
-                    label_style.clone().pos(Pos::new(HPos::Center, VPos::Top)),
-                ))?;
-            }
-        }
-        if ay.kind == FieldKind::Choice {
-            for (j, v) in ay.values.iter().enumerate() {
-                let (px, py) = c.backend_coord(&(xa, position(ay, j)));
-                area.draw(&Text::new(
-                    value_text(v),
-                    (px - 6, py),
-                    label_style.clone().pos(Pos::new(HPos::Right, VPos::Center)),
-                ))?;
-            }
-        }
-        // The pass/fail boundary: marching squares on goal − worst total at the cell centres.
-        let mut segments: Vec<[(f64, f64); 2]> = Vec::new();
-        let f = |i: usize, j: usize| self.goal_margin(index(i, j));
+        let (x, y) = (current_position(ax)?, current_position(ay)?);
+        let (ex, ey) = (edges(ax), edges(ay));
+        (cell_of(&ex, x).is_some() && cell_of(&ey, y).is_some()).then_some((x, y))
+    }
+
+    /// The pass/fail boundary of panel `k`: marching squares on goal − worst total at the cell
+    /// centres.
+    fn boundary(&self, k: usize) -> Segments {
+        let (ax, ay) = (&self.plan.axes[0], &self.plan.axes[1]);
+        let (nx, ny) = (ax.values.len(), ay.values.len());
+        let f = |i: usize, j: usize| self.goal_margin(self.grid_index(i, j, k));
+        let mut segments = Vec::new();
         for i in 0..nx.saturating_sub(1) {
             for j in 0..ny.saturating_sub(1) {
                 let corners = [(i, j), (i + 1, j), (i + 1, j + 1), (i, j + 1)];
-                let v: Vec<Option<f64>> = corners.iter().map(|&(a, b)| f(a, b)).collect();
-                if v.iter().any(|x| x.is_none()) {
-                    continue;
-                }
-                let v: Vec<f64> = v.into_iter().flatten().collect();
+                let v: Option<Vec<f64>> = corners.iter().map(|&(a, b)| f(a, b)).collect();
+                let Some(v) = v else { continue };
                 let pos = |(a, b): (usize, usize)| (position(ax, a), position(ay, b));
                 let mut crossings = Vec::new();
                 for e in 0..4 {
@@ -835,37 +934,128 @@ impl Chart<'_> {
                 }
             }
         }
-        for s in &segments {
-            c.draw_series(std::iter::once(PathElement::new(
-                s.to_vec(),
-                WHITE.stroke_width(5),
-            )))?;
-            c.draw_series(std::iter::once(PathElement::new(
-                s.to_vec(),
-                INK.stroke_width(2),
-            )))?;
-        }
-        let mut current = false;
-        let z_current = match self.plan.axes.get(2) {
-            Some(z) => current_position(z).is_some_and(|p| p == position(z, k)),
-            None => true,
+        segments
+    }
+
+    /// One input: the metric against its values.
+    fn draw_line(&self, root: &Area<'_>) -> DrawResult {
+        let Mode::Line { x, y, log } = self.mode else {
+            return Ok(());
         };
-        if let (Some(x), Some(y), true) = (current_position(ax), current_position(ay), z_current) {
-            if x >= xa && x <= xb && y >= ya && y <= yb {
-                c.draw_series(std::iter::once(Circle::new((x, y), 7, WHITE.filled())))?;
-                c.draw_series(std::iter::once(Circle::new((x, y), 5, VERMILLION.filled())))?;
-                current = true;
+        let fig = &self.fig;
+        draw_under(root, fig)?;
+        let pen = Pen {
+            area: root,
+            panel: fig.panel("trade"),
+        };
+        let axis = &self.plan.axes[0];
+        let n = axis.values.len();
+        let pass = self.metric() == Metric::Pass;
+        if let Some((r, _)) = self.reference() {
+            pen.dashed((x.0, r), (x.1, r), VERMILLION.stroke_width(2))?;
+        }
+        let components = if self.metric().per_axis() { 3 } else { 1 };
+        for k in 0..components {
+            let colour = if components == 1 { BLUE } else { AXES[k].1 };
+            // Lines between consecutive computed points; a gap at a missing or invalid one.
+            let mut runs: Vec<Vec<(f64, f64)>> = vec![vec![]];
+            for i in 0..n {
+                match self.numbers(i) {
+                    Some(v) => runs
+                        .last_mut()
+                        .expect("a run")
+                        .push((position(axis, i), v[k])),
+                    None => runs.push(vec![]),
+                }
+            }
+            for r in runs.iter().filter(|r| !r.is_empty()) {
+                if !pass {
+                    pen.line(r.iter().copied(), colour.stroke_width(2))?;
+                }
+                pen.dots(
+                    r.iter().copied().filter(|p| !pass || p.1 >= 0.5),
+                    4,
+                    colour.filled(),
+                )?;
+                if pass {
+                    pen.dots(
+                        r.iter().copied().filter(|p| p.1 < 0.5),
+                        4,
+                        VERMILLION.filled(),
+                    )?;
+                }
             }
         }
-        Ok((!segments.is_empty(), current, invalid))
+        let near_bottom = if log {
+            y.0 * (y.1 / y.0).powf(0.04)
+        } else {
+            y.0 + 0.04 * (y.1 - y.0)
+        };
+        let invalid = (0..n)
+            .filter(|&i| self.invalid(i))
+            .map(|i| (position(axis, i), near_bottom));
+        pen.dots(invalid, 5, GREY.stroke_width(2))?;
+        if let Some(c) = current_position(axis).filter(|c| *c >= x.0 && *c <= x.1) {
+            pen.dashed((c, y.0), (c, y.1), INK.stroke_width(1))?;
+        }
+        draw_over(root, fig)
     }
+
+    /// Two or three inputs: heat maps (one per value of the third input).
+    fn draw_heat(&self, root: &Area<'_>) -> DrawResult {
+        let Mode::Heat { scale, boundaries } = &self.mode else {
+            return Ok(());
+        };
+        let fig = &self.fig;
+        draw_under(root, fig)?;
+        let (ax, ay) = (&self.plan.axes[0], &self.plan.axes[1]);
+        let (ex, ey) = (edges(ax), edges(ay));
+        for (k, segments) in boundaries.iter().enumerate() {
+            let pen = Pen {
+                area: root,
+                panel: fig.panel(MAP_IDS[k]),
+            };
+            for i in 0..ax.values.len() {
+                for j in 0..ay.values.len() {
+                    let p = self.grid_index(i, j, k);
+                    let (a, b) = ((ex[i], ey[j]), (ex[i + 1], ey[j + 1]));
+                    if let Some(v) = self.scalar(p) {
+                        pen.rect(a, b, scale.colour(v).filled())?;
+                    } else if self.invalid(p) {
+                        pen.rect(a, b, GREY.mix(0.6).filled())?;
+                        pen.line([a, b], WHITE.stroke_width(1))?;
+                    }
+                }
+            }
+            for s in segments {
+                pen.line(s.iter().copied(), WHITE.stroke_width(5))?;
+                pen.line(s.iter().copied(), INK.stroke_width(2))?;
+            }
+            if let Some(c) = self.current_cell(k) {
+                pen.dots([c], 7, WHITE.filled())?;
+                pen.dots([c], 5, VERMILLION.filled())?;
+            }
+        }
+        draw_over(root, fig)
+    }
+}
+
+/// The trade chart of `points` (any subset of the study's, in any order) of the study `plan`.
+pub fn trade_chart_svg(
+    plan: &TradePlan,
+    points: &[ChartPoint],
+    options: &TradeChartOptions,
+    size: ChartSize,
+) -> Result<String, ChartError> {
+    TradeChart::new(plan, points, options, size)?.svg()
 }
 
 #[cfg(test)]
 mod tests {
     //! The charts of synthetic studies: what is drawn for 1-D and 2-D plans (lines per axis,
     //! the goal, the current design, heat-map cells, the boundary between passing and failing
-    //! cells), and the refusals naming their field.
+    //! cells), the refusals naming their field, and the pick (the point under the cursor is the
+    //! one drawn there: its grid index, inputs and metrics, exactly as given).
     use super::*;
     use pads_core::analysis::trade::PlanAxis;
 
@@ -912,11 +1102,32 @@ mod tests {
                 mean_sigma_arcsec: Some([total; 3]),
                 ..PointMetrics::default()
             }),
+            error: None,
         }
     }
 
-    /// 1-D: three axis lines (one polyline each, one dot per point), the dashed goal, the
-    /// current design's marker, an invalid point's cross.
+    fn invalid(index: usize) -> ChartPoint {
+        ChartPoint {
+            index,
+            metrics: None,
+            error: Some(PointFailure {
+                kind: "validation".into(),
+                field: "tracker.gimbal_max_deg".into(),
+                value: "100".into(),
+                allowed: "-180 ≤ x ≤ 180 deg".into(),
+                reason: "out of range".into(),
+            }),
+        }
+    }
+
+    const BUDGET: TradeChartOptions = TradeChartOptions {
+        metric: Metric::BudgetTotalArcsec,
+        component: Component::Max,
+    };
+
+    /// 1-D: three axis lines (one polyline each plus its legend swatch), the dashed goal, the
+    /// current design's marker, an invalid point's ring, all named in the legend; a metric the
+    /// study did not compute is refused naming `options.metric`.
     #[test]
     fn one_input_lines_goal_and_current_design() {
         let p = plan(vec![axis(
@@ -925,43 +1136,56 @@ mod tests {
             Some(TradeValue::Number(45.0)),
         )]);
         let mut points: Vec<ChartPoint> = (0..3).map(|i| point(i, 5.0 - i as f64)).collect();
-        points.push(ChartPoint {
-            index: 3,
-            metrics: None,
-        });
-        let options = TradeChartOptions {
-            metric: Metric::BudgetTotalArcsec,
-            component: Component::Max,
-        };
-        let svg =
-            trade_chart_svg(&p, &points, &options, ChartSize::new(800.0, 450.0).unwrap()).unwrap();
-        // Per axis colour: its line and its legend swatch.
+        points.push(invalid(3));
+        let size = ChartSize::new(800.0, 450.0).unwrap();
+        let svg = trade_chart_svg(&p, &points, &BUDGET, size).unwrap();
         for colour in ["#0072B2", "#009E73", "#E69F00"] {
             assert_eq!(
                 svg.matches(&format!(r#"stroke="{colour}" stroke-width="2" points"#))
                     .count(),
                 2,
-                "{colour}"
+                "{colour}: the data line and the legend swatch"
             );
         }
-        assert!(svg.contains("goal") && svg.contains("current design") && svg.contains("invalid"));
+        let texts = crate::test_util::texts(&svg);
+        for t in ["goal", "current design", "invalid", "roll", "pitch", "yaw"] {
+            assert!(texts.iter().any(|x| x == t), "{t}: {texts:?}");
+        }
         assert!(svg.contains("Budget total (arcsec) over tracker.gimbal_freedom_deg"));
-        // A metric the study did not compute is refused.
         let mut p2 = p.clone();
         p2.metrics = vec![Metric::SightingsPerOrbit];
-        let e = trade_chart_svg(
-            &p2,
-            &points,
-            &options,
-            ChartSize::new(800.0, 450.0).unwrap(),
-        )
-        .unwrap_err();
+        let e = trade_chart_svg(&p2, &points, &BUDGET, size).unwrap_err();
         assert_eq!(e.field_error().unwrap().field, "options.metric");
+    }
+
+    /// 1-D pick: the cursor between 40 and 60 but nearer 60 reads point 2 with its metrics as
+    /// given; over the invalid point its error; outside the plot nothing.
+    #[test]
+    fn one_input_pick() {
+        let p = plan(vec![axis(
+            "tracker.gimbal_freedom_deg",
+            nums(&[20.0, 40.0, 60.0, 80.0]),
+            None,
+        )]);
+        let mut points: Vec<ChartPoint> = (0..3).map(|i| point(i, 5.0 - i as f64)).collect();
+        points.push(invalid(3));
+        let chart =
+            TradeChart::new(&p, &points, &BUDGET, ChartSize::new(800.0, 450.0).unwrap()).unwrap();
+        let panel = chart.layout().panel("trade").unwrap().clone();
+        let r = chart.pick(panel.x.to_px(53.0), panel.y.to_px(1.0)).unwrap();
+        assert_eq!((r.index, r.status), (2, "computed"));
+        assert_eq!(r.metrics, points[2].metrics);
+        assert_eq!(r.inputs[0].value, TradeValue::Number(60.0));
+        assert!((r.x_px - panel.x.to_px(60.0)).abs() < 1e-9);
+        let r = chart.pick(panel.x.to_px(79.0), panel.y.to_px(1.0)).unwrap();
+        assert_eq!((r.index, r.status), (3, "invalid"));
+        assert_eq!(r.error.unwrap().field, "tracker.gimbal_max_deg");
+        assert!(chart.pick(1.0, 1.0).is_none());
     }
 
     /// 2-D: one cell per computed point in the viridis scale, the boundary between cells that
     /// pass and cells that fail (drawn when both are present, not otherwise), the current
-    /// design, the partial count in the caption.
+    /// design, the choice names as tick labels, the partial count in the caption.
     #[test]
     fn two_inputs_heat_map_and_boundary() {
         let p = plan(vec![
@@ -977,28 +1201,51 @@ mod tests {
             ),
         ]);
         let points: Vec<ChartPoint> = (0..6).map(|i| point(i, 1.0 + i as f64)).collect();
-        let options = TradeChartOptions {
-            metric: Metric::BudgetTotalArcsec,
-            component: Component::Max,
-        };
         let size = ChartSize::new(900.0, 500.0).unwrap();
-        let svg = trade_chart_svg(&p, &points, &options, size).unwrap();
-        assert!(svg.contains("pass/fail boundary"), "both sides present");
-        assert!(svg.contains("current design"));
-        assert!(
-            svg.contains("\na\n") && svg.contains("\nb\n"),
-            "choice labels"
-        );
-        // All passing: no boundary. Half the points: the caption says so.
+        let svg = trade_chart_svg(&p, &points, &BUDGET, size).unwrap();
+        let texts = crate::test_util::texts(&svg);
+        for t in ["pass/fail boundary", "current design", "a", "b"] {
+            assert!(texts.iter().any(|x| x == t), "{t}: {texts:?}");
+        }
         let passing: Vec<ChartPoint> = (0..3).map(|i| point(i, 1.0)).collect();
-        let svg = trade_chart_svg(&p, &passing, &options, size).unwrap();
+        let svg = trade_chart_svg(&p, &passing, &BUDGET, size).unwrap();
         assert!(!svg.contains("pass/fail boundary"));
         assert!(svg.contains("(3 of 6 points)"));
-        let e = trade_chart_svg(&p, &[point(9, 1.0)], &options, size).unwrap_err();
+        let e = trade_chart_svg(&p, &[point(9, 1.0)], &BUDGET, size).unwrap_err();
         assert_eq!(e.field_error().unwrap().field, "points");
     }
 
-    /// 3-D: one titled panel per value of the third input.
+    /// 2-D pick: the centre of every cell reads that cell's grid index (row-major, the second
+    /// input fastest) and its inputs; a point not computed yet reads "pending".
+    #[test]
+    fn two_inputs_pick_every_cell() {
+        let p = plan(vec![
+            axis("x", nums(&[10.0, 20.0, 30.0]), None),
+            axis("y", nums(&[0.5, 1.0]), None),
+        ]);
+        let points: Vec<ChartPoint> = (0..5).map(|i| point(i, 1.0 + i as f64)).collect();
+        let chart =
+            TradeChart::new(&p, &points, &BUDGET, ChartSize::new(900.0, 500.0).unwrap()).unwrap();
+        let panel = chart.layout().panel("map-0").unwrap().clone();
+        for (i, x) in [10.0, 20.0, 30.0].iter().enumerate() {
+            for (j, y) in [0.5, 1.0].iter().enumerate() {
+                let r = chart.pick(panel.x.to_px(*x), panel.y.to_px(*y)).unwrap();
+                assert_eq!(r.index, i * 2 + j);
+                assert_eq!(
+                    r.inputs.iter().map(|v| v.value.clone()).collect::<Vec<_>>(),
+                    nums(&[*x, *y])
+                );
+                if r.index < 5 {
+                    assert_eq!(r.metrics, points[r.index].metrics);
+                } else {
+                    assert_eq!(r.status, "pending");
+                }
+            }
+        }
+    }
+
+    /// 3-D: one panel per value of the third input, each named under its x axis; a pick in
+    /// the third panel reads a point with the third value.
     #[test]
     fn three_inputs_small_multiples() {
         let p = plan(vec![
@@ -1011,10 +1258,15 @@ mod tests {
             metric: Metric::Pass,
             component: Component::Max,
         };
-        let svg =
-            trade_chart_svg(&p, &points, &options, ChartSize::new(900.0, 600.0).unwrap()).unwrap();
+        let chart =
+            TradeChart::new(&p, &points, &options, ChartSize::new(900.0, 600.0).unwrap()).unwrap();
+        let svg = chart.svg().unwrap();
         for z in ["z = 5", "z = 6", "z = 7"] {
             assert!(svg.contains(z), "{z}");
         }
+        let panel = chart.layout().panel("map-2").unwrap().clone();
+        let r = chart.pick(panel.x.to_px(2.0), panel.y.to_px(1.0)).unwrap();
+        assert_eq!(r.index, (1 * 2 + 0) * 3 + 2);
+        assert_eq!(r.inputs[2].value, TradeValue::Number(7.0));
     }
 }

@@ -6,21 +6,25 @@
 //! flatter than a third of its width).
 //!
 //! Data: the default scenario's availability, covariance and gyro (the real results the page
-//! shows); small synthetic results for the sweep, Monte-Carlo and comparison (these charts draw
+//! shows); small synthetic results for the sweep, Monte-Carlo, comparison and trade studies (1, 2 and 3
+//! inputs) (these charts draw
 //! numbers they are given; their captions and legends are the real formats); a small encoder
 //! run.
 //!
 //! With `PADS_CHART_DIR=dir` the SVGs are written there (`<chart>-<width>.svg`) to be looked at.
 
 use pads_charts::layout::{ChartLayout, RectPx};
+use pads_charts::trade::ChartPoint;
 use pads_charts::{ChartKind, ChartSize, size_for_width};
 use pads_core::Scenario;
 use pads_core::analysis::compare::{CompareResult, KindSummary};
+use pads_core::analysis::trade::{PlanAxis, PointMetrics, TradePlan};
 use pads_core::availability;
 use pads_core::catalog::Catalog;
 use pads_core::covariance::{self, Schedule};
 use pads_core::fidelity::Fidelity;
 use pads_core::montecarlo::{McUpdate, MonteCarloResult};
+use pads_core::scenario::trade::{FieldKind, Metric, TradeValue};
 use pads_core::tracker::kinds::TrackerKind;
 
 const WIDTHS: [u32; 4] = [320, 390, 800, 1440];
@@ -162,6 +166,91 @@ fn montecarlo() -> MonteCarloResult {
     }
 }
 
+fn trade_options() -> pads_charts::trade::TradeChartOptions {
+    pads_charts::trade::TradeChartOptions {
+        metric: Metric::BudgetTotalArcsec,
+        component: pads_charts::trade::Component::Max,
+    }
+}
+
+/// Synthetic studies with one, two and three inputs (real labels and units; budget totals that
+/// cross the goal, one invalid point, the current design on the grid).
+fn trade_studies() -> Vec<(TradePlan, Vec<ChartPoint>)> {
+    let axis =
+        |path: &str, label: &str, unit: &str, values: Vec<TradeValue>, current: f64| PlanAxis {
+            path: path.into(),
+            label: label.into(),
+            unit: unit.into(),
+            kind: FieldKind::Number,
+            values,
+            schedule: true,
+            current: Some(TradeValue::Number(current)),
+        };
+    let nums = |v: Vec<f64>| v.into_iter().map(TradeValue::Number).collect::<Vec<_>>();
+    let freedom = || {
+        axis(
+            "tracker.gimbal_freedom_deg",
+            "Gimbal freedom ±",
+            "deg",
+            nums((2..=9).map(|k| k as f64 * 10.0).collect()),
+            45.0,
+        )
+    };
+    let sigma_v = || {
+        axis(
+            "gyro.sigma_v_arcsec_per_sqrt_s",
+            "Gyro angle white noise σ_v",
+            "arcsec/√s",
+            nums(vec![0.02, 0.05, 0.1, 0.2, 0.4]),
+            0.1,
+        )
+    };
+    let mag = || {
+        axis(
+            "tracker.mag_limit",
+            "Magnitude limit",
+            "mag",
+            nums(vec![4.0, 5.0, 6.0]),
+            5.0,
+        )
+    };
+    let mut out = Vec::new();
+    for axes in [
+        vec![freedom()],
+        vec![freedom(), sigma_v()],
+        vec![freedom(), sigma_v(), mag()],
+    ] {
+        let shape: Vec<usize> = axes.iter().map(|a| a.values.len()).collect();
+        let n: usize = shape.iter().product();
+        let points = (0..n)
+            .map(|i| ChartPoint {
+                index: i,
+                metrics: (i != 3).then(|| {
+                    let t = 1.0 + 6.0 / (1.0 + (i % 17) as f64);
+                    PointMetrics {
+                        budget_total_arcsec: Some([t, t * 1.1, t * 0.9]),
+                        ..PointMetrics::default()
+                    }
+                }),
+                error: None,
+            })
+            .collect();
+        out.push((
+            TradePlan {
+                points: n,
+                shape,
+                axes,
+                metrics: vec![Metric::BudgetTotalArcsec],
+                groups: vec![],
+                goal_arcsec: Some(3.6),
+                max_points: 100_000,
+            },
+            points,
+        ));
+    }
+    out
+}
+
 #[test]
 fn every_chart_at_phone_and_desktop_widths() {
     let s = Scenario::default().resolve().unwrap();
@@ -253,8 +342,27 @@ fn every_chart_at_phone_and_desktop_widths() {
                         pads_charts::encoder::encoder_error_curve_chart(&encoder, size).unwrap();
                     (ch.layout().clone(), ch.svg().unwrap())
                 }
-                // Not yet laid out with `layout` (it draws its own legend row): checked by its own tests.
-                ChartKind::Trade => continue,
+                ChartKind::Trade => {
+                    // One input and three (small multiples) checked here; two returned.
+                    for (i, (plan, points)) in trade_studies().iter().enumerate() {
+                        let ch = pads_charts::trade::TradeChart::new(
+                            plan,
+                            points,
+                            &trade_options(),
+                            size,
+                        )
+                        .unwrap();
+                        if i != 1 {
+                            check_layout(&format!("{name}-{}d", i + 1), ch.layout());
+                            emit(&format!("{name}-{}d", i + 1), width, &ch.svg().unwrap());
+                        }
+                    }
+                    let (plan, points) = &trade_studies()[1];
+                    let ch =
+                        pads_charts::trade::TradeChart::new(plan, points, &trade_options(), size)
+                            .unwrap();
+                    (ch.layout().clone(), ch.svg().unwrap())
+                }
             };
             assert_eq!(
                 (layout.width_px, layout.height_px),
