@@ -217,18 +217,31 @@ pub(crate) fn sample_spec() -> FigureSpec {
     }
 }
 
-/// The position of an axis's value `i` on the chart: the number, or the index of a name.
+/// Whether an axis is drawn by the index of its values (names, or numbers not in strictly
+/// increasing or decreasing order) rather than by the numbers.
+fn by_index(axis: &PlanAxis) -> bool {
+    if axis.kind == FieldKind::Choice {
+        return true;
+    }
+    let v: Option<Vec<f64>> = axis.values.iter().map(TradeValue::number).collect();
+    let Some(v) = v else { return true };
+    let up = v.windows(2).all(|w| w[1] > w[0]);
+    let down = v.windows(2).all(|w| w[1] < w[0]);
+    !(up || down)
+}
+
+/// The position of an axis's value `i` on the chart: the number, or its index.
 fn position(axis: &PlanAxis, i: usize) -> f64 {
-    match (&axis.kind, &axis.values[i]) {
-        (FieldKind::Number, TradeValue::Number(v)) => *v,
+    match (by_index(axis), &axis.values[i]) {
+        (false, TradeValue::Number(v)) => *v,
         _ => i as f64,
     }
 }
 
 /// The position of the axis's current value, when it is one of the chart's.
 fn current_position(axis: &PlanAxis) -> Option<f64> {
-    match (&axis.kind, axis.current.as_ref()?) {
-        (FieldKind::Number, TradeValue::Number(v)) => Some(*v),
+    match (by_index(axis), axis.current.as_ref()?) {
+        (false, TradeValue::Number(v)) => Some(*v),
         (_, v) => axis.values.iter().position(|x| x == v).map(|i| i as f64),
     }
 }
@@ -279,7 +292,7 @@ fn value_text(v: &TradeValue) -> String {
 
 /// The axis of an input: its numbers (from `lo` to `hi`), or its names as category ticks.
 fn input_axis(axis: &PlanAxis, lo: f64, hi: f64) -> AxisSpec {
-    if axis.kind == FieldKind::Choice {
+    if by_index(axis) {
         let ticks = axis
             .values
             .iter()
@@ -681,8 +694,7 @@ impl<'a> TradeChart<'a> {
     fn line_spec(&mut self) -> FigureSpec {
         let axis = &self.plan.axes[0];
         let n = axis.values.len();
-        let choice = axis.kind == FieldKind::Choice;
-        let (x0, x1) = if choice {
+        let (x0, x1) = if by_index(axis) {
             (-0.5, n as f64 - 0.5)
         } else {
             let e = edges(axis);

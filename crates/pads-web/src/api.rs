@@ -221,6 +221,46 @@ pub fn parse(text: &str) -> Result<Scenario, ApiError> {
     Ok(Scenario::from_json(text)?)
 }
 
+/// The plan, points, options and size of a trade chart, from the arguments of the API's trade
+/// chart methods.
+fn trade_chart_inputs(
+    definition_text: &str,
+    points_text: &str,
+    options_text: &str,
+    width: f64,
+    height: f64,
+) -> Result<
+    (
+        TradePlan,
+        Vec<pads_charts::trade::ChartPoint>,
+        pads_charts::trade::TradeChartOptions,
+        ChartSize,
+    ),
+    ApiError,
+> {
+    let size = ChartSize::new(width, height)?;
+    let study = TradeStudy::new(&parse_trade(definition_text)?)?;
+    let points: Vec<pads_charts::trade::ChartPoint> =
+        serde_json::from_str(points_text).map_err(|e| {
+            ApiError::Argument(ScenarioError::new(
+                "points",
+                "",
+                "the points trade() returned (index, values, metrics or error)",
+                e.to_string(),
+            ))
+        })?;
+    let options: pads_charts::trade::TradeChartOptions = serde_json::from_str(options_text)
+        .map_err(|e| {
+            ApiError::Argument(ScenarioError::new(
+                "options",
+                options_text.chars().take(60).collect::<String>(),
+                "{\"metric\": name, \"component\"?: \"roll\" | \"pitch\" | \"yaw\" | \"max\"}",
+                e.to_string(),
+            ))
+        })?;
+    Ok((study.plan(), points, options, size))
+}
+
 /// Parses a trade definition from JSON text, within the size and depth limits.
 pub fn parse_trade(text: &str) -> Result<TradeDefinition, ApiError> {
     check_scenario_text(text)?;
@@ -436,32 +476,29 @@ impl Pads {
         width: f64,
         height: f64,
     ) -> Result<String, ApiError> {
-        let size = ChartSize::new(width, height)?;
-        let study = TradeStudy::new(&parse_trade(definition_text)?)?;
-        let points: Vec<pads_charts::trade::ChartPoint> = serde_json::from_str(points_text)
-            .map_err(|e| {
-                ApiError::Argument(ScenarioError::new(
-                    "points",
-                    "",
-                    "the points trade() returned (index, values, metrics or error)",
-                    e.to_string(),
-                ))
-            })?;
-        let options: pads_charts::trade::TradeChartOptions = serde_json::from_str(options_text)
-            .map_err(|e| {
-                ApiError::Argument(ScenarioError::new(
-                    "options",
-                    options_text.chars().take(60).collect::<String>(),
-                    "{\"metric\": name, \"component\"?: \"roll\" | \"pitch\" | \"yaw\" | \"max\"}",
-                    e.to_string(),
-                ))
-            })?;
-        Ok(pads_charts::trade::trade_chart_svg(
-            &study.plan(),
-            &points,
-            &options,
-            size,
-        )?)
+        let (plan, points, options, size) =
+            trade_chart_inputs(definition_text, points_text, options_text, width, height)?;
+        Ok(pads_charts::trade::TradeChart::new(&plan, &points, &options, size)?.svg()?)
+    }
+
+    /// The design point under the cursor at (`x_px`, `y_px`) on the chart `trade_chart_svg`
+    /// draws from the same arguments: its index, inputs and every metric (or its error); `None`
+    /// outside the plots.
+    #[allow(clippy::too_many_arguments)]
+    pub fn trade_chart_pick(
+        &self,
+        definition_text: &str,
+        points_text: &str,
+        options_text: &str,
+        width: f64,
+        height: f64,
+        x_px: f64,
+        y_px: f64,
+    ) -> Result<Option<pads_charts::trade::TradeReadout>, ApiError> {
+        let (plan, points, options, size) =
+            trade_chart_inputs(definition_text, points_text, options_text, width, height)?;
+        let chart = pads_charts::trade::TradeChart::new(&plan, &points, &options, size)?;
+        Ok(chart.pick(x_px, y_px))
     }
 
     // ---- charts (SVG text) ----
@@ -962,6 +999,31 @@ mod tests {
             )
             .unwrap()
         );
+        // The pick at a computed point's drawn centre is that point, metrics as computed; at a
+        // point not computed yet "pending"; outside the plots null.
+        let options = r#"{"metric": "budget_total_arcsec"}"#;
+        let pick = |x: f64, y: f64| {
+            e.trade_chart_pick(STUDY, &points, options, 800.0, 450.0, x, y)
+                .unwrap()
+        };
+        let chart = pads_charts::trade::TradeChart::new(
+            &plan,
+            &chart_points,
+            &serde_json::from_str(options).unwrap(),
+            ChartSize::new(800.0, 450.0).unwrap(),
+        )
+        .unwrap();
+        for i in 0..6 {
+            let at = chart.readout("map-0", i);
+            let r = pick(at.x_px, at.y_px).unwrap();
+            assert_eq!(r.index, i);
+            if i < 4 {
+                assert_eq!(Some(&r.metrics.unwrap()), chart_points[i].metrics.as_ref());
+            } else {
+                assert_eq!(r.status, "pending");
+            }
+        }
+        assert!(pick(1.0, 1.0).is_none());
     }
 
     /// Errors: a definition's (the field named), a range outside the study, a bad index, a

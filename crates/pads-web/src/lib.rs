@@ -470,6 +470,32 @@ impl Pads {
         call_plain(|| self.inner.trade_chart_svg(&d, &p, &o, width, height))
     }
 
+    /// The design point under the cursor at (`x`, `y`) pixels of the chart `tradeChartSvg`
+    /// draws from the same arguments: `{panel, index, inputs, status, metrics, error, x_px,
+    /// y_px}` (every metric of the point, or its error), or `null` outside the plots.
+    #[allow(clippy::too_many_arguments)]
+    #[wasm_bindgen(js_name = tradeChartPick, unchecked_return_type = "TradeReadout | null")]
+    pub fn trade_chart_pick(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "TradeDefinition | string")] definition: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "TradePoint[] | string")] points: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "TradeChartOptions | string")] options: JsValue,
+        width: f64,
+        height: f64,
+        x: f64,
+        y: f64,
+    ) -> Result<JsValue, JsValue> {
+        call(|| {
+            let d = scenario_text(&definition)?;
+            let p = scenario_text(&points)?;
+            let o = scenario_text(&options)?;
+            Ok(Box::new(
+                self.inner
+                    .trade_chart_pick(&d, &p, &o, width, height, x, y)?,
+            ))
+        })
+    }
+
     /// The sky map as SVG, `width` × `height` pixels.
     #[wasm_bindgen(js_name = skyMapSvg)]
     pub fn sky_map_svg(

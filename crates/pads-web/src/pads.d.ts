@@ -618,7 +618,7 @@ export interface CompareResult {
   notes: string[];
 }
 
-// ---------- trade studies: tradeFields(), tradePlan(), trade(), tradeScenario(), tradeChartSvg() ----------
+// ---------- trade studies: tradeFields(), tradePlan(), trade(), tradeScenario(), tradeChartSvg(), tradeChartPick() ----------
 
 /** A metric of a design point; per-axis metrics are [roll, pitch, yaw]. */
 export type TradeMetric =
@@ -725,6 +725,25 @@ export interface TradeChartOptions {
   metric: TradeMetric;
   /** Which axis of a per-axis metric a heat map shows (default "max": the worst). */
   component?: "max" | "roll" | "pitch" | "yaw";
+}
+
+/** `tradeChartPick()`: the design point under the cursor. */
+export interface TradeReadout {
+  /** "trade" (one input) or "map-k" (the heat map of the third input's value k). */
+  panel: string;
+  /** Its index in grid order. */
+  index: number;
+  /** Its value of each varied input. */
+  inputs: { path: string; label: string; unit: string; value: TradeValue }[];
+  /** "pending": not computed yet. */
+  status: "computed" | "invalid" | "pending";
+  /** Every metric of the point (those the study computed). */
+  metrics: PointMetrics | null;
+  /** Why an invalid point has none: its first field error. */
+  error: { kind: string; field: string; value: string; allowed: string; reason: string } | null;
+  /** Where the point is drawn, chart pixels. */
+  x_px: number;
+  y_px: number;
 }
 
 // ---------- designs compared: summary(), diff() ----------

@@ -152,6 +152,28 @@ fn typescript_declarations_name_every_field() {
         .unwrap();
     assert!(serde_json::to_string(&chunk).unwrap().contains("\"error\""));
     keys(&serde_json::to_value(&chunk).unwrap(), &mut all);
+    // The trade chart's readout of a computed point and of an invalid one.
+    let points = serde_json::to_string(&chunk.points).unwrap();
+    let options = r#"{"metric": "sightings_per_orbit"}"#;
+    let readouts: Vec<_> = (0..80)
+        .filter_map(|k| {
+            e.trade_chart_pick(
+                study,
+                &points,
+                options,
+                800.0,
+                450.0,
+                10.0 * k as f64,
+                250.0,
+            )
+            .unwrap()
+        })
+        .collect();
+    assert!(readouts.iter().any(|r| r.status == "computed"));
+    assert!(readouts.iter().any(|r| r.status == "invalid"));
+    for r in &readouts {
+        keys(&serde_json::to_value(r).unwrap(), &mut all);
+    }
     keys(
         &serde_json::to_value(e.summary(r#"{"catalog": "seed1974"}"#).unwrap()).unwrap(),
         &mut all,
