@@ -42,6 +42,11 @@ cargo run -q -p pads-web --example native_chart -- compare crates/pads-web/tests
 "$pads" availability --scenario crates/pads-web/tests/user-catalog/scenario.json \
   --catalog-csv crates/pads-web/tests/user-catalog/stars.csv > "$ref/user-catalog.availability.json"
 
+# A trade study (tests/trade/study.json): its points and its chart.
+study=crates/pads-web/tests/trade/study.json
+"$pads" trade --definition "$study" --format json > "$ref/trade.json"
+"$pads" chart trade --definition "$study" --metric budget_total_arcsec --width 800 --height 450 > "$ref/trade.svg"
+
 export PADS_NATIVE_REFERENCE_DIR="$ref"
 export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner
 export CHROMEDRIVER=/usr/bin/chromedriver

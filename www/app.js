@@ -27,6 +27,7 @@ import { initSightings } from './sightings.js';
 import { state } from './state.js';
 import { attachStorage, restore, save } from './storage.js';
 import { initSweep } from './sweep.js';
+import { initTrade } from './trade-view.js';
 import { $ } from './tables.js';
 import { invalidateAll, redraw, runPass, setHooks, submit } from './views.js';
 
@@ -127,6 +128,7 @@ async function main() {
   initFidelityComparison();
   initSightings();
   initSweep();
+  initTrade(loadDocument);
   initCompare();
   initMonteCarlo();
   wireChartDownloads();

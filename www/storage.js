@@ -14,9 +14,29 @@ export const STORAGE_KEY = 'pads.scenario.v1';
 
 let storeHandle = 0;
 
+/** Other parts of the link (`&name=text`, e.g. the trade study's `t`): name → its text now. */
+const linkParts = /** @type {Map<string, () => string | null>} */ (new Map());
+/** Adds a part to the link, written with the document. @param {string} name @param {() => string | null} get */
+export function registerLinkPart(name, get) {
+  linkParts.set(name, get);
+}
+/** The text of a part of the link as it is now, or null. @param {string} name */
+export function linkPart(name) {
+  const m = location.hash.match(new RegExp(`[#&]${name}=([^&]*)`));
+  try {
+    return m ? decodeURIComponent(m[1]) : null;
+  } catch (_) {
+    return null;
+  }
+}
+
 /** The document in the URL now, in localStorage soon. */
 export function save() {
-  const hash = `#s=${encodeURIComponent(JSON.stringify(state.scenario))}`;
+  let hash = `#s=${encodeURIComponent(JSON.stringify(state.scenario))}`;
+  for (const [name, get] of linkParts) {
+    const text = get();
+    if (text !== null) hash += `&${name}=${encodeURIComponent(text)}`;
+  }
   if (location.hash !== hash) history.replaceState(null, '', hash);
   if (!storeHandle) {
     storeHandle = typeof requestIdleCallback === 'function'
@@ -60,7 +80,7 @@ export async function restore() {
       stored = JSON.parse(text);
     }
   } catch (_) { stored = null; }
-  const m = location.hash.match(/^#s=(.*)$/);
+  const m = location.hash.match(/^#s=([^&]*)/);
   if (m) {
     try {
       // The same size and nesting limits as an imported file, before parsing.

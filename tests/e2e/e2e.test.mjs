@@ -558,7 +558,7 @@ test('random valid scenarios round-trip exactly through the link, localStorage a
   };
   const stateNowRaw = () => page.evaluate(() => ({
     scenario: window.padsState.scenario,
-    link: JSON.parse(decodeURIComponent(location.hash.replace(/^#s=/, ''))),
+    link: JSON.parse(decodeURIComponent(location.hash.replace(/^#s=/, '').split('&')[0])),
     stored: JSON.parse(localStorage.getItem('pads.scenario.v1')).scenario,
     valid: document.getElementById('stale').hidden && window.padsState.lastValid !== null,
   }));

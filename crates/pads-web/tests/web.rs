@@ -18,7 +18,11 @@
 //! the same API built natively (byte-identical); a scenario on a user catalog
 //! (`tests/user-catalog/`, loaded with `loadUserCatalog()`) against `pads availability
 //! --catalog-csv`; the tracker comparison (`compareTrackers()`) of the baseline against `pads
-//! compare`, and its chart against the API built natively.
+//! compare`, and its chart against the API built natively; a trade study
+//! (`tests/trade/study.json`: gimbal freedom × gyro preset on the baseline, one invalid point)
+//! — every point of `trade()`, split in two pieces as the page's worker pool splits it, against
+//! `pads trade --definition` (metrics to the tolerance above, the invalid point's error exactly),
+//! its chart against `pads chart trade` (byte-identical) and the chart's pick at each point.
 //!
 //! Errors: every invalid input throws a JS `Error` (not a trap) whose `field`, `value` and
 //! `allowed` properties name the offending field.
@@ -404,4 +408,68 @@ fn compare_trackers_equals_the_native_core() {
         &svg,
         reference!("compare.svg"),
     );
+}
+
+#[wasm_bindgen_test]
+fn trade_points_equal_the_native_core() {
+    let pads = pads_web::Pads::new();
+    let study = JsValue::from_str(include_str!("trade/study.json"));
+    let native: Value = serde_json::from_str(reference!("trade.json")).expect("parses");
+    let native_points = native["points"].as_array().unwrap();
+    assert_eq!(native_points.len(), 6);
+    assert!(native_points.iter().any(|p| p.get("error").is_some()));
+    assert!(native_points.iter().any(|p| p.get("metrics").is_some()));
+    // Two pieces, the second first (as two workers of the pool may finish).
+    let range = |text: &str| js_sys::JSON::parse(text).unwrap();
+    let b = pads
+        .trade(study.clone(), range(r#"{"points": [3, 4, 5]}"#), JsValue::UNDEFINED)
+        .unwrap();
+    let a = pads
+        .trade(study.clone(), range(r#"{"start": 0, "count": 3}"#), JsValue::UNDEFINED)
+        .unwrap();
+    let mut points: Vec<Value> = Vec::new();
+    for chunk in [to_json(&a), to_json(&b)] {
+        points.extend(chunk["points"].as_array().unwrap().iter().cloned());
+    }
+    assert_same("trade", &Value::Array(points.clone()), &Value::Array(native_points.clone()));
+    let points_text = serde_json::to_string(&points).unwrap();
+    let options = JsValue::from_str(r#"{"metric": "budget_total_arcsec"}"#);
+    let svg = pads
+        .trade_chart_svg(
+            study.clone(),
+            JsValue::from_str(&points_text),
+            options.clone(),
+            WIDTH,
+            HEIGHT,
+        )
+        .unwrap();
+    assert_same_svg("trade", "trade chart", &svg, reference!("trade.svg"));
+    // The pick: scanning the chart finds every point, each with the native point's metrics.
+    let mut seen = std::collections::BTreeSet::new();
+    for k in 0..80 {
+        for y in [150.0, 250.0, 350.0] {
+            let r = pads
+                .trade_chart_pick(
+                    study.clone(),
+                    JsValue::from_str(&points_text),
+                    options.clone(),
+                    WIDTH,
+                    HEIGHT,
+                    10.0 * k as f64,
+                    y,
+                )
+                .unwrap();
+            if r.is_null() {
+                continue;
+            }
+            let r = to_json(&r);
+            let i = r["index"].as_u64().unwrap() as usize;
+            seen.insert(i);
+            match native_points[i].get("metrics") {
+                Some(m) => assert_same("pick", &r["metrics"], m),
+                None => assert_eq!(r["error"]["field"], native_points[i]["error"]["field"]),
+            }
+        }
+    }
+    assert_eq!(seen.len(), 6, "{seen:?}");
 }
