@@ -77,11 +77,11 @@ let runId = 0;
 /** Exposed for the console and the browser tests. */
 const info = {
   poolSize: POOL_SIZE,
-  /** @returns {{running: boolean, done: number, total: number, ms: number, defText: string, points: TradePoint[]} | null} */
+  /** @returns {{run: number, running: boolean, done: number, total: number, ms: number, defText: string, points: TradePoint[]} | null} */
   get study() {
     if (!study) return null;
     return {
-      running: !study.done, done: study.points.size, total: study.plan.points, ms: study.ms,
+      run: study.run, running: !study.done, done: study.points.size, total: study.plan.points, ms: study.ms,
       defText: study.defText, points: [...study.points.values()],
     };
   },
@@ -380,17 +380,30 @@ function cancelStudy() {
   if (study.points.size) setDownloads(true);
 }
 
+/** While a study runs, partial draws start at least this far apart, ms (each parses every
+ *  point so far and paints every cell in the engine worker, which shares the cores with the
+ *  pool); the last draw follows at once. */
+const PARTIAL_DRAW_GAP_MS = 250;
 /** One draw at a time; a draw asked for while one runs happens after it (the latest points). */
 let drawing = /** @type {Promise<void> | null} */ (null);
 let drawAgain = false;
+let lastDrawStart = -Infinity;
+/** Ends the wait before a partial draw (the study has ended: draw now). */
+let wake = () => {};
 function redraw() {
   if (drawing) {
     drawAgain = true;
+    if (!study || study.done) wake();
     return drawing;
   }
   drawing = (async () => {
     do {
       drawAgain = false;
+      const wait = lastDrawStart + PARTIAL_DRAW_GAP_MS - performance.now();
+      if (study && !study.done && wait > 0) {
+        await new Promise((r) => { wake = () => r(null); setTimeout(r, wait); });
+      }
+      lastDrawStart = performance.now();
       await drawNow();
     } while (drawAgain);
     drawing = null;
@@ -444,7 +457,10 @@ async function hover(/** @type {[number, number]} */ at) {
       const [x, y] = hoverNext;
       hoverNext = null;
       const r = await pick(x, y);
-      if (r) showReadout(r);
+      if (r) {
+        showReadout(r);
+        placeReadout();
+      } else $('trade-readout').hidden = true;
     }
   } catch (e) {
     console.warn('trade pick:', e);
@@ -463,12 +479,32 @@ export function metricText(v) {
 function clearReadout() {
   const box = $('trade-readout');
   box.textContent = '';
+  box.hidden = true;
   delete box.dataset.index;
+}
+
+/** The cursor over the plot, CSS px from its box's top left (where the readout goes). */
+const cursor = { x: 0, y: 0 };
+
+/** Places the readout beside the cursor, inside the plot's box (left of it on the right half,
+ *  above it on the lower half). */
+function placeReadout() {
+  const box = $('trade-readout');
+  const plot = $('trade-plot');
+  const w = plot.clientWidth;
+  const h = plot.clientHeight;
+  const bw = box.offsetWidth;
+  const bh = box.offsetHeight;
+  const x = cursor.x > w / 2 ? cursor.x - bw - 16 : cursor.x + 16;
+  const y = cursor.y > h / 2 ? cursor.y - bh - 12 : cursor.y + 12;
+  box.style.left = `${Math.max(0, Math.min(w - bw, x))}px`;
+  box.style.top = `${Math.max(0, Math.min(Math.max(0, h - bh), y))}px`;
 }
 
 /** @param {TradeReadout} r */
 function showReadout(r) {
   const box = $('trade-readout');
+  box.hidden = false;
   box.textContent = '';
   box.dataset.index = String(r.index);
   box.dataset.status = r.status;
@@ -597,11 +633,23 @@ export function initTrade(load) {
   const box = chart.box;
   box.addEventListener('mousemove', (ev) => {
     if (!study || !chart.canvas || ev.target !== chart.canvas) return;
+    const r = $('trade-plot').getBoundingClientRect();
+    cursor.x = ev.clientX - r.left;
+    cursor.y = ev.clientY - r.top;
     hover(chartPixels(ev));
   });
+  box.addEventListener('mouseleave', () => { hoverNext = null; $('trade-readout').hidden = true; });
   box.addEventListener('click', (ev) => {
     if (study && chart.canvas && ev.target === chart.canvas) clickLoad(ev).catch((e) => { $('trade-error').textContent = errorText(e); });
   });
+  // A new layout width (a resize, a phone turned): the points drawn again at it.
+  let resizeTimer = 0;
+  new ResizeObserver(() => {
+    clearTimeout(resizeTimer);
+    resizeTimer = window.setTimeout(() => {
+      if (study && study.layout && chart.layout().width !== study.layout.width) redraw();
+    }, 150);
+  }).observe(chart.box);
   registerLinkPart('t', () => (fields.length ? formText() : linkPart('t')));
   let restored = false;
   registerView({

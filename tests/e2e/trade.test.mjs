@@ -102,6 +102,7 @@ async function runStudy() {
 
 /** Hovers the canvas at a fraction of its box and returns the readout as shown. */
 async function hoverAt(fx, fy) {
+  await page.locator('#chart-trade canvas').scrollIntoViewIfNeeded();
   const box = await page.locator('#chart-trade canvas').boundingBox();
   const before = await page.getAttribute('#trade-readout', 'data-index');
   await page.mouse.move(box.x + box.width * fx, box.y + box.height * fy);
@@ -244,6 +245,7 @@ test('2-D study: partial draws, hover, click loads the design', async () => {
   await page.locator('#card-trade').screenshot({ path: path.join(OUT, 'trade-card-1440.png') });
   // Click: the design goes into the controls and the scenario views recompute for it.
   const rev = await page.evaluate(() => window.padsState.renderedRevision);
+  await page.locator('#chart-trade canvas').scrollIntoViewIfNeeded();
   const box = await page.locator('#chart-trade canvas').boundingBox();
   await page.mouse.click(box.x + box.width * 0.45, box.y + box.height * 0.6);
   await page.waitForFunction((n) => window.padsState.renderedRevision > n, rev, { timeout: 60_000 });
@@ -285,11 +287,12 @@ test('20×20 grid on the default scenario (timed, not asserted)', async () => {
   for (let k = 0; k < 3; k++) {
     const t = await page.evaluate(async () => {
       const t0 = performance.now();
+      const before = window.padsTrade.study ? window.padsTrade.study.run : 0;
       document.getElementById('trade-run').click();
       await new Promise((resolve) => {
         const check = () => {
           const s = window.padsTrade.study;
-          if (s && !s.running && s.done === s.total && !document.getElementById('trade-csv').disabled) resolve(null);
+          if (s && s.run !== before && !s.running && s.done === s.total && !document.getElementById('trade-csv').disabled) resolve(null);
           else setTimeout(check, 5);
         };
         check();
