@@ -1278,7 +1278,8 @@ mod tests {
         }
         let panel = chart.layout().panel("map-2").unwrap().clone();
         let r = chart.pick(panel.x.to_px(2.0), panel.y.to_px(1.0)).unwrap();
-        assert_eq!(r.index, (1 * 2 + 0) * 3 + 2);
+        // Cell (i, j) = (1, 0) of panel k = 2: (i·ny + j)·nz + k = (2 + 0)·3 + 2.
+        assert_eq!(r.index, 8);
         assert_eq!(r.inputs[2].value, TradeValue::Number(7.0));
     }
 }

@@ -1017,10 +1017,9 @@ mod tests {
             let at = chart.readout("map-0", i);
             let r = pick(at.x_px, at.y_px).unwrap();
             assert_eq!(r.index, i);
-            if i < 4 {
-                assert_eq!(Some(&r.metrics.unwrap()), chart_points[i].metrics.as_ref());
-            } else {
-                assert_eq!(r.status, "pending");
+            match chart_points.get(i) {
+                Some(p) => assert_eq!(r.metrics.as_ref(), p.metrics.as_ref()),
+                None => assert_eq!(r.status, "pending"),
             }
         }
         assert!(pick(1.0, 1.0).is_none());

@@ -422,16 +422,28 @@ fn trade_points_equal_the_native_core() {
     // Two pieces, the second first (as two workers of the pool may finish).
     let range = |text: &str| js_sys::JSON::parse(text).unwrap();
     let b = pads
-        .trade(study.clone(), range(r#"{"points": [3, 4, 5]}"#), JsValue::UNDEFINED)
+        .trade(
+            study.clone(),
+            range(r#"{"points": [3, 4, 5]}"#),
+            JsValue::UNDEFINED,
+        )
         .unwrap();
     let a = pads
-        .trade(study.clone(), range(r#"{"start": 0, "count": 3}"#), JsValue::UNDEFINED)
+        .trade(
+            study.clone(),
+            range(r#"{"start": 0, "count": 3}"#),
+            JsValue::UNDEFINED,
+        )
         .unwrap();
     let mut points: Vec<Value> = Vec::new();
     for chunk in [to_json(&a), to_json(&b)] {
         points.extend(chunk["points"].as_array().unwrap().iter().cloned());
     }
-    assert_same("trade", &Value::Array(points.clone()), &Value::Array(native_points.clone()));
+    assert_same(
+        "trade",
+        &Value::Array(points.clone()),
+        &Value::Array(native_points.clone()),
+    );
     let points_text = serde_json::to_string(&points).unwrap();
     let options = JsValue::from_str(r#"{"metric": "budget_total_arcsec"}"#);
     let svg = pads
