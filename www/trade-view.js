@@ -45,6 +45,8 @@ const METRICS = /** @type {{name: TradeMetric, label: string, unit: string}[]} *
   { name: 'sightings_per_orbit', label: 'Sightings per orbit', unit: '' },
   { name: 'max_gap_deg', label: 'Largest gap', unit: 'deg' },
   { name: 'mean_gap_deg', label: 'Mean gap', unit: 'deg' },
+  { name: 'mass_kg', label: 'Hardware mass', unit: 'kg' },
+  { name: 'power_w', label: 'Hardware power', unit: 'W' },
 ]);
 const DEFAULT_FORM = /** @type {TradeForm} */ ({
   vary: [{ path: 'tracker.gimbal_freedom_deg', values: '' }],

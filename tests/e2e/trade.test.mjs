@@ -139,7 +139,8 @@ async function checkReadout(r, defText) {
   const m = chunk.points[0].metrics;
   assert.ok(m, 'the engine computed the point');
   const names = Object.keys(m);
-  assert.equal(names.length, 10, 'every metric');
+  const metrics = (await page.evaluate((d) => window.padsEngine.call('tradePlan', d), defText)).metrics;
+  assert.deepEqual([...names].sort(), [...metrics].sort(), 'every metric of the study');
   for (const name of names) {
     const shown = r.rows[name];
     assert.ok(shown, `${name} is in the readout`);
