@@ -8,4 +8,5 @@ interface Window {
   padsLoad: Record<string, number>;
   padsLongTasks: { start: number; duration: number }[];
   padsPins: typeof import('./pins.js').pins;
+  padsTrade: Record<string, any>;
 }

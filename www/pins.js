@@ -10,7 +10,7 @@
 import { download } from './charts-io.js';
 import { engine, errorText } from './engine.js';
 import { state } from './state.js';
-import { setHashExtra } from './storage.js';
+import { registerLinkPart } from './storage.js';
 import { $, csvText, fmt } from './tables.js';
 import { redraw, registerView } from './views.js';
 
@@ -67,10 +67,10 @@ export function pinOverlay(key) {
   };
 }
 
-/** The part of the link after the scenario: `&p=…` (nothing when no design is pinned). */
+/** The link's `p` part (`&p=…`): the pins and the baseline; null when no design is pinned. */
 function hashPart() {
-  if (!pins.list.length) return '';
-  return `&p=${encodeURIComponent(JSON.stringify({ pins: pins.list, baseline: pins.baseline }))}`;
+  if (!pins.list.length) return null;
+  return JSON.stringify({ pins: pins.list, baseline: pins.baseline });
 }
 
 function store() {
@@ -173,7 +173,7 @@ function message(text, error = false) {
 function changed() {
   renderList();
   store();
-  setHashExtra(hashPart);
+  registerLinkPart('p', hashPart);
   redraw();
 }
 
@@ -347,7 +347,7 @@ function diffCsv(d) {
  */
 export function initPins(onLoad) {
   loadDesign = onLoad;
-  setHashExtra(hashPart);
+  registerLinkPart('p', hashPart);
   $('pin-current').addEventListener('click', pinCurrent);
   $('download-pins-csv').addEventListener('click', () => {
     if (pins.diff) download('pads-diff.csv', 'text/csv', diffCsv(pins.diff));
