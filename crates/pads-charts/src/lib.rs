@@ -21,6 +21,8 @@
 //! - [`compare`]: tracker kinds compared on one scenario, mean σ per axis as grouped bars.
 //! - [`montecarlo`]: a Monte-Carlo check, sample RMS against covariance σ per axis and the NEES
 //!   against its χ² interval.
+//! - [`kinds`]: the fixed heads' outage timeline by cause with the stars in each field, and the
+//!   two-axis gimbal's chosen star per update with its gimbal angles.
 //! - [`trade`]: a trade study — a metric against one input (lines per axis, the goal, the
 //!   current design), or a heat map over two (the pass/fail boundary), small multiples for three.
 //!
@@ -40,6 +42,7 @@ pub mod compare;
 pub mod encoder;
 pub mod gaps;
 pub mod gyro;
+pub mod kinds;
 pub mod layout;
 pub mod montecarlo;
 pub mod pick;
@@ -254,11 +257,15 @@ pub enum ChartKind {
     EncoderError,
     /// [`trade`] studies.
     Trade,
+    /// [`kinds`]: the fixed heads' outage timeline.
+    Heads,
+    /// [`kinds`]: the two-axis gimbal's chosen stars.
+    TwoAxis,
 }
 
 impl ChartKind {
     /// Every chart.
-    pub const ALL: [ChartKind; 11] = [
+    pub const ALL: [ChartKind; 13] = [
         Self::Sky,
         Self::Celestial,
         Self::Gaps,
@@ -270,6 +277,8 @@ impl ChartKind {
         Self::EncoderHistogram,
         Self::EncoderError,
         Self::Trade,
+        Self::Heads,
+        Self::TwoAxis,
     ];
 
     /// The name ("sky", "encoder-histogram", …).
@@ -286,6 +295,8 @@ impl ChartKind {
             Self::EncoderHistogram => "encoder-histogram",
             Self::EncoderError => "encoder-error",
             Self::Trade => "trade",
+            Self::Heads => "heads",
+            Self::TwoAxis => "two-axis",
         }
     }
 
@@ -314,6 +325,7 @@ impl ChartKind {
             Self::Sweep | Self::Compare => 0.5,
             Self::Montecarlo | Self::EncoderHistogram | Self::EncoderError => 0.5625,
             Self::Trade => 0.6,
+            Self::Heads | Self::TwoAxis => 0.55,
         }
     }
 
@@ -331,6 +343,8 @@ impl ChartKind {
             Self::EncoderHistogram => encoder::sample_histogram_spec(),
             Self::EncoderError => encoder::sample_error_spec(),
             Self::Trade => trade::sample_spec(),
+            Self::Heads => kinds::sample_heads_spec(),
+            Self::TwoAxis => kinds::sample_two_axis_spec(),
         }
     }
 }

@@ -195,6 +195,34 @@ fn every_chart_at_phone_and_desktop_widths() {
         .resolve()
         .unwrap(),
     );
+    // The other tracker kinds on three fixed heads and the default two-axis gimbal.
+    let fixed = Scenario::from_json(
+        r#"{"tracker": {"kind": "fixed_head", "heads": [{}, {"boresight_body": [0, 0.707, -0.707]}, {"boresight_body": [1, 0, 0]}]}}"#,
+    )
+    .unwrap()
+    .resolve()
+    .unwrap();
+    let heads = &fixed.tracker_kinds.heads;
+    let fh = pads_core::tracker::fixed_head::availability(
+        &fixed.orbit,
+        heads,
+        &fixed.sun_direction(),
+        None,
+        &prepared,
+    );
+    let fh_stars = pads_charts::kinds::stars_in_field(&fixed.orbit, heads, &prepared);
+    let ta = &s.tracker_kinds.two_axis;
+    let slots = pads_core::tracker::two_axis::update_slots(
+        &s.orbit,
+        ta,
+        &s.sun_direction(),
+        None,
+        &prepared,
+    );
+    let mut two = s.clone();
+    two.tracker_kinds.kind = TrackerKind::TwoAxis;
+    let schedule = pads_core::analysis::schedule_prepared(&two, &prepared, None);
+    let updates = pads_charts::kinds::two_axis_updates(&s.orbit, &slots, &schedule, &prepared);
     for width in WIDTHS {
         for k in ChartKind::ALL {
             let size: ChartSize = size_for_width(k, width as f64).unwrap();
@@ -251,6 +279,26 @@ fn every_chart_at_phone_and_desktop_widths() {
                 ChartKind::EncoderError => {
                     let ch =
                         pads_charts::encoder::encoder_error_curve_chart(&encoder, size).unwrap();
+                    (ch.layout().clone(), ch.svg().unwrap())
+                }
+                ChartKind::Heads => {
+                    let ch = pads_charts::kinds::HeadsChart::new(
+                        &fh,
+                        heads,
+                        fh_stars.clone(),
+                        size.into(),
+                    )
+                    .unwrap();
+                    (ch.layout().clone(), ch.svg().unwrap())
+                }
+                ChartKind::TwoAxis => {
+                    let ch = pads_charts::kinds::TwoAxisChart::new(
+                        &updates,
+                        (ta.outer_min_deg, ta.outer_max_deg),
+                        (ta.inner_min_deg, ta.inner_max_deg),
+                        "brightest",
+                        size.into(),
+                    );
                     (ch.layout().clone(), ch.svg().unwrap())
                 }
                 // Not yet laid out with `layout` (it draws its own legend row): checked by its own tests.
