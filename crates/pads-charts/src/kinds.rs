@@ -379,7 +379,7 @@ fn two_axis_spec(
         AxisSpec::degrees(x.0, x.1),
         AxisSpec::degrees(outer.0, outer.1),
         "",
-        "outer gimbal, deg",
+        "outer gimbal γ, deg",
     );
     top.x_labels = false;
     FigureSpec {
@@ -427,8 +427,9 @@ fn padded((lo, hi): (f64, f64)) -> (f64, f64) {
 }
 
 impl TwoAxisChart {
-    /// The chart of `updates` within outer-gimbal limits `outer` and inner-gimbal limits
-    /// `inner` (deg), `policy` naming the selection in the caption.
+    /// The chart of `updates` within outer-gimbal limits `outer` (the gimbal-plane angle γ
+    /// from zenith, as [`TwoAxisUpdate::outer_deg`]: the boresight plus its limits) and
+    /// inner-gimbal limits `inner` (deg), `policy` naming the selection in the caption.
     pub fn new(
         updates: &[TwoAxisUpdate],
         outer: (f64, f64),
@@ -576,7 +577,10 @@ mod tests {
         assert_eq!(updates[0].mag, first.candidates[0].mag);
         let ch = TwoAxisChart::new(
             &updates,
-            (k.outer_min_deg, k.outer_max_deg),
+            (
+                k.boresight_deg + k.outer_min_deg,
+                k.boresight_deg + k.outer_max_deg,
+            ),
             (k.inner_min_deg, k.inner_max_deg),
             "brightest",
             size.into(),
@@ -584,6 +588,13 @@ mod tests {
         let u = &updates[updates.len() / 2];
         let p = ch.layout().panel("inner").unwrap().clone();
         let (x, y) = p.to_px(u.orbit_angle_deg, u.inner_deg);
+        assert_eq!(ch.pick(x, y).unwrap().update.as_ref(), Some(u));
+        let o = ch.layout().panel("outer").unwrap().clone();
+        let (x, y) = o.to_px(u.orbit_angle_deg, u.outer_deg);
+        assert!(
+            o.plot_px.contains(x, y),
+            "the outer angle is inside its panel"
+        );
         assert_eq!(ch.pick(x, y).unwrap().update.as_ref(), Some(u));
         assert!(ch.svg().unwrap().starts_with("<svg"));
     }

@@ -294,7 +294,10 @@ fn every_chart_at_phone_and_desktop_widths() {
                 ChartKind::TwoAxis => {
                     let ch = pads_charts::kinds::TwoAxisChart::new(
                         &updates,
-                        (ta.outer_min_deg, ta.outer_max_deg),
+                        (
+                            ta.boresight_deg + ta.outer_min_deg,
+                            ta.boresight_deg + ta.outer_max_deg,
+                        ),
                         (ta.inner_min_deg, ta.inner_max_deg),
                         "brightest",
                         size.into(),
