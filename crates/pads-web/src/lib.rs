@@ -17,6 +17,7 @@
 //! TypeScript declarations of the shapes: `src/pads.d.ts`, emitted into `pads_web.d.ts`.
 
 pub mod api;
+pub mod charts;
 pub mod presets;
 
 use api::ApiError;
@@ -468,6 +469,40 @@ impl Pads {
         let p = scenario_text(&points)?;
         let o = scenario_text(&options)?;
         call_plain(|| self.inner.trade_chart_svg(&d, &p, &o, width, height))
+    }
+
+    /// The chart `name` ("sky", "celestial", "gaps", "attitude", "gyro", "sweep", "compare",
+    /// "montecarlo", "heads", "two-axis") of a scenario in a view `{width, height, x_min?,
+    /// x_max?, days?, runs?, seed?}` (an x range zooms attitude, gaps, sweep, heads and
+    /// two-axis): `{svg, layout}`, the layout giving each plot's rectangle and axis mappings.
+    #[wasm_bindgen(unchecked_return_type = "ChartDrawing")]
+    pub fn chart(
+        &self,
+        name: &str,
+        #[wasm_bindgen(unchecked_param_type = "Scenario | string")] scenario: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "ChartViewSpec | string")] view: JsValue,
+    ) -> Result<JsValue, JsValue> {
+        call(|| {
+            let (s, v) = (scenario_text(&scenario)?, scenario_text(&view)?);
+            Ok(Box::new(self.inner.chart(name, &s, &v)?))
+        })
+    }
+
+    /// What the chart `name` in `view` shows at pixel (`x_px`, `y_px`) of the chart (its
+    /// `pick`): the readout object of that chart, or `null` outside its plots.
+    #[wasm_bindgen(js_name = pickChart, unchecked_return_type = "ChartReadout | null")]
+    pub fn pick_chart(
+        &self,
+        name: &str,
+        #[wasm_bindgen(unchecked_param_type = "Scenario | string")] scenario: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "ChartViewSpec | string")] view: JsValue,
+        x_px: f64,
+        y_px: f64,
+    ) -> Result<JsValue, JsValue> {
+        call(|| {
+            let (s, v) = (scenario_text(&scenario)?, scenario_text(&view)?);
+            Ok(Box::new(self.inner.pick_chart(name, &s, &v, x_px, y_px)?))
+        })
     }
 
     /// The sky map as SVG, `width` × `height` pixels.

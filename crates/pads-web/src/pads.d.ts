@@ -744,3 +744,88 @@ export interface PointAnalysis {
 export interface DiffResult {
   rows: { figure: string; label: string; unit: string; baseline: number | null; current: number | null; delta: number | null }[];
 }
+
+// ---- interactive charts (Pads.chart, Pads.pickChart) ----
+
+/** How a chart is drawn: size, px; an x range (attitude: h; gaps, heads, two-axis: orbit
+ *  angle, deg; sweep: days), both ends or neither; a sweep's days; a Monte-Carlo's runs, seed. */
+export interface ChartViewSpec {
+  width: number;
+  height: number;
+  x_min?: number;
+  x_max?: number;
+  days?: number;
+  runs?: number;
+  seed?: number;
+}
+export interface RectPx { left: number; top: number; width: number; height: number }
+/** Data lo…hi ↦ pixels px_at_lo…px_at_hi (y: px_at_lo is the bottom). */
+export interface AxisMap { lo: number; hi: number; scale: "linear" | "log10"; px_at_lo: number; px_at_hi: number }
+export interface PanelLayout { id: string; plot_px: RectPx; x: AxisMap; y: AxisMap }
+export interface ChartLayout {
+  width_px: number;
+  height_px: number;
+  caption_px: RectPx | null;
+  legends_px: RectPx[];
+  panels: PanelLayout[];
+}
+export interface ChartDrawing { svg: string; layout: ChartLayout }
+
+export interface SightingReadout {
+  t_s: number;
+  orbit_angle_deg: number;
+  gimbal_deg: number;
+  gimbal_relative_deg: number;
+  crossing: "first" | "second";
+  gap_after_deg: number;
+}
+export interface StarReadout {
+  name: string;
+  id: number;
+  catalog_id: string;
+  mag: number;
+  ra_deg: number;
+  dec_deg: number;
+  distance_px: number;
+  sightings: SightingReadout[];
+}
+export interface SkyReadout { orbit_lon_deg: number; orbit_lat_deg: number; star: StarReadout | null }
+export interface CelestialReadout { ra_deg: number; dec_deg: number; star: StarReadout | null }
+export interface SightedStarReadout { name: string; id: number; mag: number; sighting: SightingReadout; distance_px: number }
+export type GapReadout =
+  | { panel: "sightings"; orbit_angle_deg: number; gimbal_relative_deg: number; nearest: SightedStarReadout | null }
+  | { panel: "histogram"; gap_deg: number; bin: { lower_deg: number; upper_deg: number; count: number } | null };
+export interface AttitudeReadout {
+  panel: "attitude" | "bias";
+  t_h: number;
+  sigma_arcsec: Axes | null;
+  rss_arcsec: number | null;
+  bias_sigma_deg_per_h: Axes | null;
+  nearest_update: { index: number; t_h: number } | null;
+}
+export interface GyroReadout { panel: "sigma_theta" | "allan"; x_s: number; curves: { label: string; value: number | null }[] }
+export interface SweepReadout { panel: "count" | "gap"; cursor_day: number; day: { day: number; count: number; max_gap_deg: number } }
+export interface CompareReadout { cursor_sigma_arcsec: number; label: string; axis: "roll" | "pitch" | "yaw" | null; kind: KindSummary }
+export interface MonteCarloReadout { panel: string; cursor_t_h: number; index: number; t_h: number; update: McUpdate }
+export interface HeadOutage { start_deg: number; end_deg: number; start_s: number; duration_s: number; cause: "sun" | "earth" | "moon" | "too_few_stars" }
+export interface HeadsReadout {
+  panel: "outages" | "stars";
+  orbit_angle_deg: number;
+  t_s: number;
+  head: number | null;
+  outage: HeadOutage | null;
+  stars_in_field: number[];
+}
+export interface TwoAxisUpdate {
+  t_s: number;
+  orbit_angle_deg: number;
+  star: string;
+  id: number;
+  mag: number;
+  outer_deg: number;
+  inner_deg: number;
+  candidates: number;
+}
+export interface TwoAxisReadout { panel: "outer" | "inner"; orbit_angle_deg: number; update: TwoAxisUpdate | null }
+export type ChartReadout = SkyReadout | CelestialReadout | GapReadout | AttitudeReadout | GyroReadout
+  | SweepReadout | CompareReadout | MonteCarloReadout | HeadsReadout | TwoAxisReadout;

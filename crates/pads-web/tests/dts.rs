@@ -160,6 +160,57 @@ fn typescript_declarations_name_every_field() {
         &serde_json::to_value(e.diff("", r#"{"catalog": "seed1974"}"#).unwrap()).unwrap(),
         &mut all,
     );
+    // The interactive charts: every chart's drawing (layout) and a readout at the middle of
+    // each of its panels; a sighted star's marker on the sky (a star readout with sightings).
+    let view = r#"{"width": 640, "height": 420, "days": 2, "runs": 10, "seed": 1}"#;
+    let kinds_doc = r#"{"catalog": "seed1974", "filter": {"duration_s": 20000},
+        "tracker": {"heads": [{}]}}"#;
+    for name in pads_web::charts::CHART_NAMES {
+        let d = e.chart(name, kinds_doc, view).unwrap();
+        keys(&serde_json::to_value(&d).unwrap(), &mut all);
+        for p in &d.layout.panels {
+            let (x, y) = (
+                p.plot_px.left as f64 + p.plot_px.width as f64 / 2.0,
+                p.plot_px.top as f64 + p.plot_px.height as f64 / 2.0,
+            );
+            keys(
+                &e.pick_chart(name, kinds_doc, view, x, y).unwrap(),
+                &mut all,
+            );
+        }
+    }
+    let sky = e.chart("sky", kinds_doc, view).unwrap();
+    let ka = e.analysis(kinds_doc).unwrap();
+    let star = &ka.availability.sightings[0].star;
+    let k = (0..ka.prepared.catalog.stars.len())
+        .find(|&k| ka.prepared.star_index[k] == star.catalog_index)
+        .unwrap();
+    let (lon, lat) =
+        pads_charts::sky::orbit_frame(&ka.resolved.orbit).lon_lat(&ka.prepared.unit(k));
+    let (x, y) = sky.layout.panels[0].to_px(lon, lat);
+    let r = e.pick_chart("sky", kinds_doc, view, x, y).unwrap();
+    assert!(r["star"]["sightings"].is_array());
+    keys(&r, &mut all);
+    let out = e
+        .chart(
+            "heads",
+            r#"{"tracker": {"heads": [{"boresight_body": [0, 0, 1]}]}}"#,
+            view,
+        )
+        .unwrap();
+    let p = &out.layout.panels[0];
+    let (x, y) = p.to_px(180.0, 0.5);
+    let r = e
+        .pick_chart(
+            "heads",
+            r#"{"tracker": {"heads": [{"boresight_body": [0, 0, 1]}]}}"#,
+            view,
+            x,
+            y,
+        )
+        .unwrap();
+    assert_eq!(r["outage"]["cause"], "earth");
+    keys(&r, &mut all);
     // The epoch's inner fields are opaque in the declarations (`epoch: unknown`).
     let epoch_keys: BTreeSet<String> = {
         let mut s = BTreeSet::new();

@@ -1,0 +1,434 @@
+//! Interactive charts: every scenario chart by name in a view (size, x range, and the
+//! parameters of the sweep and Monte-Carlo), drawn as SVG with its layout, or picked at a
+//! cursor position — the same chart types (`pads_charts::*::…Chart`) the CLI draws, so the
+//! page's readout is the chart's own `pick`.
+
+use crate::api::{ApiError, Pads};
+use pads_charts::layout::ChartLayout;
+use pads_charts::{ChartError, ChartSize, ChartView};
+use pads_core::error::ScenarioError;
+use pads_core::tracker::{fixed_head, two_axis};
+use serde::{Deserialize, Serialize};
+
+/// The charts [`Pads::chart`] draws, by name.
+pub const CHART_NAMES: [&str; 10] = [
+    "sky",
+    "celestial",
+    "gaps",
+    "attitude",
+    "gyro",
+    "sweep",
+    "compare",
+    "montecarlo",
+    "heads",
+    "two-axis",
+];
+
+/// The charts whose x axis (time or orbit angle) zooms.
+pub const ZOOMABLE: [&str; 5] = ["attitude", "gaps", "sweep", "heads", "two-axis"];
+
+/// How a chart is drawn: its size, the x range shown (both ends or neither), and the days of a
+/// sweep and the runs and seed of a Monte-Carlo.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ViewSpec {
+    /// Width, px.
+    pub width: f64,
+    /// Height, px.
+    pub height: f64,
+    /// Start of the x range (data units of the chart's x axis).
+    #[serde(default)]
+    pub x_min: Option<f64>,
+    /// End of the x range.
+    #[serde(default)]
+    pub x_max: Option<f64>,
+    /// Days of a sweep chart.
+    #[serde(default)]
+    pub days: Option<f64>,
+    /// Runs of a Monte-Carlo chart.
+    #[serde(default)]
+    pub runs: Option<f64>,
+    /// Seed of a Monte-Carlo chart.
+    #[serde(default)]
+    pub seed: Option<f64>,
+}
+
+/// A chart drawn: its SVG and where its plots are (axis mappings for a crosshair and zoom).
+#[derive(Debug, Clone, Serialize)]
+pub struct ChartDrawing {
+    /// The SVG text.
+    pub svg: String,
+    /// The layout.
+    pub layout: ChartLayout,
+}
+
+fn view_error(field: &str, value: String, allowed: &str, reason: &str) -> ApiError {
+    ApiError::Argument(ScenarioError::new(field, value, allowed, reason))
+}
+
+/// Parses a view and checks it for the chart `name`.
+pub fn parse_view(name: &str, text: &str) -> Result<(ViewSpec, ChartView), ApiError> {
+    let spec: ViewSpec = serde_json::from_str(text).map_err(|e| {
+        view_error(
+            "view",
+            text.chars().take(80).collect(),
+            "{width, height, x_min?, x_max?, days?, runs?, seed?}",
+            &e.to_string(),
+        )
+    })?;
+    let size = ChartSize::new(spec.width, spec.height)?;
+    let view = match (spec.x_min, spec.x_max) {
+        (None, None) => ChartView::new(size),
+        (Some(lo), Some(hi)) => {
+            if !ZOOMABLE.contains(&name) {
+                return Err(view_error(
+                    "view.x_min",
+                    format!("{lo} … {hi} for a {name} chart"),
+                    &format!("only with {}", ZOOMABLE.join(", ")),
+                    "the chart has no time axis to zoom",
+                ));
+            }
+            ChartView::with_x_range(size, lo, hi)?
+        }
+        (lo, _) => {
+            return Err(view_error(
+                if lo.is_some() {
+                    "view.x_max"
+                } else {
+                    "view.x_min"
+                },
+                "missing".into(),
+                "both x_min and x_max, or neither",
+                "an x range needs both ends",
+            ));
+        }
+    };
+    Ok((spec, view))
+}
+
+/// What a chart call does with the chart: draw it, or pick at a cursor position.
+#[derive(Debug, Clone, Copy)]
+enum Mode {
+    Draw,
+    Pick(f64, f64),
+}
+
+/// A chart's result in a mode: its drawing, or its readout (`null` outside its plots).
+enum Output {
+    Drawing(ChartDrawing),
+    Readout(serde_json::Value),
+}
+
+/// Draws or picks one chart type.
+fn finish<R: Serialize>(
+    mode: Mode,
+    layout: &ChartLayout,
+    svg: impl FnOnce() -> Result<String, ChartError>,
+    pick: impl FnOnce(f64, f64) -> Option<R>,
+) -> Result<Output, ApiError> {
+    Ok(match mode {
+        Mode::Draw => Output::Drawing(ChartDrawing {
+            svg: svg()?,
+            layout: layout.clone(),
+        }),
+        Mode::Pick(x, y) => {
+            Output::Readout(serde_json::to_value(pick(x, y)).unwrap_or(serde_json::Value::Null))
+        }
+    })
+}
+
+macro_rules! chart_out {
+    ($mode:expr, $chart:expr) => {{
+        let c = $chart;
+        finish($mode, c.layout(), || c.svg(), |x, y| c.pick(x, y))
+    }};
+}
+
+impl Pads {
+    /// The chart `name` ([`CHART_NAMES`]) of a scenario in a view (JSON [`ViewSpec`]): its SVG
+    /// and layout.
+    pub fn chart(&self, name: &str, text: &str, view_text: &str) -> Result<ChartDrawing, ApiError> {
+        match self.chart_call(name, text, view_text, Mode::Draw)? {
+            Output::Drawing(d) => Ok(d),
+            Output::Readout(_) => unreachable!("a draw gives a drawing"),
+        }
+    }
+
+    /// The readout of the chart `name` in a view at pixel (x, y) of the chart: the chart
+    /// type's `pick` (`null` outside its plots).
+    pub fn pick_chart(
+        &self,
+        name: &str,
+        text: &str,
+        view_text: &str,
+        x_px: f64,
+        y_px: f64,
+    ) -> Result<serde_json::Value, ApiError> {
+        if !(x_px.is_finite() && y_px.is_finite()) {
+            return Err(view_error(
+                "x_px",
+                format!("{x_px}, {y_px}"),
+                "finite pixel coordinates",
+                "not a cursor position",
+            ));
+        }
+        match self.chart_call(name, text, view_text, Mode::Pick(x_px, y_px))? {
+            Output::Readout(r) => Ok(r),
+            Output::Drawing(_) => unreachable!("a pick gives a readout"),
+        }
+    }
+
+    fn chart_call(
+        &self,
+        name: &str,
+        text: &str,
+        view_text: &str,
+        mode: Mode,
+    ) -> Result<Output, ApiError> {
+        if !CHART_NAMES.contains(&name) {
+            return Err(view_error(
+                "chart",
+                name.into(),
+                &CHART_NAMES.join(", "),
+                "unknown chart",
+            ));
+        }
+        let (spec, view) = parse_view(name, view_text)?;
+        let size = view.size;
+        match name {
+            "gyro" => {
+                let r = crate::api::parse(text)?.resolve()?;
+                return chart_out!(mode, pads_charts::gyro::gyro_model_chart(&r.gyro, size)?);
+            }
+            "sweep" => {
+                let days = spec.days.unwrap_or(365.0);
+                let r = self.sweep(text, days, &mut |_, _| true)?;
+                let points: Vec<pads_charts::sweep::SweepDay> = r
+                    .days
+                    .iter()
+                    .map(|d| pads_charts::sweep::SweepDay {
+                        day: d.day as f64,
+                        count: d.count,
+                        max_gap_deg: d.max_gap_deg,
+                    })
+                    .collect();
+                let title = format!("Season sweep, {} days", r.days.len());
+                return chart_out!(
+                    mode,
+                    pads_charts::sweep::SweepChart::new(&points, &title, view)?
+                );
+            }
+            "montecarlo" => {
+                let r =
+                    self.montecarlo(text, spec.runs.unwrap_or(200.0), spec.seed.unwrap_or(1.0))?;
+                return chart_out!(
+                    mode,
+                    pads_charts::montecarlo::MonteCarloChart::new(&r, size)?
+                );
+            }
+            "compare" => {
+                let r = self.compare_trackers(text)?;
+                return chart_out!(mode, pads_charts::compare::CompareChart::new(&r, size)?);
+            }
+            _ => {}
+        }
+        let a = self.analysis(text)?;
+        let s = &a.resolved;
+        let input = s.availability_input();
+        match name {
+            "sky" => chart_out!(
+                mode,
+                pads_charts::sky::SkyChart::new(&input, &a.prepared, &a.availability, size)
+            ),
+            "celestial" => chart_out!(
+                mode,
+                pads_charts::celestial::CelestialChart::new(
+                    &input,
+                    &a.prepared,
+                    &a.availability,
+                    size
+                )
+            ),
+            "gaps" => chart_out!(
+                mode,
+                pads_charts::gaps::GapChart::new(&a.availability, &s.tracker, view)
+            ),
+            "attitude" => {
+                let c = a.covariance()?;
+                chart_out!(
+                    mode,
+                    pads_charts::attitude::covariance_chart(
+                        &c,
+                        Some(s.budget.goal_arcsec),
+                        Some(s.filter.settle_s),
+                        view,
+                    )?
+                )
+            }
+            "heads" => {
+                let heads = &s.tracker_kinds.heads;
+                let fh = fixed_head::availability(
+                    &s.orbit,
+                    heads,
+                    &s.sun_direction(),
+                    s.epoch.as_ref(),
+                    &a.prepared,
+                );
+                let stars = pads_charts::kinds::stars_in_field(&s.orbit, heads, &a.prepared);
+                chart_out!(
+                    mode,
+                    pads_charts::kinds::HeadsChart::new(&fh, heads, stars, view)?
+                )
+            }
+            // "two-axis"
+            _ => {
+                let k = &s.tracker_kinds.two_axis;
+                let slots = two_axis::update_slots(
+                    &s.orbit,
+                    k,
+                    &s.sun_direction(),
+                    s.epoch.as_ref(),
+                    &a.prepared,
+                );
+                let mut kind = s.clone();
+                kind.tracker_kinds.kind = pads_core::tracker::kinds::TrackerKind::TwoAxis;
+                kind.schedule = None;
+                let schedule = if s.tracker_kinds.kind == kind.tracker_kinds.kind {
+                    a.schedule()
+                } else {
+                    std::rc::Rc::new(pads_core::analysis::schedule_prepared(
+                        &kind,
+                        &a.prepared,
+                        None,
+                    ))
+                };
+                let updates =
+                    pads_charts::kinds::two_axis_updates(&s.orbit, &slots, &schedule, &a.prepared);
+                let policy = match k.selection {
+                    two_axis::SelectionPolicy::Brightest => "brightest",
+                    two_axis::SelectionPolicy::BestConditioned => "best-conditioned",
+                };
+                chart_out!(
+                    mode,
+                    pads_charts::kinds::TwoAxisChart::new(
+                        &updates,
+                        (
+                            k.boresight_deg + k.outer_min_deg,
+                            k.boresight_deg + k.outer_max_deg,
+                        ),
+                        (k.inner_min_deg, k.inner_max_deg),
+                        policy,
+                        view,
+                    )
+                )
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use pads_core::Scenario;
+
+    /// The API's chart is the chart type's own (the same SVG bytes as `pads chart` for the
+    /// scenario and view), its layout the chart's; the pick is the chart's `pick` at the
+    /// position; a view is checked with the field named.
+    #[test]
+    fn charts_and_picks_are_the_chart_types() {
+        let e = Pads::new();
+        let doc = r#"{"catalog": "seed1974", "fidelity": "seed1974"}"#;
+        let view = r#"{"width": 800, "height": 440, "x_min": 2, "x_max": 6}"#;
+        let d = e.chart("attitude", doc, view).unwrap();
+        let a = e.analysis(doc).unwrap();
+        let c = a.covariance().unwrap();
+        let size = ChartSize::new(800.0, 440.0).unwrap();
+        let direct = pads_charts::attitude::covariance_chart(
+            &c,
+            Some(a.resolved.budget.goal_arcsec),
+            Some(a.resolved.filter.settle_s),
+            ChartView::with_x_range(size, 2.0, 6.0).unwrap(),
+        )
+        .unwrap();
+        assert_eq!(d.svg, direct.svg().unwrap());
+        assert_eq!(&d.layout, direct.layout());
+        let p = &d.layout.panels[0];
+        assert_eq!((p.x.lo, p.x.hi), (2.0, 6.0));
+        let (x, y) = p.to_px(4.0, p.y.lo.max(1.0));
+        let r = e.pick_chart("attitude", doc, view, x, y).unwrap();
+        assert_eq!(
+            r,
+            serde_json::to_value(direct.pick(x, y)).unwrap(),
+            "the readout is the chart's pick"
+        );
+        assert!((r["t_h"].as_f64().unwrap() - 4.0).abs() < 0.01);
+        assert!(
+            e.pick_chart("attitude", doc, view, -5.0, -5.0)
+                .unwrap()
+                .is_null()
+        );
+        // Every chart draws in the plain view.
+        let plain = r#"{"width": 640, "height": 400, "days": 3, "runs": 20, "seed": 2}"#;
+        let small =
+            r#"{"catalog": "seed1974", "fidelity": "seed1974", "filter": {"duration_s": 20000}}"#;
+        for name in CHART_NAMES {
+            let d = e
+                .chart(name, small, plain)
+                .unwrap_or_else(|err| panic!("{name}: {err}"));
+            assert!(d.svg.starts_with("<svg"), "{name}");
+            assert_eq!(d.layout.width_px, 640);
+        }
+        // Errors name the field.
+        let err = |name: &str, v: &str| {
+            e.chart(name, doc, v).unwrap_err().field_errors()[0]
+                .field
+                .clone()
+        };
+        assert_eq!(
+            err(
+                "sky",
+                r#"{"width": 800, "height": 400, "x_min": 1, "x_max": 2}"#
+            ),
+            "view.x_min"
+        );
+        assert_eq!(
+            err("gaps", r#"{"width": 800, "height": 400, "x_min": 1}"#),
+            "view.x_max"
+        );
+        assert_eq!(
+            err(
+                "gaps",
+                r#"{"width": 800, "height": 400, "x_min": 3, "x_max": 2}"#
+            ),
+            "view.x_max"
+        );
+        assert_eq!(
+            err("gaps", r#"{"width": 100, "height": 400}"#),
+            "chart.width_px"
+        );
+        assert_eq!(
+            err("gaps", r#"{"width": 800, "height": 400, "zoom": 2}"#),
+            "view"
+        );
+        assert_eq!(err("pie", plain), "chart");
+        // The sky pick finds the star drawn under the cursor (its marker's pixel).
+        let d = e.chart("sky", doc, plain).unwrap();
+        let s = Scenario::from_json(doc).unwrap().resolve().unwrap();
+        let chart = pads_charts::sky::SkyChart::new(
+            &s.availability_input(),
+            &a.prepared,
+            &a.availability,
+            ChartSize::new(640.0, 400.0).unwrap(),
+        );
+        assert_eq!(d.svg, chart.svg().unwrap());
+        let frame = pads_charts::sky::orbit_frame(&s.orbit);
+        let star = &a.availability.sightings[0].star;
+        let k = (0..a.prepared.catalog.stars.len())
+            .find(|&k| a.prepared.star_index[k] == star.catalog_index)
+            .unwrap();
+        let (lon, lat) = frame.lon_lat(&a.prepared.unit(k));
+        let (x, y) = d.layout.panels[0].to_px(lon, lat);
+        let r = e.pick_chart("sky", doc, plain, x, y).unwrap();
+        assert_eq!(r["star"]["name"], serde_json::json!(star.name));
+    }
+}
