@@ -106,6 +106,33 @@ pub fn parse_view(name: &str, text: &str) -> Result<(ViewSpec, ChartView), ApiEr
     Ok((spec, view))
 }
 
+/// Each plot's rectangle `[left, top, width, height]`, px.
+pub fn plot_rects(layout: &ChartLayout) -> Vec<[f64; 4]> {
+    layout
+        .panels
+        .iter()
+        .map(|p| {
+            let r = p.plot_px;
+            [r.left as f64, r.top as f64, r.width as f64, r.height as f64]
+        })
+        .collect()
+}
+
+/// Test points of a chart: 3 × 3 points inside each plot (at ¼, ½, ¾ of its width and
+/// height, [`plot_rects`]), for comparing picks between builds.
+pub fn pick_points(plots: &[[f64; 4]]) -> Vec<(f64, f64)> {
+    const F: [f64; 3] = [0.25, 0.5, 0.75];
+    let mut out = Vec::with_capacity(plots.len() * 9);
+    for &[left, top, w, h] in plots {
+        for a in F {
+            for b in F {
+                out.push((left + a * w, top + b * h));
+            }
+        }
+    }
+    out
+}
+
 /// What a chart call does with the chart: draw it, or pick at a cursor position.
 #[derive(Debug, Clone, Copy)]
 enum Mode {

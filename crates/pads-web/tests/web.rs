@@ -405,3 +405,50 @@ fn compare_trackers_equals_the_native_core() {
         reference!("compare.svg"),
     );
 }
+
+/// The interactive charts: `chart()` of every chart gives the SVG (byte-identical), layout and
+/// `pickChart()` readouts (at 3 × 3 points per panel, to the float tolerance above) of the API
+/// built natively (`examples/native_pick.rs`).
+#[wasm_bindgen_test]
+fn interactive_charts_equal_the_native_ones() {
+    let pads = pads_web::Pads::new();
+    let (_, scenario, _, _, _) = SCENARIOS[0];
+    let s = scenario_object(scenario);
+    let native: Value = serde_json::from_str(reference!("charts.json")).expect("parses");
+    let view =
+        JsValue::from_str(r#"{"width": 800, "height": 450, "days": 3, "runs": 10, "seed": 3}"#);
+    for name in pads_web::charts::CHART_NAMES {
+        let n = &native[name];
+        let d = to_json(
+            &pads
+                .chart(name, s.clone(), view.clone())
+                .unwrap_or_else(|e| panic!("{name}: {e:?}")),
+        );
+        assert_same_svg(
+            "baseline",
+            name,
+            d["svg"].as_str().unwrap(),
+            n["svg"].as_str().unwrap(),
+        );
+        assert_same(&format!("{name}.layout"), &d["layout"], &n["layout"]);
+        let plots: Vec<[f64; 4]> = d["layout"]["panels"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| {
+                let r = &p["plot_px"];
+                ["left", "top", "width", "height"].map(|k| r[k].as_f64().unwrap())
+            })
+            .collect();
+        let points = pads_web::charts::pick_points(&plots);
+        assert_eq!(points.len(), n["picks"].as_array().unwrap().len(), "{name}");
+        for (i, (x, y)) in points.into_iter().enumerate() {
+            let r = to_json(
+                &pads
+                    .pick_chart(name, s.clone(), view.clone(), x, y)
+                    .unwrap(),
+            );
+            assert_same(&format!("{name}.picks[{i}]"), &r, &n["picks"][i]);
+        }
+    }
+}
