@@ -27,6 +27,8 @@ import { initSightings } from './sightings.js';
 import { state } from './state.js';
 import { attachStorage, restore, save } from './storage.js';
 import { initSweep } from './sweep.js';
+import { initInteractive } from './interactive.js';
+import { initTrackers } from './trackers.js';
 import { $ } from './tables.js';
 import { invalidateAll, redraw, runPass, setHooks, submit } from './views.js';
 
@@ -111,7 +113,8 @@ async function main() {
     ['rules', 'inputLimits', 'presets', 'gyroPresets', 'encoderRules', 'defaultScenario'].map((m) => engine.call(m, [])),
   );
   const engineReadyMs = performance.now();
-  decorateControls(new Map(rules.map((/** @type {{field: string}} */ r) => [r.field, r])));
+  const ruleMap = new Map(rules.map((/** @type {{field: string}} */ r) => [r.field, r]));
+  decorateControls(ruleMap);
   fillGyroPresets(gyros);
   initDocumentIo(presets, limits, loadDocument);
   attachCatalog(limits, () => { invalidateAll(); writeControls(); submit(); });
@@ -129,6 +132,8 @@ async function main() {
   initSweep();
   initCompare();
   initMonteCarlo();
+  initTrackers(ruleMap);
+  initInteractive();
   wireChartDownloads();
   setViewHooks();
   // Show the last valid result first (what was on screen), then the document's own state.

@@ -76,6 +76,13 @@ export class ChartView {
     this.drawn = /** @type {Layout | null} */ (null);
     /** the box's width, CSS px, as last observed (no forced layout to read it) */
     this.width = 0;
+    /** set by interactive.js: readout, zoom and the chart's name and view
+     * @type {{chartName: () => string, spec: () => Record<string, unknown>, drawn: (layout: any, doc: unknown) => void} | null} */
+    this.interactive = null;
+    /** @type {{runner: import('./engine.js').WorkerRunner, chart: string, doc: unknown, spec: Record<string, unknown>, layout: any} | null} */
+    this.source = null;
+    /** called when a source is set (interactive.js) @type {(s: any) => void} */
+    this.onSource = () => {};
     charts.set(name, this);
     resizes.observe(this.box);
   }
@@ -108,8 +115,13 @@ export class ChartView {
    */
   async draw(method, args, opts = {}, layout = this.layout()) {
     this.ensureCanvas();
-    const reply = await engine.post('drawChart', [this.name, method, args, layout], opts);
+    // An interactive chart (interactive.js) is drawn by name in its view (zoom), and keeps its layout.
+    const iv = this.interactive;
+    const reply = iv
+      ? await engine.post('drawView', [this.name, iv.chartName(), args[0], iv.spec(), layout], opts)
+      : await engine.post('drawChart', [this.name, method, args, layout], opts);
     this.shown(reply.ok, layout);
+    if (iv) iv.drawn(reply.ok.chartLayout, args[0]);
     return reply;
   }
 
@@ -119,6 +131,14 @@ export class ChartView {
     const reply = await engine.post('drawSvg', [this.name, svg, layout], {});
     this.shown(reply.ok, layout);
     return reply;
+  }
+
+  /** A chart drawn from another worker's engine (sweep, comparison, Monte-Carlo): where its
+   * picks and zoomed redraws go (interactive.js).
+   * @param {{runner: import('./engine.js').WorkerRunner, chart: string, doc: unknown, spec: Record<string, unknown>, layout: any}} source */
+  setSource(source) {
+    this.source = source;
+    this.onSource(source);
   }
 
   /** @param {{svg?: string, width?: number, height?: number}} r @param {Layout} layout */

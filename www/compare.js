@@ -42,7 +42,9 @@ async function runCompare() {
     { text: k.meets_goal.map((ok) => (ok ? 'pass' : 'fail')).join(' / '), cls: k.meets_goal.every(Boolean) ? 'pass' : 'fail' }]));
   $('compare-notes').textContent = [`goal ${fmt(r.goal_arcsec, 2)}″ per axis.`, ...r.notes, ...r.kinds.flatMap((k) => k.notes.map((n) => `${KIND_LABEL[k.kind]}: ${n}`))].join(' ');
   try {
-    await chart.drawSvg(await runner.call('compareChartSvg', [doc, layout.width, layout.height]), layout);
+    const d = await runner.call('chart', ['compare', doc, { width: layout.width, height: layout.height }]);
+    await chart.drawSvg(d.svg, layout);
+    chart.setSource({ runner, chart: 'compare', doc, spec: {}, layout: d.layout });
   } catch (e) {
     if (e instanceof Cancelled) return;
     chart.showError(e);

@@ -90,6 +90,9 @@ function symmetricText() {
   return typeof hi === 'number' && lo === -hi ? String(hi) : '';
 }
 
+/** Called at the end of `writeControls` (trackers.js: the kind's settings and heads). */
+export const afterWriteControls = /** @type {(() => void)[]} */ ([]);
+
 /** Shows the document in every control. */
 export function writeControls() {
   const doc = /** @type {Record<string, any>} */ (state.scenario);
@@ -115,6 +118,7 @@ export function writeControls() {
   const sl = doc.sun_longitude_deg;
   $('season').value = [0, 90, 180, 270].includes(sl) ? String(sl) : (sl === undefined ? '0' : '');
   showCatalogState();
+  for (const f of afterWriteControls) f();
 }
 
 /** Units, ranges and defaults from the engine's rules next to each control, and a box for
@@ -164,7 +168,8 @@ export function showErrors(errors) {
   for (const e of errors) {
     const msg = `${e.field} = ${e.value}: ${e.reason} (allowed: ${e.allowed})`;
     // The control editing this field (array elements belong to the array's control).
-    const field = e.field.replace(/\[\d+\]$/, '');
+    // (`tracker.heads[1].fov_deg` is edited at the path `tracker.heads.1.fov_deg`.)
+    const field = e.field.replace(/\[(\d+)\]\./g, '.$1.').replace(/\[\d+\]$/, '');
     const el = all.find((c) => c.dataset.path === field && c.dataset.kind !== 'symmetric')
       || all.find((c) => field.startsWith(`${c.dataset.path}.`));
     if (el && !el.disabled && !el.closest('[hidden]')) {

@@ -52,6 +52,8 @@ let scheduled = false;
 const canvases = /** @type {Map<string, OffscreenCanvas>} */ (new Map());
 /** chart name → the SVG on it (the chart's exported form) */
 const svgs = /** @type {Map<string, string>} */ (new Map());
+/** chart name → the interactive chart drawn on it (for picks) */
+const drawnViews = /** @type {Map<string, {chart: string, doc: unknown, view: Record<string, unknown>}>} */ (new Map());
 
 /** @typedef {import('./pkg/pads_web.js').Pads} Pads */
 
@@ -90,6 +92,24 @@ const WORKER_METHODS = {
     const svg = /** @type {string} */ (callEngine(method, [...args, layout.width, layout.height]));
     const t1 = performance.now();
     return paintOrReturn(name, svg, layout, t1 - t0, t1);
+  },
+  /** Draws the interactive chart `chart` ("sky", "attitude", …: `Pads.chart`) of `doc` in the
+   * view `spec` (x range, days, …) on the canvas `name`, and keeps what it drew for `pickView`.
+   * Returns what `drawChart` does and the chart's layout (`chartLayout`).
+   * @param {string} name @param {string} chart @param {unknown} doc @param {Record<string, unknown>} spec @param {Layout} layout */
+  drawView(name, chart, doc, spec, layout) {
+    const t0 = performance.now();
+    const view = { ...spec, width: layout.width, height: layout.height };
+    const d = /** @type {{svg: string, layout: unknown}} */ (callEngine('chart', [chart, doc, view]));
+    const t1 = performance.now();
+    drawnViews.set(name, { chart, doc, view });
+    return { ...paintOrReturn(name, d.svg, layout, t1 - t0, t1), chartLayout: d.layout };
+  },
+  /** The readout of the chart last drawn by `drawView` on the canvas `name` at chart pixel
+   * (x, y) (`Pads.pickChart`), or null. @param {string} name @param {number} x @param {number} y */
+  pickView(name, x, y) {
+    const v = drawnViews.get(name);
+    return v ? callEngine('pickChart', [v.chart, v.doc, v.view, x, y]) : null;
   },
   /** Draws a chart SVG made elsewhere (another worker) on the canvas `name`.
    * @param {string} name @param {string} svg @param {Layout} layout */

@@ -7,4 +7,5 @@ interface Window {
   padsEncoderState: typeof import('./encoder.js').encoderState;
   padsLoad: Record<string, number>;
   padsLongTasks: { start: number; duration: number }[];
+  padsInteractive: Map<string, any>;
 }

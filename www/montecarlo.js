@@ -53,10 +53,11 @@ async function runMonteCarlo() {
     const result = await runner.call('montecarlo', [doc, runs, seed], {
       onProgress: (done, total) => { if (done > 0) $('mc-progress').value = done / total; },
     });
-    const svg = await runner.call('montecarloChartSvg', [doc, runs, seed, layout.width, layout.height]);
+    const d = await runner.call('chart', ['montecarlo', doc, { runs, seed, width: layout.width, height: layout.height }]);
     state.montecarlo = { result, doc: docText };
     render(result);
-    await chart.drawSvg(svg, layout);
+    await chart.drawSvg(d.svg, layout);
+    chart.setSource({ runner, chart: 'montecarlo', doc, spec: { runs, seed }, layout: d.layout });
     $('mc-stale').hidden = docText === JSON.stringify(state.lastValid);
     finish();
     $('mc-status').textContent = `${runs} runs × ${size.updates} updates in ${((performance.now() - t0) / 1000).toFixed(1)} s (seed ${seed}).`;

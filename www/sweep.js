@@ -35,8 +35,9 @@ async function runSweep() {
       onProgress: (done, total) => { $('sweep-progress').value = done / total; },
     });
     // The chart of the sweep just computed (the worker's engine keeps it).
-    const svg = await runner.call('sweepChartSvg', [doc, days, layout.width, layout.height]);
-    await chart.drawSvg(svg, layout);
+    const d = await runner.call('chart', ['sweep', doc, { days, width: layout.width, height: layout.height }]);
+    await chart.drawSvg(d.svg, layout);
+    chart.setSource({ runner, chart: 'sweep', doc, spec: { days }, layout: d.layout });
     $('sweep-status').textContent = `${r.days.length} days: ${r.min_count}–${r.max_count} sightings per orbit, worst gap ${fmt(r.worst_max_gap_deg, 2)}° on day ${r.worst_day}.`;
   } catch (e) {
     if (e instanceof Cancelled) return;
