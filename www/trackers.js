@@ -8,7 +8,7 @@
 // document follow the controls' path.
 
 import { ChartView } from './charts.js';
-import { afterWriteControls } from './controls.js';
+import { afterWriteControls, readControl } from './controls.js';
 import { getPath } from './doc-paths.js';
 import { state } from './state.js';
 import { $ } from './tables.js';
@@ -64,9 +64,17 @@ function headField(i, field, label, kind) {
   input.dataset.kind = kind;
   const ruleName = `tracker.heads[].${field}${kind === 'triple' ? '[]' : ''}`;
   input.dataset.rule = ruleName;
-  // Typed into before the document has its heads: make them first (the form's listener then
-  // writes the value at its path).
-  input.addEventListener('input', () => ensureHeads(i + 1));
+  // The edit is written here (not by the form's listener): the document gets its heads first,
+  // and a head whose every field was cleared stays an empty head (the defaults), not a hole.
+  input.addEventListener('input', (ev) => {
+    ev.stopPropagation();
+    ensureHeads(i + 1);
+    readControl(input);
+    ensureHeads(i + 1);
+    const hs = /** @type {unknown[]} */ (docHeads());
+    for (let k = 0; k < hs.length; k++) if (hs[k] == null) hs[k] = {};
+    submit();
+  });
   wrap.append(l, input);
   const rule = rules.get(ruleName);
   if (rule) {
