@@ -113,6 +113,21 @@ test('the attitude readout is the engine pick and the covariance run', async () 
   const u = c.history[shown.r.nearest_update.index];
   assert.ok(Math.abs(u.t_s / 3600 - shown.r.nearest_update.t_h) < 1e-9);
   assert.match(shown.text, /σ roll [\d.]+″, pitch [\d.]+″, yaw [\d.]+″/);
+  // The worker's time of one pick of each chart (reported, not asserted).
+  const times = await page.evaluate(async () => {
+    const out = {};
+    for (const [name, it] of window.padsInteractive) {
+      if (!it.layout || it.view.source) continue;
+      const p = it.layout.panels[0];
+      const ms = [];
+      for (let i = 0; i < 7; i++) {
+        ms.push((await window.padsEngine.timed('pickView', name, p.plot_px.left + (i + 1) * p.plot_px.width / 8, p.plot_px.top + p.plot_px.height / 2)).ms);
+      }
+      out[name] = ms.sort((a, b) => a - b)[3].toFixed(2);
+    }
+    return out;
+  });
+  console.log(`pick in the worker, median ms: ${JSON.stringify(times)}`);
   // The keyboard moves the point to a later time.
   await page.focus('#chart-attitude');
   await page.keyboard.press('ArrowRight');
