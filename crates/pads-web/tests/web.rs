@@ -428,7 +428,8 @@ fn interactive_charts_equal_the_native_ones() {
             "baseline",
             name,
             d["svg"].as_str().unwrap(),
-            n["svg"].as_str().unwrap(),
+            // (assert_same_svg drops the newline the CLI prints after the SVG.)
+            &format!("{}\n", n["svg"].as_str().unwrap()),
         );
         assert_same(&format!("{name}.layout"), &d["layout"], &n["layout"]);
         let plots: Vec<[f64; 4]> = d["layout"]["panels"]
