@@ -63,21 +63,31 @@ async function clientOf(name, x, y) {
   }, [name, x, y]);
 }
 
-/** Hovers chart pixel (x, y) of `name`; returns the readout shown (parsed) and its text. */
+/** Hovers chart pixel (x, y) of `name`; returns the readout shown (parsed) and its text. The
+ *  page may still be settling (a readout above growing by a line): the move is retried. */
 async function hover(name, x, y) {
-  await page.locator(`#chart-${name}`).scrollIntoViewIfNeeded();
-  const { cx, cy } = await clientOf(name, x, y);
-  await page.mouse.move(cx, cy);
-  return readoutAt(name, x, y);
+  for (let attempt = 0; ; attempt++) {
+    await page.locator(`#chart-${name}`).scrollIntoViewIfNeeded();
+    const { cx, cy } = await clientOf(name, x, y);
+    await page.mouse.move(cx + (attempt % 2) * 0.01, cy);
+    try {
+      return await readoutAt(name, x, y, attempt < 4 ? 4000 : 20000);
+    } catch (e) {
+      if (attempt >= 4) throw e;
+    }
+  }
 }
 
 /** The readout of `name` once it is for chart pixel (x, y) (to 0.5 px). */
-async function readoutAt(name, x, y) {
+async function readoutAt(name, x, y, timeout = 20000) {
   const sel = `[data-testid="chart-readout"][data-chart="${name}"]`;
   await page.waitForFunction(([sel, x, y]) => {
     const el = document.querySelector(sel);
     return el && el.dataset.readout && Math.abs(Number(el.dataset.x) - x) < 0.5 && Math.abs(Number(el.dataset.y) - y) < 0.5;
-  }, [sel, x, y], { timeout: 20000 });
+  }, [sel, x, y], { timeout }).catch(async (e) => {
+    const el = await page.evaluate((sel) => { const e = document.querySelector(sel); return e && { text: e.textContent, ...e.dataset }; }, sel);
+    throw new Error(`${e.message}; the readout of ${name} at ${x}, ${y}: ${JSON.stringify(el)}`);
+  });
   return page.evaluate((sel) => {
     const el = document.querySelector(sel);
     return { r: JSON.parse(el.dataset.readout), text: el.textContent, x: Number(el.dataset.x), y: Number(el.dataset.y) };
@@ -107,7 +117,7 @@ test('the attitude readout is the engine pick and the covariance run', async () 
   const p = l.panels.find((q) => q.id === 'attitude');
   const [x, y] = toPx(p, 5.5, Math.sqrt(p.y.lo * p.y.hi));
   const shown = await hover('attitude', x, y);
-  assert.deepEqual(shown.r, await enginePick('attitude', x, y));
+  assert.deepEqual(shown.r, await enginePick('attitude', shown.x, shown.y));
   assert.ok(Math.abs(shown.r.t_h - 5.5) < 0.05, `t ${shown.r.t_h}`);
   const c = await page.evaluate(() => window.padsEngine.call('covariance', window.padsState.lastValid));
   const u = c.history[shown.r.nearest_update.index];
@@ -148,7 +158,7 @@ test('zoom narrows the time axis and reset restores it', async () => {
   assert.ok(hi - lo < whi - wlo && lo >= wlo && hi <= whi, `${lo}–${hi} inside ${whole}`);
   // The zoomed readout is still the engine's pick in the zoomed view.
   const z = await hover('attitude', p.plot_px.left + 10, p.plot_px.top + 20);
-  assert.deepEqual(z.r, await enginePick('attitude', p.plot_px.left + 10, p.plot_px.top + 20));
+  assert.deepEqual(z.r, await enginePick('attitude', z.x, z.y));
   await page.click('[data-testid="zoom-reset"][data-chart="attitude"]');
   await page.waitForFunction((w) => document.getElementById('chart-attitude').dataset.xRange === w, whole, { timeout: 20000 });
 });
@@ -160,7 +170,7 @@ test('the gap chart reads the sighted star at its marker', async () => {
   const p = l.panels.find((q) => q.id === 'sightings');
   const [x, y] = toPx(p, s.orbit_angle_deg, s.gimbal_relative_deg);
   const shown = await hover('gaps', x, y);
-  assert.deepEqual(shown.r, await enginePick('gaps', x, y));
+  assert.deepEqual(shown.r, await enginePick('gaps', shown.x, shown.y));
   assert.equal(shown.r.nearest.sighting.orbit_angle_deg, s.orbit_angle_deg);
   assert.equal(shown.r.nearest.id, s.star.id);
   assert.ok(shown.text.includes(`HIP ${s.star.id}`) && shown.text.includes(s.star.name), shown.text);
@@ -171,7 +181,7 @@ test('the gyro readout gives τ and σ; the sky reads a star; the celestial view
   const gx = g.plot_px.left + g.plot_px.width / 2;
   const gy = g.plot_px.top + g.plot_px.height / 2;
   const gr = await hover('gyro', gx, gy);
-  assert.deepEqual(gr.r, await enginePick('gyro', gx, gy));
+  assert.deepEqual(gr.r, await enginePick('gyro', gr.x, gr.y));
   assert.match(gr.text, /s: /);
   const sky = (await layoutOf('sky')).panels[0];
   const sr = await hover('sky', sky.plot_px.left + sky.plot_px.width / 2, sky.plot_px.top + sky.plot_px.height / 2);
@@ -186,6 +196,7 @@ test('the gyro readout gives τ and σ; the sky reads a star; the celestial view
   const cr = await hover('sky', c.plot_px.left + c.plot_px.width / 2, c.plot_px.top + c.plot_px.height / 2);
   assert.ok('ra_deg' in cr.r, JSON.stringify(cr.r));
   assert.deepEqual(cr.r, await enginePick('sky', cr.x, cr.y));
+  await page.locator('#chart-sky').screenshot({ path: path.join(OUT, 'charts-celestial-1440.png') });
   await page.selectOption('#sky-frame', 'sky');
 });
 
@@ -216,6 +227,7 @@ test('every tracker kind: settings, editor, views', async () => {
   assert.equal(hr.r.head, 0);
   assert.equal(hr.r.stars_in_field.length, 2);
   assert.match(hr.text, /^head 1 at orbit angle/);
+  await page.locator('#card-kind-view').screenshot({ path: path.join(OUT, 'charts-heads-1440.png') });
   await page.click('[data-testid="head-remove"] >> nth=1');
   await settled();
   assert.equal(await page.locator('[data-testid="head"]').count(), 1);
@@ -230,6 +242,7 @@ test('every tracker kind: settings, editor, views', async () => {
   const tr = await hover('two-axis', tp.plot_px.left + tp.plot_px.width / 3, tp.plot_px.top + tp.plot_px.height / 2);
   assert.deepEqual(tr.r, await enginePick('two-axis', tr.x, tr.y));
   assert.match(tr.text, /^update at t = \d+ s .*HIP \d+.*candidates/);
+  await page.locator('#card-kind-view').screenshot({ path: path.join(OUT, 'charts-two-axis-1440.png') });
   const cov = await page.evaluate(() => window.padsEngine.call('covariance', window.padsState.lastValid));
   assert.ok(cov.history.length > 0);
 
