@@ -5,7 +5,7 @@
 
 use crate::api::{ApiError, Pads};
 use pads_charts::layout::ChartLayout;
-use pads_charts::{ChartError, ChartSize, ChartView};
+use pads_charts::{ChartSize, ChartView};
 use pads_core::error::ScenarioError;
 use pads_core::tracker::{fixed_head, two_axis};
 use serde::{Deserialize, Serialize};
@@ -140,34 +140,49 @@ enum Mode {
     Pick(f64, f64),
 }
 
-/// A chart's result in a mode: its drawing, or its readout (`null` outside its plots).
-enum Output {
-    Drawing(ChartDrawing),
-    Readout(serde_json::Value),
+/// A chart's readout (`null` outside its plots): the chart type's own, serialised as it is
+/// (converted to JS directly, without an intermediate JSON value: a smaller module).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum Readout {
+    /// The sky map's.
+    Sky(Option<pads_charts::sky::SkyReadout>),
+    /// The celestial map's.
+    Celestial(Option<pads_charts::celestial::CelestialReadout>),
+    /// The gap chart's.
+    Gaps(Option<pads_charts::gaps::GapReadout>),
+    /// The attitude chart's.
+    Attitude(Option<pads_charts::attitude::AttitudeReadout>),
+    /// The gyro chart's.
+    Gyro(Option<pads_charts::gyro::GyroReadout>),
+    /// The sweep chart's.
+    Sweep(Option<pads_charts::sweep::SweepReadout>),
+    /// The comparison chart's.
+    Compare(Option<pads_charts::compare::CompareReadout>),
+    /// The Monte-Carlo chart's.
+    Montecarlo(Option<pads_charts::montecarlo::MonteCarloReadout>),
+    /// The fixed heads' chart's.
+    Heads(Option<pads_charts::kinds::HeadsReadout>),
+    /// The two-axis chart's.
+    TwoAxis(Option<pads_charts::kinds::TwoAxisReadout>),
 }
 
-/// Draws or picks one chart type.
-fn finish<R: Serialize>(
-    mode: Mode,
-    layout: &ChartLayout,
-    svg: impl FnOnce() -> Result<String, ChartError>,
-    pick: impl FnOnce(f64, f64) -> Option<R>,
-) -> Result<Output, ApiError> {
-    Ok(match mode {
-        Mode::Draw => Output::Drawing(ChartDrawing {
-            svg: svg()?,
-            layout: layout.clone(),
-        }),
-        Mode::Pick(x, y) => {
-            Output::Readout(serde_json::to_value(pick(x, y)).unwrap_or(serde_json::Value::Null))
-        }
-    })
+/// A chart's result in a mode: its drawing, or its readout.
+enum Output {
+    Drawing(ChartDrawing),
+    Readout(Readout),
 }
 
 macro_rules! chart_out {
-    ($mode:expr, $chart:expr) => {{
+    ($mode:expr, $variant:ident, $chart:expr) => {{
         let c = $chart;
-        finish($mode, c.layout(), || c.svg(), |x, y| c.pick(x, y))
+        Ok(match $mode {
+            Mode::Draw => Output::Drawing(ChartDrawing {
+                svg: c.svg()?,
+                layout: c.layout().clone(),
+            }),
+            Mode::Pick(x, y) => Output::Readout(Readout::$variant(c.pick(x, y))),
+        })
     }};
 }
 
@@ -190,7 +205,7 @@ impl Pads {
         view_text: &str,
         x_px: f64,
         y_px: f64,
-    ) -> Result<serde_json::Value, ApiError> {
+    ) -> Result<Readout, ApiError> {
         if !(x_px.is_finite() && y_px.is_finite()) {
             return Err(view_error(
                 "x_px",
@@ -225,7 +240,11 @@ impl Pads {
         match name {
             "gyro" => {
                 let r = crate::api::parse(text)?.resolve()?;
-                return chart_out!(mode, pads_charts::gyro::gyro_model_chart(&r.gyro, size)?);
+                return chart_out!(
+                    mode,
+                    Gyro,
+                    pads_charts::gyro::gyro_model_chart(&r.gyro, size)?
+                );
             }
             "sweep" => {
                 let days = spec.days.unwrap_or(365.0);
@@ -242,6 +261,7 @@ impl Pads {
                 let title = format!("Season sweep, {} days", r.days.len());
                 return chart_out!(
                     mode,
+                    Sweep,
                     pads_charts::sweep::SweepChart::new(&points, &title, view)?
                 );
             }
@@ -250,12 +270,17 @@ impl Pads {
                     self.montecarlo(text, spec.runs.unwrap_or(200.0), spec.seed.unwrap_or(1.0))?;
                 return chart_out!(
                     mode,
+                    Montecarlo,
                     pads_charts::montecarlo::MonteCarloChart::new(&r, size)?
                 );
             }
             "compare" => {
                 let r = self.compare_trackers(text)?;
-                return chart_out!(mode, pads_charts::compare::CompareChart::new(&r, size)?);
+                return chart_out!(
+                    mode,
+                    Compare,
+                    pads_charts::compare::CompareChart::new(&r, size)?
+                );
             }
             _ => {}
         }
@@ -265,10 +290,12 @@ impl Pads {
         match name {
             "sky" => chart_out!(
                 mode,
+                Sky,
                 pads_charts::sky::SkyChart::new(&input, &a.prepared, &a.availability, size)
             ),
             "celestial" => chart_out!(
                 mode,
+                Celestial,
                 pads_charts::celestial::CelestialChart::new(
                     &input,
                     &a.prepared,
@@ -278,12 +305,14 @@ impl Pads {
             ),
             "gaps" => chart_out!(
                 mode,
+                Gaps,
                 pads_charts::gaps::GapChart::new(&a.availability, &s.tracker, view)
             ),
             "attitude" => {
                 let c = a.covariance()?;
                 chart_out!(
                     mode,
+                    Attitude,
                     pads_charts::attitude::covariance_chart(
                         &c,
                         Some(s.budget.goal_arcsec),
@@ -304,6 +333,7 @@ impl Pads {
                 let stars = pads_charts::kinds::stars_in_field(&s.orbit, heads, &a.prepared);
                 chart_out!(
                     mode,
+                    Heads,
                     pads_charts::kinds::HeadsChart::new(&fh, heads, stars, view)?
                 )
             }
@@ -337,6 +367,7 @@ impl Pads {
                 };
                 chart_out!(
                     mode,
+                    TwoAxis,
                     pads_charts::kinds::TwoAxisChart::new(
                         &updates,
                         (
@@ -382,17 +413,16 @@ mod tests {
         let p = &d.layout.panels[0];
         assert_eq!((p.x.lo, p.x.hi), (2.0, 6.0));
         let (x, y) = p.to_px(4.0, p.y.lo.max(1.0));
-        let r = e.pick_chart("attitude", doc, view, x, y).unwrap();
+        let r = serde_json::to_value(e.pick_chart("attitude", doc, view, x, y).unwrap()).unwrap();
         assert_eq!(
             r,
             serde_json::to_value(direct.pick(x, y)).unwrap(),
             "the readout is the chart's pick"
         );
         assert!((r["t_h"].as_f64().unwrap() - 4.0).abs() < 0.01);
-        assert!(
-            e.pick_chart("attitude", doc, view, -5.0, -5.0)
-                .unwrap()
-                .is_null()
+        assert_eq!(
+            e.pick_chart("attitude", doc, view, -5.0, -5.0).unwrap(),
+            Readout::Attitude(None)
         );
         // Every chart draws in the plain view.
         let plain = r#"{"width": 640, "height": 400, "days": 3, "runs": 20, "seed": 2}"#;
@@ -455,7 +485,7 @@ mod tests {
             .unwrap();
         let (lon, lat) = frame.lon_lat(&a.prepared.unit(k));
         let (x, y) = d.layout.panels[0].to_px(lon, lat);
-        let r = e.pick_chart("sky", doc, plain, x, y).unwrap();
+        let r = serde_json::to_value(e.pick_chart("sky", doc, plain, x, y).unwrap()).unwrap();
         assert_eq!(r["star"]["name"], serde_json::json!(star.name));
     }
 }

@@ -174,7 +174,7 @@ fn typescript_declarations_name_every_field() {
                 p.plot_px.top as f64 + p.plot_px.height as f64 / 2.0,
             );
             keys(
-                &e.pick_chart(name, kinds_doc, view, x, y).unwrap(),
+                &serde_json::to_value(e.pick_chart(name, kinds_doc, view, x, y).unwrap()).unwrap(),
                 &mut all,
             );
         }
@@ -188,7 +188,7 @@ fn typescript_declarations_name_every_field() {
     let (lon, lat) =
         pads_charts::sky::orbit_frame(&ka.resolved.orbit).lon_lat(&ka.prepared.unit(k));
     let (x, y) = sky.layout.panels[0].to_px(lon, lat);
-    let r = e.pick_chart("sky", kinds_doc, view, x, y).unwrap();
+    let r = serde_json::to_value(e.pick_chart("sky", kinds_doc, view, x, y).unwrap()).unwrap();
     assert!(r["star"]["sightings"].is_array());
     keys(&r, &mut all);
     let out = e
@@ -209,6 +209,7 @@ fn typescript_declarations_name_every_field() {
             y,
         )
         .unwrap();
+    let r = serde_json::to_value(r).unwrap();
     assert_eq!(r["outage"]["cause"], "earth");
     keys(&r, &mut all);
     // The epoch's inner fields are opaque in the declarations (`epoch: unknown`).
