@@ -25,6 +25,8 @@
 //!   two-axis gimbal's chosen star per update with its gimbal angles.
 //! - [`trade`]: a trade study — a metric against one input (lines per axis, the goal, the
 //!   current design), or a heat map over two (the pass/fail boundary), small multiples for three.
+//! - [`mount`]: the mounting map — a fixed head's available fraction at every body direction
+//!   (Hammer–Aitoff), with the reference directions and the current heads.
 //!
 //! Text is laid out with fixed metrics ([`backend`]), so the same inputs give byte-identical SVG
 //! natively (CLI, tests) and in WebAssembly (page, Web Worker); tick values and labels are exact
@@ -45,6 +47,7 @@ pub mod gyro;
 pub mod kinds;
 pub mod layout;
 pub mod montecarlo;
+pub mod mount;
 pub mod pick;
 mod plot;
 pub mod sky;
@@ -261,11 +264,13 @@ pub enum ChartKind {
     Heads,
     /// [`kinds`]: the two-axis gimbal's chosen stars.
     TwoAxis,
+    /// [`mount`]ing maps.
+    MountMap,
 }
 
 impl ChartKind {
     /// Every chart.
-    pub const ALL: [ChartKind; 13] = [
+    pub const ALL: [ChartKind; 14] = [
         Self::Sky,
         Self::Celestial,
         Self::Gaps,
@@ -279,6 +284,7 @@ impl ChartKind {
         Self::Trade,
         Self::Heads,
         Self::TwoAxis,
+        Self::MountMap,
     ];
 
     /// The name ("sky", "encoder-histogram", …).
@@ -297,6 +303,7 @@ impl ChartKind {
             Self::Trade => "trade",
             Self::Heads => "heads",
             Self::TwoAxis => "two-axis",
+            Self::MountMap => "mount-map",
         }
     }
 
@@ -326,6 +333,7 @@ impl ChartKind {
             Self::Montecarlo | Self::EncoderHistogram | Self::EncoderError => 0.5625,
             Self::Trade => 0.6,
             Self::Heads | Self::TwoAxis => 0.55,
+            Self::MountMap => 0.58,
         }
     }
 
@@ -345,6 +353,7 @@ impl ChartKind {
             Self::Trade => trade::sample_spec(),
             Self::Heads => kinds::sample_heads_spec(),
             Self::TwoAxis => kinds::sample_two_axis_spec(),
+            Self::MountMap => mount::sample_spec(),
         }
     }
 }

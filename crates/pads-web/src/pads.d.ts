@@ -9,6 +9,8 @@ export interface Scenario {
   epoch_utc?: string;
   /** Sun ecliptic longitude, deg: spring 0, summer 90, autumn 180, winter 270. */
   sun_longitude_deg?: number;
+  /** With epoch_utc: the star schedule is rebuilt from the date every this many orbits (0–1000, whole; default 1; 0: the first orbit repeats). */
+  sky_update_orbits?: number;
   catalog?: "hipparcos" | "seed1974" | "user";
   tracker?: TrackerInput;
   gyro?: GyroInput;
@@ -199,6 +201,8 @@ export interface ResolvedScenario {
   orbit: { radius_km: number; mu_km3_s2: number; earth_radius_km: number; inclination_deg: number; raan_deg: number };
   epoch: unknown | null;
   sun_longitude_deg: number;
+  /** Omitted when 1 (the default). */
+  sky_update_orbits?: number;
   obliquity_rad: number;
   catalog: "hipparcos" | "seed1974" | "user";
   tracker: {
@@ -623,7 +627,8 @@ export interface CompareResult {
 /** A metric of a design point; per-axis metrics are [roll, pitch, yaw]. */
 export type TradeMetric =
   | "sightings_per_orbit" | "max_gap_deg" | "mean_gap_deg" | "mean_sigma_arcsec" | "rss_mean_sigma_arcsec"
-  | "worst_sigma_arcsec" | "final_bias_sigma_deg_per_h" | "budget_total_arcsec" | "pass" | "margin_arcsec";
+  | "worst_sigma_arcsec" | "final_bias_sigma_deg_per_h" | "budget_total_arcsec" | "pass" | "margin_arcsec"
+  | "mass_kg" | "power_w";
 
 /** A value of a varied input: a number, or a name of a choice field. */
 export type TradeValue = number | string;
@@ -698,11 +703,15 @@ export interface PointMetrics {
   budget_total_arcsec?: Axes;
   pass?: boolean;
   margin_arcsec?: Axes;
+  /** Hardware mass of the point's tracker kind (the scenario's `hardware`), kg. */
+  mass_kg?: number;
+  /** Hardware power of the point's tracker kind, W. */
+  power_w?: number;
 }
 
 /** Why a point has no metrics: the first field error, and all of them. */
 export interface PointError {
-  kind: "validation" | "no_user_catalog" | "catalog";
+  kind: "validation" | "no_user_catalog" | "catalog" | "cancelled";
   field: string;
   value: string;
   allowed: string;
