@@ -170,7 +170,7 @@ pub enum Readout {
 /// A chart's result in a mode: its drawing, or its readout.
 enum Output {
     Drawing(ChartDrawing),
-    Readout(Readout),
+    Readout(Box<Readout>),
 }
 
 macro_rules! chart_out {
@@ -181,7 +181,7 @@ macro_rules! chart_out {
                 svg: c.svg()?,
                 layout: c.layout().clone(),
             }),
-            Mode::Pick(x, y) => Output::Readout(Readout::$variant(c.pick(x, y))),
+            Mode::Pick(x, y) => Output::Readout(Box::new(Readout::$variant(c.pick(x, y)))),
         })
     }};
 }
@@ -215,7 +215,7 @@ impl Pads {
             ));
         }
         match self.chart_call(name, text, view_text, Mode::Pick(x_px, y_px))? {
-            Output::Readout(r) => Ok(r),
+            Output::Readout(r) => Ok(*r),
             Output::Drawing(_) => unreachable!("a pick gives a readout"),
         }
     }
