@@ -9,4 +9,5 @@ interface Window {
   padsLongTasks: { start: number; duration: number }[];
   padsPins: typeof import('./pins.js').pins;
   padsTrade: Record<string, any>;
+  padsInteractive: Map<string, any>;
 }

@@ -23,6 +23,8 @@
 //!   against its χ² interval.
 //! - [`budget`]: the error budget's total per axis against the goal, pinned designs beside it.
 //! - [`overlay`]: pinned designs drawn over the attitude, gap and gyro charts.
+//! - [`kinds`]: the fixed heads' outage timeline by cause with the stars in each field, and the
+//!   two-axis gimbal's chosen star per update with its gimbal angles.
 //! - [`trade`]: a trade study — a metric against one input (lines per axis, the goal, the
 //!   current design), or a heat map over two (the pass/fail boundary), small multiples for three.
 //! - [`mount`]: the mounting map — a fixed head's available fraction at every body direction
@@ -45,6 +47,7 @@ pub mod compare;
 pub mod encoder;
 pub mod gaps;
 pub mod gyro;
+pub mod kinds;
 pub mod layout;
 pub mod montecarlo;
 pub mod mount;
@@ -261,6 +264,10 @@ pub enum ChartKind {
     EncoderError,
     /// [`trade`] studies.
     Trade,
+    /// [`kinds`]: the fixed heads' outage timeline.
+    Heads,
+    /// [`kinds`]: the two-axis gimbal's chosen stars.
+    TwoAxis,
     /// [`mount`]ing maps.
     MountMap,
     /// [`budget`] totals per axis (with pinned designs).
@@ -269,7 +276,7 @@ pub enum ChartKind {
 
 impl ChartKind {
     /// Every chart.
-    pub const ALL: [ChartKind; 13] = [
+    pub const ALL: [ChartKind; 15] = [
         Self::Sky,
         Self::Celestial,
         Self::Gaps,
@@ -281,6 +288,8 @@ impl ChartKind {
         Self::EncoderHistogram,
         Self::EncoderError,
         Self::Trade,
+        Self::Heads,
+        Self::TwoAxis,
         Self::MountMap,
         Self::Budget,
     ];
@@ -299,6 +308,8 @@ impl ChartKind {
             Self::EncoderHistogram => "encoder-histogram",
             Self::EncoderError => "encoder-error",
             Self::Trade => "trade",
+            Self::Heads => "heads",
+            Self::TwoAxis => "two-axis",
             Self::MountMap => "mount-map",
             Self::Budget => "budget",
         }
@@ -329,6 +340,7 @@ impl ChartKind {
             Self::Sweep | Self::Compare => 0.5,
             Self::Montecarlo | Self::EncoderHistogram | Self::EncoderError => 0.5625,
             Self::Trade => 0.6,
+            Self::Heads | Self::TwoAxis => 0.55,
             Self::MountMap => 0.58,
             Self::Budget => 0.45,
         }
@@ -348,6 +360,8 @@ impl ChartKind {
             Self::EncoderHistogram => encoder::sample_histogram_spec(),
             Self::EncoderError => encoder::sample_error_spec(),
             Self::Trade => trade::sample_spec(),
+            Self::Heads => kinds::sample_heads_spec(),
+            Self::TwoAxis => kinds::sample_two_axis_spec(),
             Self::MountMap => mount::sample_spec(),
             Self::Budget => budget::sample_spec(),
         }

@@ -284,6 +284,34 @@ fn every_chart_at_phone_and_desktop_widths() {
         .resolve()
         .unwrap(),
     );
+    // The other tracker kinds on three fixed heads and the default two-axis gimbal.
+    let fixed = Scenario::from_json(
+        r#"{"tracker": {"kind": "fixed_head", "heads": [{}, {"boresight_body": [0, 0.707, -0.707]}, {"boresight_body": [1, 0, 0]}]}}"#,
+    )
+    .unwrap()
+    .resolve()
+    .unwrap();
+    let heads = &fixed.tracker_kinds.heads;
+    let fh = pads_core::tracker::fixed_head::availability(
+        &fixed.orbit,
+        heads,
+        &fixed.sun_direction(),
+        None,
+        &prepared,
+    );
+    let fh_stars = pads_charts::kinds::stars_in_field(&fixed.orbit, heads, &prepared);
+    let ta = &s.tracker_kinds.two_axis;
+    let slots = pads_core::tracker::two_axis::update_slots(
+        &s.orbit,
+        ta,
+        &s.sun_direction(),
+        None,
+        &prepared,
+    );
+    let mut two = s.clone();
+    two.tracker_kinds.kind = TrackerKind::TwoAxis;
+    let schedule = pads_core::analysis::schedule_prepared(&two, &prepared, None);
+    let updates = pads_charts::kinds::two_axis_updates(&s.orbit, &slots, &schedule, &prepared);
     let map_args = pads_core::mounting::MapArgs {
         resolution_deg: 10.0,
         ..Default::default()
@@ -383,6 +411,29 @@ fn every_chart_at_phone_and_desktop_widths() {
                 ChartKind::Budget => {
                     let ch = pads_charts::budget::BudgetChart::new(3.6, [4.7, 8.5, 6.6], &[], size)
                         .unwrap();
+                    (ch.layout().clone(), ch.svg().unwrap())
+                }
+                ChartKind::Heads => {
+                    let ch = pads_charts::kinds::HeadsChart::new(
+                        &fh,
+                        heads,
+                        fh_stars.clone(),
+                        size.into(),
+                    )
+                    .unwrap();
+                    (ch.layout().clone(), ch.svg().unwrap())
+                }
+                ChartKind::TwoAxis => {
+                    let ch = pads_charts::kinds::TwoAxisChart::new(
+                        &updates,
+                        (
+                            ta.boresight_deg + ta.outer_min_deg,
+                            ta.boresight_deg + ta.outer_max_deg,
+                        ),
+                        (ta.inner_min_deg, ta.inner_max_deg),
+                        "brightest",
+                        size.into(),
+                    );
                     (ch.layout().clone(), ch.svg().unwrap())
                 }
             };
