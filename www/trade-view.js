@@ -12,11 +12,12 @@
 // downloads as CSV/JSON, the chart as SVG/PNG.
 
 import { ChartView } from './charts.js';
-import { csvCell, download } from './charts-io.js';
+import { download } from './charts-io.js';
 import { Cancelled, engine, errorText, WorkerRunner } from './engine.js';
 import { state } from './state.js';
 import { linkPart, registerLinkPart, save } from './storage.js';
 import { $ } from './tables.js';
+import { clearReadout, gridCsv, gridJson, METRICS, placeReadout, showReadout } from './trade-readout.js';
 import { registerView } from './views.js';
 
 /** @typedef {import('./pkg/pads_web.js').Scenario} Scenario */
@@ -33,21 +34,6 @@ import { registerView } from './views.js';
 export const TRADE_STORAGE_KEY = 'pads.trade.v1';
 /** At most this many inputs (the engine's MAX_TRADE_AXES). */
 const MAX_INPUTS = 3;
-/** The metrics, their labels and units, in the order the readout lists them. */
-const METRICS = /** @type {{name: TradeMetric, label: string, unit: string}[]} */ ([
-  { name: 'budget_total_arcsec', label: 'Budget total', unit: 'arcsec' },
-  { name: 'margin_arcsec', label: 'Margin to the goal', unit: 'arcsec' },
-  { name: 'pass', label: 'Meets the goal', unit: '' },
-  { name: 'mean_sigma_arcsec', label: 'Mean attitude σ', unit: 'arcsec' },
-  { name: 'rss_mean_sigma_arcsec', label: 'RSS of mean σ', unit: 'arcsec' },
-  { name: 'worst_sigma_arcsec', label: 'Worst pre-update σ', unit: 'arcsec' },
-  { name: 'final_bias_sigma_deg_per_h', label: 'Final bias σ', unit: 'deg/h' },
-  { name: 'sightings_per_orbit', label: 'Sightings per orbit', unit: '' },
-  { name: 'max_gap_deg', label: 'Largest gap', unit: 'deg' },
-  { name: 'mean_gap_deg', label: 'Mean gap', unit: 'deg' },
-  { name: 'mass_kg', label: 'Hardware mass', unit: 'kg' },
-  { name: 'power_w', label: 'Hardware power', unit: 'W' },
-]);
 const DEFAULT_FORM = /** @type {TradeForm} */ ({
   vary: [{ path: 'tracker.gimbal_freedom_deg', values: '' }],
   metric: 'budget_total_arcsec',
@@ -461,7 +447,7 @@ async function hover(/** @type {[number, number]} */ at) {
       const r = await pick(x, y);
       if (r) {
         showReadout(r);
-        placeReadout();
+        placeReadout(cursor);
       } else $('trade-readout').hidden = true;
     }
   } catch (e) {
@@ -471,88 +457,8 @@ async function hover(/** @type {[number, number]} */ at) {
   }
 }
 
-/** A metric's value as shown: 4 significant digits; `pass` as yes/no. @param {unknown} v */
-export function metricText(v) {
-  if (typeof v === 'boolean') return v ? 'yes' : 'no';
-  if (typeof v !== 'number' || !Number.isFinite(v)) return '—';
-  return Number.isInteger(v) ? String(v) : String(Number(v.toPrecision(4)));
-}
-
-function clearReadout() {
-  const box = $('trade-readout');
-  box.textContent = '';
-  box.hidden = true;
-  delete box.dataset.index;
-}
-
 /** The cursor over the plot, CSS px from its box's top left (where the readout goes). */
 const cursor = { x: 0, y: 0 };
-
-/** Places the readout beside the cursor, inside the plot's box (left of it on the right half,
- *  above it on the lower half). */
-function placeReadout() {
-  const box = $('trade-readout');
-  const plot = $('trade-plot');
-  const w = plot.clientWidth;
-  const h = plot.clientHeight;
-  const bw = box.offsetWidth;
-  const bh = box.offsetHeight;
-  const x = cursor.x > w / 2 ? cursor.x - bw - 16 : cursor.x + 16;
-  const y = cursor.y > h / 2 ? cursor.y - bh - 12 : cursor.y + 12;
-  box.style.left = `${Math.max(0, Math.min(w - bw, x))}px`;
-  box.style.top = `${Math.max(0, Math.min(Math.max(0, h - bh), y))}px`;
-}
-
-/** @param {TradeReadout} r */
-function showReadout(r) {
-  const box = $('trade-readout');
-  box.hidden = false;
-  box.textContent = '';
-  box.dataset.index = String(r.index);
-  box.dataset.status = r.status;
-  const title = document.createElement('p');
-  title.className = 'trade-point';
-  title.textContent = `Point ${r.index + 1}: ${r.inputs.map((x) => `${x.label} = ${x.value}${x.unit && x.unit !== '—' ? ` ${x.unit}` : ''}`).join(', ')}`
-    + (r.status === 'computed' ? ' — click to load this design' : '');
-  box.appendChild(title);
-  if (r.status === 'pending') {
-    box.appendChild(Object.assign(document.createElement('p'), { className: 'note', textContent: 'Not computed yet.' }));
-    return;
-  }
-  if (r.error) {
-    const p = document.createElement('p');
-    p.className = 'error';
-    p.dataset.testid = 'trade-readout-error';
-    p.textContent = `Invalid design: ${r.error.field} = ${r.error.value}: ${r.error.reason} (allowed: ${r.error.allowed})`;
-    box.appendChild(p);
-    return;
-  }
-  const m = /** @type {Record<string, unknown>} */ (/** @type {unknown} */ (r.metrics || {}));
-  const table = document.createElement('table');
-  table.className = 'trade-metrics';
-  const head = table.createTHead().insertRow();
-  for (const h of ['metric', 'value / roll', 'pitch', 'yaw', 'unit']) {
-    const th = document.createElement('th');
-    th.scope = 'col';
-    th.textContent = h;
-    head.appendChild(th);
-  }
-  const body = table.createTBody();
-  for (const def of METRICS) {
-    if (!(def.name in m)) continue;
-    const row = body.insertRow();
-    row.dataset.metric = def.name;
-    const th = document.createElement('th');
-    th.scope = 'row';
-    th.textContent = def.label;
-    row.appendChild(th);
-    const v = m[def.name];
-    const cells = Array.isArray(v) ? v : [v, null, null];
-    for (const x of cells) row.insertCell().textContent = x === null ? '' : metricText(x);
-    row.insertCell().textContent = def.unit;
-  }
-  box.appendChild(table);
-}
 
 /** Loads the design under the cursor into the controls. @param {MouseEvent} ev */
 async function clickLoad(ev) {
@@ -570,44 +476,6 @@ async function clickLoad(ev) {
   loadDocument(doc);
   $('trade-status').textContent = `Loaded point ${r.index + 1} (${r.inputs.map((i) => `${i.label} = ${i.value}`).join(', ')}) into the controls.`;
   await redraw();
-}
-
-// ---------- downloads ----------
-
-function gridJson() {
-  const s = /** @type {NonNullable<typeof study>} */ (study);
-  const points = [...s.points.values()].sort((a, b) => a.index - b.index);
-  return { axes: s.plan.axes.map((a) => ({ path: a.path, values: a.values })), metrics: s.plan.metrics, points };
-}
-
-function gridCsv() {
-  const g = gridJson();
-  const cols = /** @type {string[]} */ ([]);
-  for (const m of g.metrics) {
-    if (['mean_sigma_arcsec', 'worst_sigma_arcsec', 'final_bias_sigma_deg_per_h', 'budget_total_arcsec', 'margin_arcsec'].includes(m)) {
-      cols.push(`${m}_roll`, `${m}_pitch`, `${m}_yaw`);
-    } else cols.push(m);
-  }
-  const header = ['index', ...g.axes.map((a) => a.path), ...cols, 'error_field', 'error_value', 'error_allowed', 'error_reason'];
-  const lines = [header.map(csvCell).join(',')];
-  for (const p of g.points) {
-    /** @type {unknown[]} */
-    const row = [p.index, ...p.values];
-    if ('metrics' in p) {
-      const m = /** @type {Record<string, unknown>} */ (/** @type {unknown} */ (p.metrics));
-      for (const name of g.metrics) {
-        const v = m[name];
-        if (Array.isArray(v)) row.push(...v);
-        else if (['mean_sigma_arcsec', 'worst_sigma_arcsec', 'final_bias_sigma_deg_per_h', 'budget_total_arcsec', 'margin_arcsec'].includes(name)) row.push('', '', '');
-        else row.push(v ?? '');
-      }
-      row.push('', '', '', '');
-    } else {
-      row.push(...cols.map(() => ''), p.error.field, p.error.value, p.error.allowed, p.error.reason);
-    }
-    lines.push(row.map(csvCell).join(','));
-  }
-  return `${lines.join('\n')}\n`;
 }
 
 // ---------- start ----------
@@ -628,9 +496,9 @@ export function initTrade(load) {
   $('trade-component').addEventListener('change', formChanged);
   $('trade-run').addEventListener('click', () => { runStudy(); });
   $('trade-cancel').addEventListener('click', cancelStudy);
-  $('trade-csv').addEventListener('click', () => { if (study) download('pads-trade.csv', 'text/csv', gridCsv()); });
+  $('trade-csv').addEventListener('click', () => { if (study) download('pads-trade.csv', 'text/csv', gridCsv(study)); });
   $('trade-json').addEventListener('click', () => {
-    if (study) download('pads-trade.json', 'application/json', `${JSON.stringify(gridJson(), null, 2)}\n`);
+    if (study) download('pads-trade.json', 'application/json', `${JSON.stringify(gridJson(study), null, 2)}\n`);
   });
   const box = chart.box;
   box.addEventListener('mousemove', (ev) => {
