@@ -117,8 +117,10 @@ export class ChartView {
     this.ensureCanvas();
     // An interactive chart (interactive.js) is drawn by name in its view (zoom), and keeps its layout.
     const iv = this.interactive;
+    // An overlay chart's pinned designs (args[1], pins.js) travel in the view.
+    const pins = Array.isArray(args[1]) && args[1].length ? { pins: args[1] } : {};
     const reply = iv
-      ? await engine.post('drawView', [this.name, iv.chartName(), args[0], iv.spec(), layout], opts)
+      ? await engine.post('drawView', [this.name, iv.chartName(), args[0], { ...iv.spec(), ...pins }, layout], opts)
       : await engine.post('drawChart', [this.name, method, args, layout], opts);
     this.shown(reply.ok, layout);
     if (iv) iv.drawn(reply.ok.chartLayout, args[0]);

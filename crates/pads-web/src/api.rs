@@ -684,7 +684,7 @@ pub fn parse_pins(pins_text: &str) -> Result<Vec<PinnedDesign>, ApiError> {
 impl Pads {
     /// The analyses of pinned designs (cached like any scenario's), with their labels. A
     /// pinned design that does not validate is an error naming `pins[i].scenario`.
-    fn pinned(&self, pins_text: &str) -> Result<Vec<(String, Rc<Analysis>)>, ApiError> {
+    pub(crate) fn pinned(&self, pins_text: &str) -> Result<Vec<(String, Rc<Analysis>)>, ApiError> {
         parse_pins(pins_text)?
             .into_iter()
             .enumerate()

@@ -51,6 +51,10 @@ pub struct ViewSpec {
     /// Seed of a Monte-Carlo chart.
     #[serde(default)]
     pub seed: Option<f64>,
+    /// Pinned designs drawn over the attitude, gap and gyro charts (`[{label, scenario}]`, at
+    /// most 4: as the `…OverlaySvg` methods take them; absent or empty: the plain chart).
+    #[serde(default)]
+    pub pins: Option<serde_json::Value>,
 }
 
 /// A chart drawn: its SVG and where its plots are (axis mappings for a crosshair and zoom).
@@ -72,7 +76,7 @@ pub fn parse_view(name: &str, text: &str) -> Result<(ViewSpec, ChartView), ApiEr
         view_error(
             "view",
             text.chars().take(80).collect(),
-            "{width, height, x_min?, x_max?, days?, runs?, seed?}",
+            "{width, height, x_min?, x_max?, days?, runs?, seed?, pins?}",
             &e.to_string(),
         )
     })?;
@@ -237,13 +241,27 @@ impl Pads {
         }
         let (spec, view) = parse_view(name, view_text)?;
         let size = view.size;
+        // The pinned designs' analyses (cached like every analysis), for the overlay charts.
+        let pinned = match &spec.pins {
+            Some(p) if matches!(name, "attitude" | "gaps" | "gyro") => {
+                self.pinned(&p.to_string())?
+            }
+            _ => Vec::new(),
+        };
         match name {
             "gyro" => {
                 let r = crate::api::parse(text)?.resolve()?;
+                let overlays: Vec<pads_charts::gyro::GyroOverlay<'_>> = pinned
+                    .iter()
+                    .map(|(label, p)| pads_charts::gyro::GyroOverlay {
+                        label,
+                        model: &p.resolved.gyro,
+                    })
+                    .collect();
                 return chart_out!(
                     mode,
                     Gyro,
-                    pads_charts::gyro::gyro_model_chart(&r.gyro, size)?
+                    pads_charts::gyro::gyro_model_chart_with_overlays(&r.gyro, &overlays, size)?
                 );
             }
             "sweep" => {
@@ -303,21 +321,43 @@ impl Pads {
                     size
                 )
             ),
-            "gaps" => chart_out!(
-                mode,
-                Gaps,
-                pads_charts::gaps::GapChart::new(&a.availability, &s.tracker, view)
-            ),
+            "gaps" => {
+                let overlays: Vec<pads_charts::gaps::GapOverlay<'_>> = pinned
+                    .iter()
+                    .map(|(label, p)| pads_charts::gaps::GapOverlay {
+                        label,
+                        result: &p.availability,
+                    })
+                    .collect();
+                chart_out!(
+                    mode,
+                    Gaps,
+                    pads_charts::gaps::GapChart::with_overlays(
+                        &a.availability,
+                        &s.tracker,
+                        view,
+                        &overlays
+                    )?
+                )
+            }
             "attitude" => {
                 let c = a.covariance()?;
+                let overlays = pinned
+                    .iter()
+                    .map(|(label, p)| {
+                        let pc = p.covariance()?;
+                        Ok(pads_charts::attitude::covariance_overlay(label, &pc)?)
+                    })
+                    .collect::<Result<Vec<_>, ApiError>>()?;
                 chart_out!(
                     mode,
                     Attitude,
-                    pads_charts::attitude::covariance_chart(
+                    pads_charts::attitude::covariance_chart_with_overlays(
                         &c,
                         Some(s.budget.goal_arcsec),
                         Some(s.filter.settle_s),
                         view,
+                        &overlays,
                     )?
                 )
             }
@@ -487,5 +527,32 @@ mod tests {
         let (x, y) = d.layout.panels[0].to_px(lon, lat);
         let r = serde_json::to_value(e.pick_chart("sky", doc, plain, x, y).unwrap()).unwrap();
         assert_eq!(r["star"]["name"], serde_json::json!(star.name));
+    }
+
+    /// With pins in the view, the attitude, gap and gyro charts are the `…OverlaySvg` methods'
+    /// (the same pinned designs drawn over them); an empty list is the plain chart.
+    #[test]
+    fn pins_in_the_view_are_the_overlay_charts() {
+        let e = Pads::new();
+        let pins = r#"[{"label": "pin B", "scenario": {"tracker": {"mag_limit": 3.0}}}]"#;
+        let view = format!(r#"{{"width": 800, "height": 450, "pins": {pins}}}"#);
+        let empty = r#"{"width": 800, "height": 450, "pins": []}"#;
+        assert_eq!(
+            e.chart("attitude", "", &view).unwrap().svg,
+            e.attitude_history_overlay_svg("", pins, 800.0, 450.0).unwrap()
+        );
+        assert_eq!(
+            e.chart("gaps", "", &view).unwrap().svg,
+            e.gap_chart_overlay_svg("", pins, 800.0, 450.0).unwrap()
+        );
+        assert_eq!(
+            e.chart("gyro", "", &view).unwrap().svg,
+            e.gyro_curve_overlay_svg("", pins, 800.0, 450.0).unwrap()
+        );
+        assert_eq!(
+            e.chart("attitude", "", empty).unwrap().svg,
+            e.attitude_history_svg("", 800.0, 450.0).unwrap()
+        );
+        assert!(e.chart("attitude", "", &view).unwrap().svg.contains("pin B"));
     }
 }

@@ -794,6 +794,8 @@ export interface ChartViewSpec {
   days?: number;
   runs?: number;
   seed?: number;
+  /** Pinned designs drawn over the attitude, gap and gyro charts (at most 4). */
+  pins?: PinnedDesign[];
 }
 export interface RectPx { left: number; top: number; width: number; height: number }
 /** Data lo…hi ↦ pixels px_at_lo…px_at_hi (y: px_at_lo is the bottom). */
