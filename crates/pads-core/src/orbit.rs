@@ -132,6 +132,13 @@ impl Orbit {
         node * c + n.cross(&node) * s
     }
 
+    /// Inertial velocity at orbit angle α, km/s: the circular speed r·ω₀ along the direction of
+    /// motion (the zenith a quarter orbit later).
+    pub fn velocity_km_s_at(&self, orbit_angle_rad: f64) -> Vector3<f64> {
+        self.zenith_at(orbit_angle_rad + std::f64::consts::FRAC_PI_2)
+            * (self.radius_km * self.rate_rad_s())
+    }
+
     /// The axes (x_r, y_r, z_r) of the orbit reference frame at orbit angle α, in inertial
     /// coordinates: z_r = nadir, y_r = orbit normal, x_r = y_r × z_r.
     pub fn reference_frame_at(&self, orbit_angle_rad: f64) -> [Vector3<f64>; 3] {
@@ -144,6 +151,24 @@ impl Orbit {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The velocity is the derivative of the position r·zenith(ω₀t) (central difference over
+    /// ±0.01 s: truncation (ω₀h)²/6 ≈ 2e-11 relative at LEO, rounding ≈ 1e-16/(ω₀h) ≈ 1e-11),
+    /// and its size is √(μ/r).
+    #[test]
+    fn velocity_is_the_derivative_of_the_position() {
+        for o in [Orbit::geo(), Orbit::circular(6_878.137, 97.4, 30.0)] {
+            let w = o.rate_rad_s();
+            for angle in [0.0f64, 1.0, 2.5, 4.0] {
+                let h = 0.01;
+                let d = (o.zenith_at(angle + w * h) - o.zenith_at(angle - w * h)) * o.radius_km
+                    / (2.0 * h);
+                let v = o.velocity_km_s_at(angle);
+                assert!((v - d).norm() < 1e-8 * v.norm(), "{angle}");
+                assert!((v.norm() - (o.mu_km3_s2 / o.radius_km).sqrt()).abs() < 1e-9);
+            }
+        }
+    }
 
     /// The report's orbit: ω₀ = √(62500/22740³) rad/s, period ≈ 86 181 s (listing constants).
     #[test]

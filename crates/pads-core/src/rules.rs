@@ -38,6 +38,13 @@ pub struct FieldRule {
     pub default: &'static str,
     /// What the field means, and any cross-field rule.
     pub description: &'static str,
+    /// Whether the field is a JSON boolean (`true`/`false`; the numeric bounds then unused).
+    #[serde(skip_serializing_if = "is_false")]
+    pub boolean: bool,
+}
+
+fn is_false(b: &bool) -> bool {
+    !*b
 }
 
 fn fmt_bound(v: f64) -> String {
@@ -71,7 +78,20 @@ impl FieldRule {
             integer: false,
             default,
             description,
+            boolean: false,
         }
+    }
+
+    /// A rule for a JSON boolean field (`true` or `false`).
+    pub const fn flag(
+        field: &'static str,
+        default: &'static str,
+        description: &'static str,
+    ) -> Self {
+        let mut r = Self::range(field, "", 0.0, 1.0, default, description);
+        r.integer = true;
+        r.boolean = true;
+        r
     }
 
     /// The same rule with an exclusive lower bound (`min < x`).
@@ -94,6 +114,9 @@ impl FieldRule {
 
     /// The allowed range as text, e.g. `"0 < x ≤ 3600 arcsec"`.
     pub fn allowed(&self) -> String {
+        if self.boolean {
+            return "`true` or `false`".into();
+        }
         let lo = match self.min_bound {
             Bound::Inclusive => "≤",
             Bound::Exclusive => "<",

@@ -144,6 +144,27 @@ fn dated_leo_with_moon_and_precession() {
     assert_eq!(r.rejected_measurements, 0);
 }
 
+/// Apparent places on a dated LEO (β = 7.6 km/s / c: stars displaced by up to 5.1″ in the
+/// truth, annual aberration in the catalog): the gimballed tracker and the fixed heads stay
+/// consistent with the covariance analysis, the estimator correcting the orbital-velocity
+/// aberration as flight software does (an uncorrected 5″ systematic error would not be).
+#[test]
+fn apparent_places_leo_gimbal_and_heads() {
+    for (name, kind) in [
+        ("apparent gimbal", "single_gimbal"),
+        ("apparent heads", "fixed_head"),
+    ] {
+        let json = format!(
+            r#"{{"orbit": {{"preset": "leo500"}}, "epoch_utc": "2026-06-21T06:00:00Z", "apparent_places": true,
+                "tracker": {{"kind": "{kind}", "boresight": "zenith", "gimbal_min_deg": -60, "gimbal_max_deg": 40,
+                             "mag_limit": 4.5, "earth_margin_deg": 5}},
+                "filter": {{"duration_s": 12000, "settle_s": 3000}}}}"#
+        );
+        let r = check_kind(name, &json, 20, 0.2);
+        assert_eq!(r.rejected_measurements, 0);
+    }
+}
+
 /// The as-built encoder's simulated readout error on the gimbal angle: its phase-averaged
 /// rms (≈ 1.26″) exceeds the 1.12″ the covariance adds, which the along-scan σ of
 /// hypot(3, ·) hides (3.26″ vs 3.20″); and readings near electrical phase zero wrap and are

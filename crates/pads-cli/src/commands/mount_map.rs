@@ -103,7 +103,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let scenario = read_resolved(args.input.scenario.as_deref())?;
     let user = read_user_catalog(args.input.catalog_csv.as_deref())?;
     let catalog = catalog_for(scenario.catalog, user.as_ref())?;
-    let prepared = catalog.prepare(scenario.epoch.as_ref());
+    let prepared = scenario.prepare_catalog(&catalog);
     let inputs = mount_inputs(&scenario, &map_args);
     let map = mounting::mount_map(&inputs, &prepared, &map_args.directions(), &mut |_, _| true)
         .map_err(|e| CliError::Io(e.to_string()))?;

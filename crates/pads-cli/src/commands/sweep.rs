@@ -25,7 +25,7 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let scenario = read_resolved(args.input.scenario.as_deref())?;
     let user = read_user_catalog(args.input.catalog_csv.as_deref())?;
     let catalog = catalog_for(scenario.catalog, user.as_ref())?;
-    let prepared = catalog.prepare(scenario.epoch.as_ref());
+    let prepared = scenario.prepare_catalog(&catalog);
     let result = pads_core::sweep::season_sweep(&scenario.sweep_input(), &prepared, days);
     match args.format {
         // The per-day rows; the summary (min/max count, worst gap) is derivable from them.

@@ -154,8 +154,8 @@ fn parse_metrics(text: &str) -> Result<Vec<Metric>, CliError> {
         .collect()
 }
 
-/// A catalog and an epoch (its Julian date's bits).
-type CatalogKey = (CatalogName, Option<u64>);
+/// A catalog, an epoch (its Julian date's bits) and whether apparent places are on.
+type CatalogKey = (CatalogName, Option<u64>, bool);
 
 /// Prepared catalogs by catalog and epoch, prepared once each.
 pub struct Catalogs {
@@ -174,12 +174,15 @@ impl Catalogs {
 
     /// The catalog of `r`, prepared for its epoch.
     pub fn get(&self, r: &ResolvedScenario) -> Result<Arc<PreparedCatalog>, PadsError> {
-        let key = (r.catalog, r.epoch.map(|e| e.jd_tt().to_bits()));
+        let key = (
+            r.catalog,
+            r.epoch.map(|e| e.jd_tt().to_bits()),
+            r.apparent_places,
+        );
         if let Some((_, p)) = self.prepared.borrow().iter().find(|(k, _)| *k == key) {
             return Ok(p.clone());
         }
-        let p =
-            Arc::new(Catalog::by_name(r.catalog, self.user.as_ref())?.prepare(r.epoch.as_ref()));
+        let p = Arc::new(r.prepare_catalog(&Catalog::by_name(r.catalog, self.user.as_ref())?));
         self.prepared.borrow_mut().push((key, p.clone()));
         Ok(p)
     }

@@ -184,11 +184,7 @@ pub fn compare(
     catalog: &Arc<Catalog>,
     dense_points: usize,
 ) -> Result<CompareResult, PadsError> {
-    compare_prepared(
-        scenario,
-        &catalog.prepare(scenario.epoch.as_ref()),
-        dense_points,
-    )
+    compare_prepared(scenario, &scenario.prepare_catalog(catalog), dense_points)
 }
 
 /// [`compare`] with the catalog already prepared for the scenario's epoch.

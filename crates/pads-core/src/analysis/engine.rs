@@ -350,14 +350,15 @@ impl Engine {
     /// The catalog of `r`, prepared for its epoch (cached).
     pub fn prepared(&self, r: &ResolvedScenario) -> Result<Rc<Arc<PreparedCatalog>>, EngineError> {
         let key = format!(
-            "prepared\0{:?}\0{:?}",
+            "prepared\0{:?}\0{:?}\0{}",
             r.catalog,
-            r.epoch.map(|e| e.jd_tt().to_bits())
+            r.epoch.map(|e| e.jd_tt().to_bits()),
+            r.apparent_places
         );
         self.cache.get_or_try(key, || {
             let user = self.user.borrow().clone();
             let catalog = Catalog::by_name(r.catalog, user.as_ref())?;
-            Ok(Arc::new(catalog.prepare(r.epoch.as_ref())))
+            Ok(Arc::new(r.prepare_catalog(&catalog)))
         })
     }
 

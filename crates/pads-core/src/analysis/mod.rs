@@ -318,7 +318,7 @@ pub fn schedule(scenario: &ResolvedScenario, catalog: &Arc<Catalog>) -> Schedule
     match &scenario.schedule {
         Some(user) => Schedule::from_user(user),
         None => {
-            let prepared = catalog.prepare(scenario.epoch.as_ref());
+            let prepared = scenario.prepare_catalog(catalog);
             kind_schedule(scenario, scenario.tracker_kinds.kind, &prepared, None)
         }
     }

@@ -57,6 +57,7 @@ pub fn inputs(scenario: &ResolvedScenario, timeline: Timeline) -> SimulationInpu
                 boresight_deg: t.boresight_deg,
                 heads: model.heads.clone(),
             },
+            orbital_aberration: scenario.apparent_places,
         },
         ekf: EkfModel {
             sigma_v: g.sigma_v_arcsec_per_sqrt_s,
@@ -86,7 +87,7 @@ pub fn prepare_inputs(
         Some(_) => None,
         None => Some(Catalog::by_name(scenario.catalog, user)?),
     };
-    let prepared = catalog.map(|c| c.prepare(scenario.epoch.as_ref()));
+    let prepared = catalog.map(|c| scenario.prepare_catalog(&c));
     let mag = scenario
         .tracker
         .mag_limit

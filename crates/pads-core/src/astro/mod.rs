@@ -8,7 +8,9 @@
 //! - [`sun`]: low-precision solar position (spec §3, Astronomical Almanac).
 //! - [`moon`]: low-precision lunar position.
 //! - [`precession`]: IAU 1976 precession between two epochs.
+//! - [`aberration`]: the aberration of light (apparent places).
 
+pub mod aberration;
 pub mod moon;
 pub mod precession;
 pub mod sun;

@@ -81,3 +81,31 @@ pub fn sun_after_days(
     };
     (epoch, sun, longitude)
 }
+
+/// The earth's velocity about the sun at the epoch, astronomical units per day, in the mean
+/// equator and equinox of date: the time derivative of −(the sun's geocentric position) of the
+/// Almanac formula above, differentiated term by term (ecliptic longitude and distance; the
+/// obliquity's drift, 4e-7° a day, is below 1e-9 of the speed). Heliocentric, not barycentric,
+/// and without the moon's and planets' perturbations: it differs from ERFA's `eraEpv00`
+/// barycentric velocity by about 1e-4 of its 0.0172 au/day (the sun's barycentric motion,
+/// ≈ 13 m/s, and the earth's motion about the earth–moon barycentre, ≈ 12 m/s), i.e. a few
+/// hundredths of an arcsecond of the 20.5″ annual aberration.
+pub fn earth_velocity_au_per_day(epoch: &Epoch) -> Vector3<f64> {
+    let n = days_since_j2000(epoch);
+    let g_rate = 0.985_600_3f64.to_radians();
+    let l_rate = 0.985_647_4f64.to_radians();
+    let g = (357.528 + 0.985_600_3 * n).to_radians();
+    let lambda = sun_ecliptic_longitude_deg(epoch).to_radians();
+    // λ = L + 1.915° sin g + 0.020° sin 2g: the equation of centre's terms in degrees, times
+    // dg/dt in rad/day.
+    let lambda_rate = l_rate + (1.915 * g.cos() + 0.040 * (2.0 * g).cos()).to_radians() * g_rate;
+    let r = sun_distance_au(epoch);
+    let r_rate = (0.016_71 * g.sin() + 0.000_28 * (2.0 * g).sin()) * g_rate;
+    let eps = mean_obliquity_deg(epoch).to_radians();
+    let (sl, cl) = lambda.sin_cos();
+    let (se, ce) = eps.sin_cos();
+    // d/dt of R·(cos λ, sin λ cos ε, sin λ sin ε), then negated (earth = −sun).
+    let sun_rate = Vector3::new(cl, sl * ce, sl * se) * r_rate
+        + Vector3::new(-sl, cl * ce, cl * se) * (r * lambda_rate);
+    -sun_rate
+}

@@ -8,7 +8,8 @@
 //! [`Catalog::prepare`] turns it into a [`PreparedCatalog`] for one run: unit vectors in the mean
 //! equator and equinox of the run's epoch (proper motion, then IAU 1976 precession; spec §2–3),
 //! sorted by magnitude so that a magnitude limit is a prefix. Without an epoch (runs given a sun
-//! longitude) positions are used as printed, as LOOK1 did.
+//! longitude) positions are used as printed, as LOOK1 did. [`Catalog::prepare_apparent`] adds
+//! the annual aberration of the epoch (apparent places, spec §3).
 //!
 //! - [`csv`]: the CSV reader for user catalogs and the 1974 list.
 //! - `binary.rs`: the compact embedded form of the Hipparcos extract.
@@ -16,7 +17,9 @@
 internal_mod!(binary);
 pub mod csv;
 
+use crate::astro::aberration::{SPEED_OF_LIGHT_AU_PER_DAY, aberrate};
 use crate::astro::precession::precession_matrix;
+use crate::astro::sun::earth_velocity_au_per_day;
 use crate::astro::time::{DAYS_PER_JULIAN_YEAR, Epoch, J2000_JD};
 use crate::error::CatalogError;
 use crate::units::RAD_PER_MAS;
@@ -187,6 +190,22 @@ impl Catalog {
     /// Positions for a run at `epoch` (or as printed when `None`), sorted by magnitude. The
     /// prepared catalog shares the catalog (for its star records).
     pub fn prepare(self: &Arc<Self>, epoch: Option<&Epoch>) -> PreparedCatalog {
+        self.prepare_apparent(epoch, false)
+    }
+
+    /// [`Catalog::prepare`], with `apparent_places` (and an epoch) the directions also moved by
+    /// the annual aberration of the epoch: the earth's velocity about the sun
+    /// ([`earth_velocity_au_per_day`], mean equator and equinox of date) applied to the precessed
+    /// direction ([`aberrate`]). Off, or without an epoch, the result is [`Catalog::prepare`]'s,
+    /// bit for bit.
+    pub fn prepare_apparent(
+        self: &Arc<Self>,
+        epoch: Option<&Epoch>,
+        apparent_places: bool,
+    ) -> PreparedCatalog {
+        let beta = epoch
+            .filter(|_| apparent_places)
+            .map(|e| earth_velocity_au_per_day(e) / SPEED_OF_LIGHT_AU_PER_DAY);
         let transform = epoch.map(|e| {
             let jd_tt = e.jd_tt();
             (
@@ -218,6 +237,10 @@ impl Catalog {
             let u = match &transform {
                 None => unit_vector(star.ra_deg, star.dec_deg),
                 Some((years, p)) => p * position_at(star, *years),
+            };
+            let u = match &beta {
+                Some(b) => aberrate(&u, b),
+                None => u,
             };
             prepared.x.push(u.x);
             prepared.y.push(u.y);

@@ -75,6 +75,11 @@ pub struct Scenario {
     /// 0: the first orbit's schedule repeats).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sky_update_orbits: Option<f64>,
+    /// With `epoch_utc`: apparent places — the catalog directions moved by the annual
+    /// aberration of the date, and in the simulation's truth by the spacecraft's orbital
+    /// velocity too (spec §3).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub apparent_places: Option<bool>,
     /// The star catalog.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub catalog: Option<CatalogName>,
@@ -126,6 +131,10 @@ pub struct ResolvedScenario {
         skip_serializing_if = "is_default_sky_update_orbits"
     )]
     pub sky_update_orbits: u32,
+    /// With an epoch: apparent places (annual aberration in the catalog; orbital-velocity
+    /// aberration in the simulation's truth).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub apparent_places: bool,
     /// Obliquity used with a given sun longitude, radians.
     pub obliquity_rad: f64,
     /// The catalog.
@@ -173,6 +182,13 @@ pub const SKY_UPDATE_ORBITS: FieldRule = FieldRule::range(
 )
 .whole();
 
+/// `apparent_places`.
+pub const APPARENT_PLACES: FieldRule = FieldRule::flag(
+    "apparent_places",
+    "false",
+    "only with epoch_utc: star directions with the annual aberration of the date (up to 20.5″), and in the simulation's truth the spacecraft's orbital-velocity aberration (≤ 5″)",
+);
+
 /// `sun_longitude_deg`.
 pub const SUN_LONGITUDE_DEG: FieldRule = FieldRule::range(
     "sun_longitude_deg",
@@ -189,6 +205,7 @@ pub fn all_rules() -> Vec<&'static FieldRule> {
     let mut v: Vec<&'static FieldRule> = orbit::RULES.to_vec();
     v.push(&SUN_LONGITUDE_DEG);
     v.push(&SKY_UPDATE_ORBITS);
+    v.push(&APPARENT_PLACES);
     v.extend_from_slice(tracker::RULES);
     v.extend_from_slice(sightings::RULES);
     v.extend_from_slice(kinds::RULES);
@@ -313,6 +330,7 @@ impl Scenario {
             epoch_utc: None,
             sun_longitude_deg: Some(r.sun_longitude_deg),
             sky_update_orbits: None,
+            apparent_places: None,
             catalog: Some(r.catalog),
             tracker: Some(TrackerInput {
                 boresight: None,
@@ -409,6 +427,10 @@ impl Scenario {
         if let (Some(v), None) = (self.sky_update_orbits, &self.epoch_utc) {
             needs_epoch("sky_update_orbits", json_number(v), &mut errors);
         }
+        if let (Some(v), None) = (self.apparent_places, &self.epoch_utc) {
+            needs_epoch("apparent_places", v.to_string(), &mut errors);
+        }
+        let apparent_places = self.apparent_places.unwrap_or(false);
 
         let catalog = self.catalog.unwrap_or(match fidelity {
             Fidelity::Seed1974 => CatalogName::Seed1974,
@@ -479,6 +501,7 @@ impl Scenario {
                 epoch,
                 sun_longitude_deg,
                 sky_update_orbits,
+                apparent_places,
                 obliquity_rad,
                 catalog,
                 tracker,
@@ -498,6 +521,15 @@ impl Scenario {
 }
 
 impl ResolvedScenario {
+    /// `catalog` prepared for this scenario: at its epoch, with apparent places when chosen
+    /// ([`Catalog::prepare_apparent`](crate::catalog::Catalog::prepare_apparent)).
+    pub fn prepare_catalog(
+        &self,
+        catalog: &std::sync::Arc<crate::catalog::Catalog>,
+    ) -> crate::catalog::PreparedCatalog {
+        catalog.prepare_apparent(self.epoch.as_ref(), self.apparent_places)
+    }
+
     /// Unit vector to the sun in the run's frame (of date with an epoch; J2000 otherwise).
     pub fn sun_direction(&self) -> Vector3<f64> {
         match &self.epoch {

@@ -404,7 +404,7 @@ pub static TRADE_FIELDS: &[TradeField] = &[
         super::SUN_LONGITUDE_DEG,
         "0:330:30",
         true,
-        &["epoch_utc"],
+        &["epoch_utc", "apparent_places"],
         |_, r| num(r.sun_longitude_deg)
     ),
     number_field!(
@@ -1432,13 +1432,16 @@ mod tests {
         assert_eq!(e.errors()[0].field, "tracker.mag_limit");
     }
 
-    /// The table covers every scalar rule of the document; each numeric field's default range
+    /// The table covers every scalar numeric rule of the document; each numeric field's default range
     /// lies within its rule with 2 to 30 values; each choice list is exactly the document's
     /// (the names serde accepts, in its order); the alternatives named exist.
     #[test]
     fn the_field_table_matches_the_document() {
+        // Boolean flags (`apparent_places`) are not trade inputs: a study compares them by
+        // two runs (or `pads diff`).
         let scalar: Vec<&str> = super::super::all_rules()
             .into_iter()
+            .filter(|r| !r.boolean)
             .map(|r| r.field)
             .filter(|f| !f.contains("[]"))
             .collect();
@@ -1470,7 +1473,8 @@ mod tests {
             for r in f.replaces {
                 let p = r.trim_end_matches(".*");
                 assert!(
-                    trade_field(p).is_some() || ["epoch_utc", "orbit", "gyro"].contains(&p),
+                    trade_field(p).is_some()
+                        || ["epoch_utc", "apparent_places", "orbit", "gyro"].contains(&p),
                     "{}: {r}",
                     f.path
                 );

@@ -630,6 +630,7 @@ mod tests {
                 boresight_deg: 0.0,
                 heads: vec![],
             },
+            orbital_aberration: false,
         };
         let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(1);
         let mut truth = truth_model.start(0.0, &mut rng);

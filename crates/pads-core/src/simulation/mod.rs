@@ -468,13 +468,30 @@ fn run_n<const N: usize>(
                 record(ev, false, &truth, &ekf, &mut sums, &mut first);
                 match events[ev].target {
                     Target::Star { direction, .. } => {
-                        let s = Vector3::from(direction);
+                        // With apparent places the tracker sees the star moved by the orbital
+                        // velocity; the estimator applies the same correction to the catalog
+                        // direction from the navigation velocity.
+                        let s = inputs
+                            .truth
+                            .apparent_direction(&Vector3::from(direction), events[ev].t_s);
                         let (eps, gamma) = truth.measure_star(&inputs.truth.tracker, &s, &mut rng);
                         ekf.update_star(&inputs.ekf, &s, eps, gamma);
                     }
                     Target::Head { index } => {
                         let head = &inputs.ekf.heads[index];
-                        let m = truth.measure_head(head, &mut rng);
+                        let mut m = truth.measure_head(head, &mut rng);
+                        if inputs.truth.orbital_aberration {
+                            // The head's solution against the catalog is turned by −ω (its
+                            // field turned by ω = b × β); the estimator turns it back with ω
+                            // from the output's own boresight (equal to 1e-10 rad).
+                            let t_s = events[ev].t_s;
+                            let turn = |m: &nalgebra::UnitQuaternion<f64>, sign: f64| {
+                                let w = inputs.truth.field_rotation(&(m * Vector3::z()), t_s);
+                                nalgebra::UnitQuaternion::from_scaled_axis(w * sign) * m
+                            };
+                            m = turn(&m, -1.0);
+                            m = turn(&m, 1.0);
+                        }
                         ekf.update_head(&inputs.ekf, head, &m);
                     }
                 }

@@ -26,8 +26,16 @@
 //! readout error of the encoder simulator's phase counter ([`crate::encoder::counter`]) on γ.
 //! A fixed head outputs its attitude, the true head attitude (body · tracker misalignment ·
 //! mount) turned by a noise rotation with the head's NEA about its three axes.
+//!
+//! **Apparent places** (`orbital_aberration`): the tracker sees each star displaced by the
+//! spacecraft's orbital velocity β = v/c at the time of the measurement
+//! ([`TruthModel::apparent_direction`]; ≤ 2.1″ at GEO, 5.1″ at 500 km), and a fixed head's
+//! field turned by ω = b × β ([`TruthModel::field_rotation`]), so the head, matching against the
+//! catalog, outputs its attitude turned by −ω. The estimator corrects both from the navigation
+//! velocity (what flight software does; `simulation::run`).
 
 use super::quat::Quat;
+use crate::astro::aberration::{SPEED_OF_LIGHT_KM_S, aberrate};
 use crate::calibration::CalibrationConfig;
 use crate::calibration::model::{ARCSEC_PER_S_PER_PPM_RAD_S, MISALIGNMENT_ELEMENTS};
 use crate::covariance::measurement::HeadFrame;
@@ -165,6 +173,9 @@ pub struct TruthModel {
     pub calibration: Option<CalibrationTruth>,
     /// The tracker.
     pub tracker: TrackerTruth,
+    /// Whether the tracker sees stars displaced by the spacecraft's orbital velocity
+    /// (apparent places; the annual aberration is already in the catalog directions).
+    pub orbital_aberration: bool,
 }
 
 /// The simulated state of one run.
@@ -225,6 +236,33 @@ pub fn rotation_arcsec(v: &Vector3<f64>) -> UnitQuaternion<f64> {
 }
 
 impl TruthModel {
+    /// The spacecraft's velocity over c at `t_s` (orbit angle ω₀t; zero without
+    /// `orbital_aberration`).
+    pub fn velocity_over_c(&self, t_s: f64) -> Vector3<f64> {
+        if self.orbital_aberration {
+            self.orbit.velocity_km_s_at(self.orbit.rate_rad_s() * t_s) / SPEED_OF_LIGHT_KM_S
+        } else {
+            Vector3::zeros()
+        }
+    }
+
+    /// The direction the tracker sees a star of catalog direction `s` in at `t_s`: `s` moved
+    /// by the orbital-velocity aberration when it is on, else `s`.
+    pub fn apparent_direction(&self, s: &Vector3<f64>, t_s: f64) -> Vector3<f64> {
+        if self.orbital_aberration {
+            aberrate(s, &self.velocity_over_c(t_s))
+        } else {
+            *s
+        }
+    }
+
+    /// The rotation ω (inertial, rad) by which the orbital-velocity aberration turns the small
+    /// field around boresight `b` at `t_s`: each star there moves by β − (b·β)b = ω × b, so
+    /// ω = b × β (first order; the field's scale change, ~β·FOV², is below 1e-9 rad).
+    pub fn field_rotation(&self, b: &Vector3<f64>, t_s: f64) -> Vector3<f64> {
+        b.cross(&self.velocity_over_c(t_s))
+    }
+
     /// The manoeuvre under way at `t_s` (strictly inside it), with its turned angle.
     fn maneuver_at(&self, t_s: f64) -> Option<(&TrueManeuver, f64)> {
         self.maneuvers
@@ -439,6 +477,42 @@ mod tests {
                 boresight_deg: -90.0,
                 heads: vec![],
             },
+            orbital_aberration: false,
+        }
+    }
+
+    /// The orbital-velocity aberration of the truth: off, the catalog direction; on, the
+    /// direction moved toward the velocity by |β| sin θ (first order; exact formula differs by
+    /// ~β² = 7e-10 rad), |β| = √(μ/r)/c — 2.1″ at GEO, 5.2″ at 500 km — and the velocity turns
+    /// with the orbit (the displacement of a fixed star changes over it).
+    #[test]
+    fn orbital_aberration_moves_stars_toward_the_velocity() {
+        for (orbit, beta_arcsec) in [
+            (Orbit::geo(), 2.11),
+            (Orbit::circular(6_878.137, 97.4, 0.0), 5.24),
+        ] {
+            let mut m = model(orbit, GyroModel::new(0.0, 0.0), vec![]);
+            let s = Vector3::new(0.3, -0.5, 0.8).normalize();
+            assert_eq!(m.apparent_direction(&s, 100.0), s);
+            m.orbital_aberration = true;
+            let beta = m.velocity_over_c(100.0);
+            assert!((beta.norm() * ARCSEC_PER_RAD - beta_arcsec).abs() < 0.01);
+            let p = m.apparent_direction(&s, 100.0);
+            let sin_theta = s.cross(&beta.normalize()).norm();
+            let moved = s.cross(&p).norm() * ARCSEC_PER_RAD;
+            assert!(
+                (moved - beta.norm() * sin_theta * ARCSEC_PER_RAD).abs() < 1e-3,
+                "{moved}"
+            );
+            // Toward the apex.
+            assert!(p.dot(&beta) > s.dot(&beta));
+            // Half an orbit later the velocity is reversed.
+            let half = orbit.period_s() / 2.0;
+            assert!((m.velocity_over_c(100.0 + half) + beta).norm() < 1e-12);
+            // The field rotation turns the boresight by the same displacement.
+            let w = m.field_rotation(&s, 100.0);
+            let turned = s + w.cross(&s);
+            assert!((turned.normalize() - p).norm() < 1e-9);
         }
     }
 
