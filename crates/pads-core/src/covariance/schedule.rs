@@ -108,6 +108,11 @@ pub struct Schedule {
     pub source: ScheduleSource,
 }
 
+/// Magnitude grid of the cuts the two-axis `best_conditioned` policy also evaluates.
+pub const SELECTION_GRID_MAG: f64 = 0.5;
+/// Most cuts evaluated (the whole set included).
+pub const MAX_SELECTION_CUTS: usize = 24;
+
 impl Schedule {
     /// The sightings of one availability run, in orbit-angle order, repeated every orbit.
     pub fn from_availability(result: &AvailabilityResult) -> Self {
@@ -200,7 +205,11 @@ impl Schedule {
     /// policy picks. `brightest` takes the first (brightest) candidate; `best_conditioned`
     /// the one whose update most reduces the attitude covariance trace, chosen greedily by the
     /// corrected recursion run from P₀ over two periods, the second period's choices forming
-    /// the repeated schedule (so they are made from a near-steady covariance, not from P₀).
+    /// the repeated schedule (so they are made from a near-steady covariance, not from P₀) —
+    /// for the whole candidate set and for each magnitude cut on a [`SELECTION_GRID_MAG`] grid
+    /// below its faintest candidate, keeping the schedule whose covariance run has the smallest
+    /// RSS of the time-averaged σ. So raising the magnitude limit from one grid value to
+    /// another never makes that σ worse (a greedy choice alone could).
     pub fn from_two_axis_slots(
         orbit: &Orbit,
         selection: SelectionPolicy,
@@ -225,38 +234,93 @@ impl Schedule {
             SelectionPolicy::BestConditioned => {
                 let model = &covariance.tracker;
                 let d = super::dynamics_of(covariance, super::dynamics::PHYSICAL_COUPLING_SIGN);
-                let mut p = super::initial_covariance(&covariance.filter);
-                let mut t_prev = 0.0;
-                let mut chosen = Vec::new();
-                for pass in 0..2 {
-                    for slot in slots.iter().filter(|s| !s.candidates.is_empty()) {
-                        let t = pass as f64 * period_s + slot.t_s;
-                        engine::propagate(
-                            &mut p,
-                            &d.transition(t - t_prev),
-                            &d.process_noise(t - t_prev),
-                        );
-                        t_prev = t;
-                        let mut best: Option<(f64, engine::Cov, &two_axis::Candidate)> = None;
-                        for c in &slot.candidates {
-                            let mut trial = p;
-                            for row in &model.rows(&sighting(slot, c)) {
-                                engine::joseph_update(&mut trial, row);
+                // The greedy choice among the candidates of magnitude ≤ `cut`.
+                let greedy = |cut: f64| {
+                    let mut p = super::initial_covariance(&covariance.filter);
+                    let mut t_prev = 0.0;
+                    let mut chosen = Vec::new();
+                    for pass in 0..2 {
+                        for slot in slots.iter() {
+                            if !slot.candidates.iter().any(|c| c.mag <= cut) {
+                                continue;
                             }
-                            let trace = trial[0][0] + trial[2][2] + trial[4][4];
-                            if best.as_ref().is_none_or(|b| trace < b.0) {
-                                best = Some((trace, trial, c));
+                            let t = pass as f64 * period_s + slot.t_s;
+                            engine::propagate(
+                                &mut p,
+                                &d.transition(t - t_prev),
+                                &d.process_noise(t - t_prev),
+                            );
+                            t_prev = t;
+                            let mut best: Option<(f64, engine::Cov, &two_axis::Candidate)> = None;
+                            for c in slot.candidates.iter().filter(|c| c.mag <= cut) {
+                                let mut trial = p;
+                                for row in &model.rows(&sighting(slot, c)) {
+                                    engine::joseph_update(&mut trial, row);
+                                }
+                                let trace = trial[0][0] + trial[2][2] + trial[4][4];
+                                if best.as_ref().is_none_or(|b| trace < b.0) {
+                                    best = Some((trace, trial, c));
+                                }
                             }
-                        }
-                        if let Some((_, trial, c)) = best {
-                            p = trial;
-                            if pass == 1 {
-                                chosen.push(sighting(slot, c));
+                            if let Some((_, trial, c)) = best {
+                                p = trial;
+                                if pass == 1 {
+                                    chosen.push(sighting(slot, c));
+                                }
                             }
                         }
                     }
+                    chosen
+                };
+                // Monotone in the candidate set: the greedy schedule of every magnitude cut on
+                // a fixed grid below the faintest candidate is kept as an alternative (those
+                // cuts see the same candidates whatever the limit above them), and the one
+                // with the smallest RSS of the time-averaged σ of the covariance run wins. A
+                // limit raised from one grid value to another thus never does worse.
+                let mags = slots
+                    .iter()
+                    .flat_map(|s| s.candidates.iter().map(|c| c.mag));
+                let (lo, hi) = mags.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), m| {
+                    (a.min(m), b.max(m))
+                });
+                let mut cuts = vec![f64::INFINITY];
+                if hi.is_finite() {
+                    let mut g = (hi / SELECTION_GRID_MAG).ceil() * SELECTION_GRID_MAG;
+                    if g >= hi {
+                        g -= SELECTION_GRID_MAG;
+                    }
+                    while g >= lo && cuts.len() < MAX_SELECTION_CUTS {
+                        cuts.push(g);
+                        g -= SELECTION_GRID_MAG;
+                    }
                 }
-                chosen
+                let score = |sightings: &[ScheduledSighting]| {
+                    let schedule = Schedule {
+                        period_s,
+                        sightings: sightings.to_vec(),
+                        source: ScheduleSource::Availability,
+                    };
+                    let options = super::RunOptions {
+                        dense_points: 0,
+                        ..super::RunOptions::default()
+                    };
+                    super::run_with(covariance, &schedule, &options).map_or(f64::INFINITY, |r| {
+                        r.mean_sigma_arcsec.iter().map(|x| x * x).sum::<f64>()
+                    })
+                };
+                if cuts.len() == 1 {
+                    greedy(f64::INFINITY)
+                } else {
+                    let mut best: Option<(f64, Vec<ScheduledSighting>)> = None;
+                    for cut in cuts {
+                        let chosen = greedy(cut);
+                        let sc = score(&chosen);
+                        if best.as_ref().is_none_or(|b| sc < b.0) {
+                            best = Some((sc, chosen));
+                        }
+                    }
+                    best.map(|b| b.1).unwrap_or_default()
+                }
             }
         };
         Self {
