@@ -23,10 +23,14 @@ import { initDocumentIo } from './document-io.js';
 import { initEncoder } from './encoder.js';
 import { engine, errorText } from './engine.js';
 import { initMonteCarlo, montecarloScenarioDrawn } from './montecarlo.js';
+import { initPins, restorePins } from './pins.js';
 import { initSightings } from './sightings.js';
 import { state } from './state.js';
 import { attachStorage, restore, save } from './storage.js';
 import { initSweep } from './sweep.js';
+import { initTrade } from './trade-view.js';
+import { initInteractive } from './interactive.js';
+import { initTrackers } from './trackers.js';
 import { $ } from './tables.js';
 import { invalidateAll, redraw, runPass, setHooks, submit } from './views.js';
 
@@ -111,7 +115,8 @@ async function main() {
     ['rules', 'inputLimits', 'presets', 'gyroPresets', 'encoderRules', 'defaultScenario'].map((m) => engine.call(m, [])),
   );
   const engineReadyMs = performance.now();
-  decorateControls(new Map(rules.map((/** @type {{field: string}} */ r) => [r.field, r])));
+  const ruleMap = new Map(rules.map((/** @type {{field: string}} */ r) => [r.field, r]));
+  decorateControls(ruleMap);
   fillGyroPresets(gyros);
   initDocumentIo(presets, limits, loadDocument);
   attachCatalog(limits, () => { invalidateAll(); writeControls(); submit(); });
@@ -119,16 +124,21 @@ async function main() {
   const restored = await restore();
   state.scenario = restored.scenario || defaultDoc;
   state.lastValid = restored.lastValid || null;
+  await restorePins();
   writeControls();
   // The views, cheap ones first (the order they are drawn in when all are in view).
   initAvailability();
   initCovariance();
   initBudget();
+  initPins(loadDocument);
   initFidelityComparison();
   initSightings();
   initSweep();
+  initTrade(loadDocument);
   initCompare();
   initMonteCarlo();
+  initTrackers(ruleMap);
+  initInteractive();
   wireChartDownloads();
   setViewHooks();
   // Show the last valid result first (what was on screen), then the document's own state.

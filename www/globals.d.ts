@@ -7,4 +7,7 @@ interface Window {
   padsEncoderState: typeof import('./encoder.js').encoderState;
   padsLoad: Record<string, number>;
   padsLongTasks: { start: number; duration: number }[];
+  padsPins: typeof import('./pins.js').pins;
+  padsTrade: Record<string, any>;
+  padsInteractive: Map<string, any>;
 }

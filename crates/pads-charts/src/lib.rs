@@ -21,8 +21,14 @@
 //! - [`compare`]: tracker kinds compared on one scenario, mean σ per axis as grouped bars.
 //! - [`montecarlo`]: a Monte-Carlo check, sample RMS against covariance σ per axis and the NEES
 //!   against its χ² interval.
+//! - [`budget`]: the error budget's total per axis against the goal, pinned designs beside it.
+//! - [`overlay`]: pinned designs drawn over the attitude, gap and gyro charts.
+//! - [`kinds`]: the fixed heads' outage timeline by cause with the stars in each field, and the
+//!   two-axis gimbal's chosen star per update with its gimbal angles.
 //! - [`trade`]: a trade study — a metric against one input (lines per axis, the goal, the
 //!   current design), or a heat map over two (the pass/fail boundary), small multiples for three.
+//! - [`mount`]: the mounting map — a fixed head's available fraction at every body direction
+//!   (Hammer–Aitoff), with the reference directions and the current heads.
 //!
 //! Text is laid out with fixed metrics ([`backend`]), so the same inputs give byte-identical SVG
 //! natively (CLI, tests) and in WebAssembly (page, Web Worker); tick values and labels are exact
@@ -35,13 +41,17 @@
 
 pub mod attitude;
 pub mod backend;
+pub mod budget;
 pub mod celestial;
 pub mod compare;
 pub mod encoder;
 pub mod gaps;
 pub mod gyro;
+pub mod kinds;
 pub mod layout;
 pub mod montecarlo;
+pub mod mount;
+pub mod overlay;
 pub mod pick;
 mod plot;
 pub mod sky;
@@ -254,11 +264,19 @@ pub enum ChartKind {
     EncoderError,
     /// [`trade`] studies.
     Trade,
+    /// [`kinds`]: the fixed heads' outage timeline.
+    Heads,
+    /// [`kinds`]: the two-axis gimbal's chosen stars.
+    TwoAxis,
+    /// [`mount`]ing maps.
+    MountMap,
+    /// [`budget`] totals per axis (with pinned designs).
+    Budget,
 }
 
 impl ChartKind {
     /// Every chart.
-    pub const ALL: [ChartKind; 11] = [
+    pub const ALL: [ChartKind; 15] = [
         Self::Sky,
         Self::Celestial,
         Self::Gaps,
@@ -270,6 +288,10 @@ impl ChartKind {
         Self::EncoderHistogram,
         Self::EncoderError,
         Self::Trade,
+        Self::Heads,
+        Self::TwoAxis,
+        Self::MountMap,
+        Self::Budget,
     ];
 
     /// The name ("sky", "encoder-histogram", …).
@@ -286,6 +308,10 @@ impl ChartKind {
             Self::EncoderHistogram => "encoder-histogram",
             Self::EncoderError => "encoder-error",
             Self::Trade => "trade",
+            Self::Heads => "heads",
+            Self::TwoAxis => "two-axis",
+            Self::MountMap => "mount-map",
+            Self::Budget => "budget",
         }
     }
 
@@ -314,6 +340,9 @@ impl ChartKind {
             Self::Sweep | Self::Compare => 0.5,
             Self::Montecarlo | Self::EncoderHistogram | Self::EncoderError => 0.5625,
             Self::Trade => 0.6,
+            Self::Heads | Self::TwoAxis => 0.55,
+            Self::MountMap => 0.58,
+            Self::Budget => 0.45,
         }
     }
 
@@ -331,6 +360,10 @@ impl ChartKind {
             Self::EncoderHistogram => encoder::sample_histogram_spec(),
             Self::EncoderError => encoder::sample_error_spec(),
             Self::Trade => trade::sample_spec(),
+            Self::Heads => kinds::sample_heads_spec(),
+            Self::TwoAxis => kinds::sample_two_axis_spec(),
+            Self::MountMap => mount::sample_spec(),
+            Self::Budget => budget::sample_spec(),
         }
     }
 }
@@ -340,10 +373,29 @@ impl ChartKind {
 /// plots cramped (each plot keeps its minimum height, a map its shape). Always within
 /// [`HEIGHT_RULE`]; the page and the CLI size charts with it.
 pub fn size_for_width(kind: ChartKind, width_px: f64) -> Result<ChartSize, ChartError> {
+    size_for_width_with_overlays(kind, width_px, 0)
+}
+
+/// [`size_for_width`] for a chart with `overlays` pinned designs drawn over it
+/// ([`overlay`]): their legend entries (labelled as the page labels them) may take more legend
+/// rows, so the chart may be taller. No overlays: [`size_for_width`].
+pub fn size_for_width_with_overlays(
+    kind: ChartKind,
+    width_px: f64,
+    overlays: usize,
+) -> Result<ChartSize, ChartError> {
     let w = WIDTH_RULE.check(width_px).map_err(ChartError::Size)?;
     let wi = w as i32;
     let by_aspect = (kind.aspect() * w).round() as i32;
-    let needed = layout::required_height_px(&kind.sample_spec(wi), wi);
+    let mut spec = kind.sample_spec(wi);
+    if let Some(layout::Block::Legend(entries)) = spec
+        .blocks
+        .iter_mut()
+        .find(|b| matches!(b, layout::Block::Legend(_)))
+    {
+        entries.extend(overlay::sample_entries(overlays));
+    }
+    let needed = layout::required_height_px(&spec, wi);
     let h = by_aspect
         .max(needed)
         .clamp(HEIGHT_RULE.min as i32, HEIGHT_RULE.max as i32);

@@ -221,6 +221,46 @@ pub fn parse(text: &str) -> Result<Scenario, ApiError> {
     Ok(Scenario::from_json(text)?)
 }
 
+/// The plan, points, options and size of a trade chart, from the arguments of the API's trade
+/// chart methods.
+fn trade_chart_inputs(
+    definition_text: &str,
+    points_text: &str,
+    options_text: &str,
+    width: f64,
+    height: f64,
+) -> Result<
+    (
+        TradePlan,
+        Vec<pads_charts::trade::ChartPoint>,
+        pads_charts::trade::TradeChartOptions,
+        ChartSize,
+    ),
+    ApiError,
+> {
+    let size = ChartSize::new(width, height)?;
+    let study = TradeStudy::new(&parse_trade(definition_text)?)?;
+    let points: Vec<pads_charts::trade::ChartPoint> =
+        serde_json::from_str(points_text).map_err(|e| {
+            ApiError::Argument(ScenarioError::new(
+                "points",
+                "",
+                "the points trade() returned (index, values, metrics or error)",
+                e.to_string(),
+            ))
+        })?;
+    let options: pads_charts::trade::TradeChartOptions = serde_json::from_str(options_text)
+        .map_err(|e| {
+            ApiError::Argument(ScenarioError::new(
+                "options",
+                options_text.chars().take(60).collect::<String>(),
+                "{\"metric\": name, \"component\"?: \"roll\" | \"pitch\" | \"yaw\" | \"max\"}",
+                e.to_string(),
+            ))
+        })?;
+    Ok((study.plan(), points, options, size))
+}
+
 /// Parses a trade definition from JSON text, within the size and depth limits.
 pub fn parse_trade(text: &str) -> Result<TradeDefinition, ApiError> {
     check_scenario_text(text)?;
@@ -436,32 +476,29 @@ impl Pads {
         width: f64,
         height: f64,
     ) -> Result<String, ApiError> {
-        let size = ChartSize::new(width, height)?;
-        let study = TradeStudy::new(&parse_trade(definition_text)?)?;
-        let points: Vec<pads_charts::trade::ChartPoint> = serde_json::from_str(points_text)
-            .map_err(|e| {
-                ApiError::Argument(ScenarioError::new(
-                    "points",
-                    "",
-                    "the points trade() returned (index, values, metrics or error)",
-                    e.to_string(),
-                ))
-            })?;
-        let options: pads_charts::trade::TradeChartOptions = serde_json::from_str(options_text)
-            .map_err(|e| {
-                ApiError::Argument(ScenarioError::new(
-                    "options",
-                    options_text.chars().take(60).collect::<String>(),
-                    "{\"metric\": name, \"component\"?: \"roll\" | \"pitch\" | \"yaw\" | \"max\"}",
-                    e.to_string(),
-                ))
-            })?;
-        Ok(pads_charts::trade::trade_chart_svg(
-            &study.plan(),
-            &points,
-            &options,
-            size,
-        )?)
+        let (plan, points, options, size) =
+            trade_chart_inputs(definition_text, points_text, options_text, width, height)?;
+        Ok(pads_charts::trade::TradeChart::new(&plan, &points, &options, size)?.svg()?)
+    }
+
+    /// The design point under the cursor at (`x_px`, `y_px`) on the chart `trade_chart_svg`
+    /// draws from the same arguments: its index, inputs and every metric (or its error); `None`
+    /// outside the plots.
+    #[allow(clippy::too_many_arguments)]
+    pub fn trade_chart_pick(
+        &self,
+        definition_text: &str,
+        points_text: &str,
+        options_text: &str,
+        width: f64,
+        height: f64,
+        x_px: f64,
+        y_px: f64,
+    ) -> Result<Option<pads_charts::trade::TradeReadout>, ApiError> {
+        let (plan, points, options, size) =
+            trade_chart_inputs(definition_text, points_text, options_text, width, height)?;
+        let chart = pads_charts::trade::TradeChart::new(&plan, &points, &options, size)?;
+        Ok(chart.pick(x_px, y_px))
     }
 
     // ---- charts (SVG text) ----
@@ -587,6 +624,309 @@ impl Pads {
         let size = ChartSize::new(width, height)?;
         let r = self.encoder(text)?;
         Ok(pads_charts::encoder::encoder_error_curve_svg(&r, size)?)
+    }
+}
+
+// ---- pinned designs drawn over the charts (the page's "Pin as baseline") ----
+
+/// Most pinned designs drawn over one chart (the page's limit).
+pub const MAX_PINS: usize = pads_charts::overlay::MAX_OVERLAYS;
+/// Longest label of a pinned design, characters.
+pub const MAX_PIN_LABEL_CHARS: usize = 80;
+
+/// A pinned design: its label (legend text) and its scenario document.
+#[derive(Debug, Clone, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PinnedDesign {
+    /// The label drawn in the chart's legend.
+    pub label: String,
+    /// The design's scenario document.
+    pub scenario: serde_json::Value,
+}
+
+/// Parses `pins_text` (a JSON array of `{label, scenario}`, at most [`MAX_PINS`]); empty text
+/// is no pins. Errors name `pins`, `pins[i].label` or `pins[i].scenario`.
+pub fn parse_pins(pins_text: &str) -> Result<Vec<PinnedDesign>, ApiError> {
+    if pins_text.trim().is_empty() {
+        return Ok(vec![]);
+    }
+    check_scenario_text(pins_text)?;
+    let pins: Vec<PinnedDesign> = serde_json::from_str(pins_text).map_err(|e| {
+        ApiError::Argument(ScenarioError::new(
+            "pins",
+            pins_text.chars().take(60).collect::<String>(),
+            "[{\"label\": text, \"scenario\": a scenario document}, …]",
+            e.to_string(),
+        ))
+    })?;
+    if pins.len() > MAX_PINS {
+        return Err(ApiError::Argument(ScenarioError::new(
+            "pins",
+            format!("{} designs", pins.len()),
+            format!("at most {MAX_PINS}"),
+            "too many pinned designs",
+        )));
+    }
+    for (i, p) in pins.iter().enumerate() {
+        let n = p.label.chars().count();
+        if n == 0 || n > MAX_PIN_LABEL_CHARS {
+            return Err(ApiError::Argument(ScenarioError::new(
+                format!("pins[{i}].label"),
+                format!("{n} characters"),
+                format!("1 to {MAX_PIN_LABEL_CHARS} characters"),
+                "label of a pinned design",
+            )));
+        }
+    }
+    Ok(pins)
+}
+
+impl Pads {
+    /// The analyses of pinned designs (cached like any scenario's), with their labels. A
+    /// pinned design that does not validate is an error naming `pins[i].scenario`.
+    fn pinned(&self, pins_text: &str) -> Result<Vec<(String, Rc<Analysis>)>, ApiError> {
+        parse_pins(pins_text)?
+            .into_iter()
+            .enumerate()
+            .map(|(i, p)| {
+                let a = self.analysis(&p.scenario.to_string()).map_err(|e| {
+                    let first = e.field_errors().into_iter().next();
+                    ApiError::Argument(ScenarioError::new(
+                        format!("pins[{i}].scenario"),
+                        first.as_ref().map_or(String::new(), |f| f.field.clone()),
+                        "a valid scenario",
+                        e.to_string(),
+                    ))
+                })?;
+                Ok((p.label, a))
+            })
+            .collect()
+    }
+
+    /// The attitude-history chart with the pinned designs' RSS σ(t) dashed over it
+    /// (`pins_text`: see [`parse_pins`]; no pins: [`Pads::attitude_history_svg`]).
+    pub fn attitude_history_overlay_svg(
+        &self,
+        text: &str,
+        pins_text: &str,
+        width: f64,
+        height: f64,
+    ) -> Result<String, ApiError> {
+        let size = ChartSize::new(width, height)?;
+        let a = self.analysis(text)?;
+        let c = a.covariance()?;
+        let overlays = self
+            .pinned(pins_text)?
+            .iter()
+            .map(|(label, p)| {
+                let pc = p.covariance()?;
+                Ok(pads_charts::attitude::covariance_overlay(label, &pc)?)
+            })
+            .collect::<Result<Vec<_>, ApiError>>()?;
+        Ok(pads_charts::attitude::covariance_history_overlay_svg(
+            &a.resolved,
+            &c,
+            &overlays,
+            size,
+        )?)
+    }
+
+    /// The gap chart with the pinned designs' sightings and gap histograms over it.
+    pub fn gap_chart_overlay_svg(
+        &self,
+        text: &str,
+        pins_text: &str,
+        width: f64,
+        height: f64,
+    ) -> Result<String, ApiError> {
+        let size = ChartSize::new(width, height)?;
+        let a = self.analysis(text)?;
+        let pinned = self.pinned(pins_text)?;
+        let overlays: Vec<pads_charts::gaps::GapOverlay<'_>> = pinned
+            .iter()
+            .map(|(label, p)| pads_charts::gaps::GapOverlay {
+                label,
+                result: &p.availability,
+            })
+            .collect();
+        Ok(pads_charts::gaps::gap_chart_overlay_svg(
+            &a.availability,
+            &a.resolved.tracker,
+            &overlays,
+            size,
+        )?)
+    }
+
+    /// The budget total per axis against the goal as bars, the pinned designs' beside it.
+    pub fn budget_chart_svg(
+        &self,
+        text: &str,
+        pins_text: &str,
+        width: f64,
+        height: f64,
+    ) -> Result<String, ApiError> {
+        let size = ChartSize::new(width, height)?;
+        let b = self.budget(text)?;
+        let pinned = self.pinned(pins_text)?;
+        let totals = pinned
+            .iter()
+            .map(|(_, p)| Ok(p.budget()?.total_arcsec))
+            .collect::<Result<Vec<_>, ApiError>>()?;
+        let overlays: Vec<pads_charts::budget::BudgetOverlay<'_>> = pinned
+            .iter()
+            .zip(totals)
+            .map(
+                |((label, _), total_arcsec)| pads_charts::budget::BudgetOverlay {
+                    label,
+                    total_arcsec,
+                },
+            )
+            .collect();
+        Ok(pads_charts::budget::budget_chart_svg(&b, &overlays, size)?)
+    }
+
+    /// The gyro chart with the pinned designs' gyro curves dashed over it.
+    pub fn gyro_curve_overlay_svg(
+        &self,
+        text: &str,
+        pins_text: &str,
+        width: f64,
+        height: f64,
+    ) -> Result<String, ApiError> {
+        let size = ChartSize::new(width, height)?;
+        let r = parse(text)?.resolve()?;
+        let pinned = self.pinned(pins_text)?;
+        let overlays: Vec<pads_charts::gyro::GyroOverlay<'_>> = pinned
+            .iter()
+            .map(|(label, p)| pads_charts::gyro::GyroOverlay {
+                label,
+                model: &p.resolved.gyro,
+            })
+            .collect();
+        Ok(pads_charts::gyro::gyro_model_overlay_svg(
+            &r.gyro, &overlays, size,
+        )?)
+    }
+}
+
+/// Pinned designs over the charts, compared with the charts without them and with the pinned
+/// designs' own analyses (exact: the same engine, the same numbers).
+#[cfg(test)]
+mod pin_tests {
+    use super::*;
+
+    const OTHER: &str = r#"{"tracker": {"mag_limit": 3.0}}"#;
+
+    fn pins(n: usize) -> String {
+        let one = format!(r#"{{"label": "pin B", "scenario": {OTHER}}}"#);
+        format!("[{}]", vec![one; n].join(","))
+    }
+
+    /// No pins: every overlay method draws exactly the plain chart (byte-identical SVG).
+    #[test]
+    fn no_pins_is_the_plain_chart() {
+        let e = Pads::new();
+        for pins in ["", "[]"] {
+            assert_eq!(
+                e.attitude_history_overlay_svg("", pins, 800.0, 450.0)
+                    .unwrap(),
+                e.attitude_history_svg("", 800.0, 450.0).unwrap()
+            );
+            assert_eq!(
+                e.gap_chart_overlay_svg("", pins, 800.0, 450.0).unwrap(),
+                e.gap_chart_svg("", 800.0, 450.0).unwrap()
+            );
+            assert_eq!(
+                e.gyro_curve_overlay_svg("", pins, 800.0, 450.0).unwrap(),
+                e.gyro_curve_svg("", 800.0, 450.0).unwrap()
+            );
+        }
+    }
+
+    /// One pin: each chart names it in its legend, in the overlay colour (the gap chart with
+    /// the pinned design's own sighting count and largest gap), and differs from the plain
+    /// chart; the pinned design's rings on the gap chart are as many as its sightings inside
+    /// the plot (at most all of them).
+    #[test]
+    fn one_pin_is_drawn_with_its_legend() {
+        let e = Pads::new();
+        let p = pins(1);
+        let grey = r##"stroke="#606060""##;
+        let att = e
+            .attitude_history_overlay_svg("", &p, 800.0, 450.0)
+            .unwrap();
+        assert!(att.contains("pin B (RSS)"));
+        assert!(att.matches(grey).count() > 10, "dashes drawn");
+        let b = e.analysis(OTHER).unwrap();
+        let legend = format!(
+            "pin B: {} sightings, largest gap {:.2}°",
+            b.availability.sightings.len(),
+            b.availability.gaps.max_deg
+        );
+        let gaps = e.gap_chart_overlay_svg("", &p, 800.0, 450.0).unwrap();
+        assert!(gaps.contains(&legend), "{legend}");
+        // Data rings are 1 px wide (the legend's swatch ring is 2 px).
+        let ring = format!(r#"fill="none" {grey} stroke-width="1"/>"#);
+        let rings = gaps
+            .split("<circle")
+            .skip(1)
+            .filter(|c| {
+                c.split("/>")
+                    .next()
+                    .is_some_and(|e| format!("{e}/>").contains(&ring))
+            })
+            .count();
+        assert!(
+            rings >= 1 && rings <= b.availability.sightings.len(),
+            "{rings} {legend}"
+        );
+        // Its histogram: one outlined bin per non-empty bin of the pinned design.
+        let bins = b
+            .availability
+            .gaps
+            .histogram
+            .iter()
+            .filter(|x| x.count > 0)
+            .count();
+        let outlines = gaps
+            .split("<rect")
+            .skip(1)
+            .filter(|c| c.split("/>").next().is_some_and(|e| e.contains(grey)))
+            .count();
+        assert_eq!(outlines, bins);
+        let bars = e.budget_chart_svg("", &p, 800.0, 400.0).unwrap();
+        assert!(bars.contains("pin B"), "budget legend");
+        assert!(e.budget_chart_svg("", &pins(5), 800.0, 400.0).is_err());
+        let gyro = e.gyro_curve_overlay_svg("", &p, 800.0, 450.0).unwrap();
+        assert!(gyro.contains(">pin B<") || gyro.contains("pin B"));
+        assert_ne!(gyro, e.gyro_curve_svg("", 800.0, 450.0).unwrap());
+    }
+
+    /// Bounds and errors: a 5th pin, an empty label, an invalid pinned scenario, unreadable
+    /// pins — each an error naming its field, never a panic.
+    #[test]
+    fn bad_pins_are_errors_naming_the_field() {
+        let e = Pads::new();
+        let field = |r: Result<String, ApiError>| r.unwrap_err().field_errors()[0].field.clone();
+        assert_eq!(
+            field(e.gyro_curve_overlay_svg("", &pins(5), 800.0, 450.0)),
+            "pins"
+        );
+        assert!(e.gyro_curve_overlay_svg("", &pins(4), 800.0, 450.0).is_ok());
+        let empty = r#"[{"label": "", "scenario": {}}]"#;
+        assert_eq!(
+            field(e.gap_chart_overlay_svg("", empty, 800.0, 450.0)),
+            "pins[0].label"
+        );
+        let bad = r#"[{"label": "x", "scenario": {"tracker": {"mag_limit": -40}}}]"#;
+        assert_eq!(
+            field(e.attitude_history_overlay_svg("", bad, 800.0, 450.0)),
+            "pins[0].scenario"
+        );
+        assert_eq!(
+            field(e.gap_chart_overlay_svg("", "{", 800.0, 450.0)),
+            "pins"
+        );
     }
 }
 
@@ -962,6 +1302,30 @@ mod tests {
             )
             .unwrap()
         );
+        // The pick at a computed point's drawn centre is that point, metrics as computed; at a
+        // point not computed yet "pending"; outside the plots null.
+        let options = r#"{"metric": "budget_total_arcsec"}"#;
+        let pick = |x: f64, y: f64| {
+            e.trade_chart_pick(STUDY, &points, options, 800.0, 450.0, x, y)
+                .unwrap()
+        };
+        let chart = pads_charts::trade::TradeChart::new(
+            &plan,
+            &chart_points,
+            &serde_json::from_str(options).unwrap(),
+            ChartSize::new(800.0, 450.0).unwrap(),
+        )
+        .unwrap();
+        for i in 0..6 {
+            let at = chart.readout("map-0", i);
+            let r = pick(at.x_px, at.y_px).unwrap();
+            assert_eq!(r.index, i);
+            match chart_points.get(i) {
+                Some(p) => assert_eq!(r.metrics.as_ref(), p.metrics.as_ref()),
+                None => assert_eq!(r.status, "pending"),
+            }
+        }
+        assert!(pick(1.0, 1.0).is_none());
     }
 
     /// Errors: a definition's (the field named), a range outside the study, a bad index, a

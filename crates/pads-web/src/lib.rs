@@ -17,6 +17,7 @@
 //! TypeScript declarations of the shapes: `src/pads.d.ts`, emitted into `pads_web.d.ts`.
 
 pub mod api;
+pub mod charts;
 pub mod presets;
 
 use api::ApiError;
@@ -470,6 +471,66 @@ impl Pads {
         call_plain(|| self.inner.trade_chart_svg(&d, &p, &o, width, height))
     }
 
+    /// The design point under the cursor at (`x`, `y`) pixels of the chart `tradeChartSvg`
+    /// draws from the same arguments: `{panel, index, inputs, status, metrics, error, x_px,
+    /// y_px}` (every metric of the point, or its error), or `null` outside the plots.
+    #[allow(clippy::too_many_arguments)]
+    #[wasm_bindgen(js_name = tradeChartPick, unchecked_return_type = "TradeReadout | null")]
+    pub fn trade_chart_pick(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "TradeDefinition | string")] definition: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "TradePoint[] | string")] points: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "TradeChartOptions | string")] options: JsValue,
+        width: f64,
+        height: f64,
+        x: f64,
+        y: f64,
+    ) -> Result<JsValue, JsValue> {
+        call(|| {
+            let d = scenario_text(&definition)?;
+            let p = scenario_text(&points)?;
+            let o = scenario_text(&options)?;
+            Ok(Box::new(
+                self.inner
+                    .trade_chart_pick(&d, &p, &o, width, height, x, y)?,
+            ))
+        })
+    }
+
+    /// The chart `name` ("sky", "celestial", "gaps", "attitude", "gyro", "sweep", "compare",
+    /// "montecarlo", "heads", "two-axis") of a scenario in a view `{width, height, x_min?,
+    /// x_max?, days?, runs?, seed?}` (an x range zooms attitude, gaps, sweep, heads and
+    /// two-axis): `{svg, layout}`, the layout giving each plot's rectangle and axis mappings.
+    #[wasm_bindgen(unchecked_return_type = "ChartDrawing")]
+    pub fn chart(
+        &self,
+        name: &str,
+        #[wasm_bindgen(unchecked_param_type = "Scenario | string")] scenario: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "ChartViewSpec | string")] view: JsValue,
+    ) -> Result<JsValue, JsValue> {
+        call(|| {
+            let (s, v) = (scenario_text(&scenario)?, scenario_text(&view)?);
+            Ok(Box::new(self.inner.chart(name, &s, &v)?))
+        })
+    }
+
+    /// What the chart `name` in `view` shows at pixel (`x_px`, `y_px`) of the chart (its
+    /// `pick`): the readout object of that chart, or `null` outside its plots.
+    #[wasm_bindgen(js_name = pickChart, unchecked_return_type = "ChartReadout | null")]
+    pub fn pick_chart(
+        &self,
+        name: &str,
+        #[wasm_bindgen(unchecked_param_type = "Scenario | string")] scenario: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "ChartViewSpec | string")] view: JsValue,
+        x_px: f64,
+        y_px: f64,
+    ) -> Result<JsValue, JsValue> {
+        call(|| {
+            let (s, v) = (scenario_text(&scenario)?, scenario_text(&view)?);
+            Ok(Box::new(self.inner.pick_chart(name, &s, &v, x_px, y_px)?))
+        })
+    }
+
     /// The sky map as SVG, `width` × `height` pixels.
     #[wasm_bindgen(js_name = skyMapSvg)]
     pub fn sky_map_svg(
@@ -584,5 +645,69 @@ impl Pads {
     ) -> Result<String, JsValue> {
         let text = scenario_text(&config)?;
         call_plain(|| self.inner.encoder_error_curve_svg(&text, width, height))
+    }
+}
+
+// ---------- pinned designs drawn over the charts (the page's "Pin as baseline") ----------
+
+#[wasm_bindgen]
+impl Pads {
+    /// The attitude-history chart (as `attitudeHistorySvg`) with the pinned designs' RSS σ(t)
+    /// dashed over it, one legend entry each. `pins` = `[{label, scenario}]`, at most 4; `[]`
+    /// draws exactly `attitudeHistorySvg`'s chart.
+    #[wasm_bindgen(js_name = attitudeHistoryOverlaySvg)]
+    pub fn attitude_history_overlay_svg(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Scenario | string")] scenario: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "PinnedDesign[] | string")] pins: JsValue,
+        width: f64,
+        height: f64,
+    ) -> Result<String, JsValue> {
+        let (text, p) = (scenario_text(&scenario)?, scenario_text(&pins)?);
+        call_plain(|| {
+            self.inner
+                .attitude_history_overlay_svg(&text, &p, width, height)
+        })
+    }
+
+    /// The gap chart (as `gapChartSvg`) with the pinned designs' sightings (rings) and gap
+    /// histograms (bin outlines) over it.
+    #[wasm_bindgen(js_name = gapChartOverlaySvg)]
+    pub fn gap_chart_overlay_svg(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Scenario | string")] scenario: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "PinnedDesign[] | string")] pins: JsValue,
+        width: f64,
+        height: f64,
+    ) -> Result<String, JsValue> {
+        let (text, p) = (scenario_text(&scenario)?, scenario_text(&pins)?);
+        call_plain(|| self.inner.gap_chart_overlay_svg(&text, &p, width, height))
+    }
+
+    /// The error budget's total per axis against the goal as bars (the current design in
+    /// blue), the pinned designs' totals beside it (`pins`: as `attitudeHistoryOverlaySvg`).
+    #[wasm_bindgen(js_name = budgetChartSvg)]
+    pub fn budget_chart_svg(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Scenario | string")] scenario: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "PinnedDesign[] | string")] pins: JsValue,
+        width: f64,
+        height: f64,
+    ) -> Result<String, JsValue> {
+        let (text, p) = (scenario_text(&scenario)?, scenario_text(&pins)?);
+        call_plain(|| self.inner.budget_chart_svg(&text, &p, width, height))
+    }
+
+    /// The gyro chart (as `gyroCurveSvg`) with the pinned designs' gyro curves dashed over it.
+    #[wasm_bindgen(js_name = gyroCurveOverlaySvg)]
+    pub fn gyro_curve_overlay_svg(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Scenario | string")] scenario: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "PinnedDesign[] | string")] pins: JsValue,
+        width: f64,
+        height: f64,
+    ) -> Result<String, JsValue> {
+        let (text, p) = (scenario_text(&scenario)?, scenario_text(&pins)?);
+        call_plain(|| self.inner.gyro_curve_overlay_svg(&text, &p, width, height))
     }
 }

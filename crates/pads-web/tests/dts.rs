@@ -152,6 +152,28 @@ fn typescript_declarations_name_every_field() {
         .unwrap();
     assert!(serde_json::to_string(&chunk).unwrap().contains("\"error\""));
     keys(&serde_json::to_value(&chunk).unwrap(), &mut all);
+    // The trade chart's readout of a computed point and of an invalid one.
+    let points = serde_json::to_string(&chunk.points).unwrap();
+    let options = r#"{"metric": "sightings_per_orbit"}"#;
+    let readouts: Vec<_> = (0..80)
+        .filter_map(|k| {
+            e.trade_chart_pick(
+                study,
+                &points,
+                options,
+                800.0,
+                450.0,
+                10.0 * k as f64,
+                250.0,
+            )
+            .unwrap()
+        })
+        .collect();
+    assert!(readouts.iter().any(|r| r.status == "computed"));
+    assert!(readouts.iter().any(|r| r.status == "invalid"));
+    for r in &readouts {
+        keys(&serde_json::to_value(r).unwrap(), &mut all);
+    }
     keys(
         &serde_json::to_value(e.summary(r#"{"catalog": "seed1974"}"#).unwrap()).unwrap(),
         &mut all,
@@ -160,6 +182,58 @@ fn typescript_declarations_name_every_field() {
         &serde_json::to_value(e.diff("", r#"{"catalog": "seed1974"}"#).unwrap()).unwrap(),
         &mut all,
     );
+    // The interactive charts: every chart's drawing (layout) and a readout at the middle of
+    // each of its panels; a sighted star's marker on the sky (a star readout with sightings).
+    let view = r#"{"width": 640, "height": 420, "days": 2, "runs": 10, "seed": 1}"#;
+    let kinds_doc = r#"{"catalog": "seed1974", "filter": {"duration_s": 20000},
+        "tracker": {"heads": [{}]}}"#;
+    for name in pads_web::charts::CHART_NAMES {
+        let d = e.chart(name, kinds_doc, view).unwrap();
+        keys(&serde_json::to_value(&d).unwrap(), &mut all);
+        for p in &d.layout.panels {
+            let (x, y) = (
+                p.plot_px.left as f64 + p.plot_px.width as f64 / 2.0,
+                p.plot_px.top as f64 + p.plot_px.height as f64 / 2.0,
+            );
+            keys(
+                &serde_json::to_value(e.pick_chart(name, kinds_doc, view, x, y).unwrap()).unwrap(),
+                &mut all,
+            );
+        }
+    }
+    let sky = e.chart("sky", kinds_doc, view).unwrap();
+    let ka = e.analysis(kinds_doc).unwrap();
+    let star = &ka.availability.sightings[0].star;
+    let k = (0..ka.prepared.catalog.stars.len())
+        .find(|&k| ka.prepared.star_index[k] == star.catalog_index)
+        .unwrap();
+    let (lon, lat) =
+        pads_charts::sky::orbit_frame(&ka.resolved.orbit).lon_lat(&ka.prepared.unit(k));
+    let (x, y) = sky.layout.panels[0].to_px(lon, lat);
+    let r = serde_json::to_value(e.pick_chart("sky", kinds_doc, view, x, y).unwrap()).unwrap();
+    assert!(r["star"]["sightings"].is_array());
+    keys(&r, &mut all);
+    let out = e
+        .chart(
+            "heads",
+            r#"{"tracker": {"heads": [{"boresight_body": [0, 0, 1]}]}}"#,
+            view,
+        )
+        .unwrap();
+    let p = &out.layout.panels[0];
+    let (x, y) = p.to_px(180.0, 0.5);
+    let r = e
+        .pick_chart(
+            "heads",
+            r#"{"tracker": {"heads": [{"boresight_body": [0, 0, 1]}]}}"#,
+            view,
+            x,
+            y,
+        )
+        .unwrap();
+    let r = serde_json::to_value(r).unwrap();
+    assert_eq!(r["outage"]["cause"], "earth");
+    keys(&r, &mut all);
     // The epoch's inner fields are opaque in the declarations (`epoch: unknown`).
     let epoch_keys: BTreeSet<String> = {
         let mut s = BTreeSet::new();
@@ -172,4 +246,26 @@ fn typescript_declarations_name_every_field() {
             "field `{k}` is not declared in src/pads.d.ts"
         );
     }
+}
+
+/// The declared input of the chart overlays, `PinnedDesign {label, scenario}`, is exactly what
+/// the API reads (it refuses unknown fields): a pin written with the declared names parses, one
+/// with another field name is refused naming `pins`.
+#[test]
+fn pinned_design_declaration_matches_the_api() {
+    let dts = include_str!("../src/pads.d.ts");
+    let start = dts
+        .find("export interface PinnedDesign {")
+        .expect("PinnedDesign declared");
+    let body = &dts[start..start + dts[start..].find('}').unwrap()];
+    let fields: Vec<&str> = body
+        .lines()
+        .skip(1)
+        .filter_map(|l| l.trim().split_once(':').map(|(k, _)| k))
+        .collect();
+    assert_eq!(fields, ["label", "scenario"]);
+    let pins = api::parse_pins(r#"[{"label": "A", "scenario": {}}]"#).unwrap();
+    assert_eq!(pins[0].label, "A");
+    let e = api::parse_pins(r#"[{"name": "A", "scenario": {}}]"#).unwrap_err();
+    assert_eq!(e.field_errors()[0].field, "pins");
 }
