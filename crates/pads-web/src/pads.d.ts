@@ -11,6 +11,7 @@ export interface Scenario {
   sun_longitude_deg?: number;
   /** With epoch_utc: the star schedule is rebuilt from the date every this many orbits (0–1000, whole; default 1; 0: the first orbit repeats). */
   sky_update_orbits?: number;
+  apparent_places?: boolean;
   catalog?: "hipparcos" | "seed1974" | "user";
   tracker?: TrackerInput;
   gyro?: GyroInput;
@@ -203,6 +204,7 @@ export interface ResolvedScenario {
   sun_longitude_deg: number;
   /** Omitted when 1 (the default). */
   sky_update_orbits?: number;
+  apparent_places?: boolean;
   obliquity_rad: number;
   catalog: "hipparcos" | "seed1974" | "user";
   tracker: {
@@ -271,6 +273,8 @@ export interface FieldRule {
   max: number;
   max_bound: "inclusive" | "exclusive";
   integer: boolean;
+  /** A JSON boolean field (`true`/`false`); absent for numeric rules. */
+  boolean?: boolean;
   default: string;
   description: string;
   /** The allowed range as text, e.g. "0 < x ≤ 3600 arcsec". */
