@@ -539,7 +539,8 @@ mod tests {
         let empty = r#"{"width": 800, "height": 450, "pins": []}"#;
         assert_eq!(
             e.chart("attitude", "", &view).unwrap().svg,
-            e.attitude_history_overlay_svg("", pins, 800.0, 450.0).unwrap()
+            e.attitude_history_overlay_svg("", pins, 800.0, 450.0)
+                .unwrap()
         );
         assert_eq!(
             e.chart("gaps", "", &view).unwrap().svg,
@@ -553,6 +554,11 @@ mod tests {
             e.chart("attitude", "", empty).unwrap().svg,
             e.attitude_history_svg("", 800.0, 450.0).unwrap()
         );
-        assert!(e.chart("attitude", "", &view).unwrap().svg.contains("pin B"));
+        assert!(
+            e.chart("attitude", "", &view)
+                .unwrap()
+                .svg
+                .contains("pin B")
+        );
     }
 }
