@@ -175,7 +175,14 @@ fn mount_map_is_the_library_chart() {
     let size = size_for_width(ChartKind::MountMap, 500.0).unwrap();
     let expected = pads_charts::mount::mount_map_svg(&map, &heads, size).unwrap();
     assert_eq!(
-        svg_of(&["chart", "mount-map", "--width", "500", "--resolution-deg", "12"]),
+        svg_of(&[
+            "chart",
+            "mount-map",
+            "--width",
+            "500",
+            "--resolution-deg",
+            "12"
+        ]),
         format!("{expected}\n")
     );
 }
