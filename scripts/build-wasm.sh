@@ -27,7 +27,15 @@ if [ "${WASM_OPT:-0}" = 1 ]; then
 fi
 
 rm -rf www/pkg
-wasm-bindgen --target web --out-dir www/pkg "$wasm"
+wasm-bindgen --target web --remove-name-section --remove-producers-section --out-dir www/pkg "$wasm"
+
+# The module precompressed at brotli's highest quality (a minute; scripts/serve.py sends it):
+# 6 % smaller than the quality a server can afford per request.
+ensure_brotli
+if python3 -c 'import brotli' 2>/dev/null; then
+  python3 -c 'import brotli, sys; d = open(sys.argv[1], "rb").read(); open(sys.argv[1] + ".br", "wb").write(brotli.compress(d, quality=11))' \
+    www/pkg/pads_web_bg.wasm
+fi
 
 raw=$(stat -c %s www/pkg/pads_web_bg.wasm)
 gz=$(gzip -9 -c www/pkg/pads_web_bg.wasm | wc -c)

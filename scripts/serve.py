@@ -35,7 +35,8 @@ try:
 except ImportError:  # pragma: no cover - depends on the machine
     brotli = None
 
-# Brotli quality: 9 compresses the 2 MB module in seconds (11 takes a minute for 5 % less).
+# Brotli quality: 9 compresses the 2 MB module in seconds (11 takes a minute for 6 % less; the
+# build writes the module's quality-11 `.br` beside it, which is sent when it is current).
 BROTLI_QUALITY = 9
 COMPRESSIBLE = {".wasm", ".js", ".mjs", ".css", ".html", ".svg", ".json", ".csv", ".txt", ".ts"}
 
@@ -71,7 +72,11 @@ def encoded(path: str, st: os.stat_result, coding: str) -> bytes:
         if hit is not None:
             return hit
         data = Path(path).read_bytes()
-        if coding == "br":
+        pre = Path(path + ".br")
+        if coding == "br" and pre.is_file() and pre.stat().st_mtime_ns >= st.st_mtime_ns:
+            # Precompressed at the highest quality by the build (scripts/build-wasm.sh).
+            out = pre.read_bytes()
+        elif coding == "br":
             out = brotli.compress(data, quality=BROTLI_QUALITY)
         elif coding == "gzip":
             out = gzip.compress(data, compresslevel=9, mtime=0)
