@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds crates/pads-web for wasm32 and writes the page's module into www/pkg/ (git-ignored):
-# cargo (release) → [wasm-opt -Oz, with WASM_OPT=1] → wasm-bindgen --target web.
+# cargo (the wasm profile: release, for size) → [wasm-opt -Oz, with WASM_OPT=1] → wasm-bindgen --target web.
 # Installs what is missing (see toolchain.sh). Prints the sizes.
 set -euo pipefail
 source "$(dirname "$0")/toolchain.sh"
@@ -9,9 +9,9 @@ cd "$ROOT"
 ensure_wasm_toolchain
 ensure_wasm_bindgen
 
-"${WASM_CARGO[@]}" build --release -p pads-web --target "$WASM_TARGET" \
+"${WASM_CARGO[@]}" build --profile wasm -p pads-web --target "$WASM_TARGET" \
   --target-dir "$WASM_TARGET_DIR" "${WASM_BUILD_STD[@]}"
-wasm="$WASM_TARGET_DIR/$WASM_TARGET/release/pads_web.wasm"
+wasm="$WASM_TARGET_DIR/$WASM_TARGET/wasm/pads_web.wasm"
 
 # Optional size optimisation (WASM_OPT=1): wasm-opt on cargo's module, *before* wasm-bindgen.
 # After wasm-bindgen, Debian's binaryen 108 retypes wasm-bindgen's externref table and the module

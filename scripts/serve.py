@@ -5,7 +5,8 @@ The page needs no bundler and no server logic; any static server works if it sen
 `application/wasm` (README "Web tool" says what else makes it fast). This one:
 
 - compresses the wasm module, JavaScript, CSS, HTML, SVG and JSON when the request accepts it:
-  brotli (quality 9, when the `brotli` module is installed; scripts/serve.sh installs it) or
+  brotli (quality 11 for small files, 9 for the module unless the build precompressed it; when
+  the `brotli` module is installed, scripts/serve.sh installs it) or
   gzip (level 9), with `Content-Encoding` and `Vary: Accept-Encoding`; each file is compressed
   once per version (kept in memory, keyed by its path, size and modification time; the wasm
   module is compressed in the background at start, so the first load does not wait for it);
@@ -36,8 +37,11 @@ except ImportError:  # pragma: no cover - depends on the machine
     brotli = None
 
 # Brotli quality: 9 compresses the 2 MB module in seconds (11 takes a minute for 6 % less; the
-# build writes the module's quality-11 `.br` beside it, which is sent when it is current).
+# build writes the module's quality-11 `.br` beside it, which is sent when it is current); files
+# up to SMALL_BYTES (the page's scripts, styles) take quality 11 in milliseconds (8 % smaller).
 BROTLI_QUALITY = 9
+BROTLI_QUALITY_SMALL = 11
+SMALL_BYTES = 256 * 1024
 COMPRESSIBLE = {".wasm", ".js", ".mjs", ".css", ".html", ".svg", ".json", ".csv", ".txt", ".ts"}
 
 
@@ -77,7 +81,8 @@ def encoded(path: str, st: os.stat_result, coding: str) -> bytes:
             # Precompressed at the highest quality by the build (scripts/build-wasm.sh).
             out = pre.read_bytes()
         elif coding == "br":
-            out = brotli.compress(data, quality=BROTLI_QUALITY)
+            small = len(data) <= SMALL_BYTES
+            out = brotli.compress(data, quality=BROTLI_QUALITY_SMALL if small else BROTLI_QUALITY)
         elif coding == "gzip":
             out = gzip.compress(data, compresslevel=9, mtime=0)
         else:

@@ -54,6 +54,6 @@ export PADS_NATIVE_REFERENCE_DIR="$ref"
 export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner
 export CHROMEDRIVER=/usr/bin/chromedriver
 export WASM_BINDGEN_TEST_TIMEOUT=120
-# The release profile: shares the build with `make wasm`, and runs at the page's speed.
-"${WASM_CARGO[@]}" test --release -p pads-web --target "$WASM_TARGET" \
+# The wasm profile: shares the build with `make wasm`, and runs at the page's speed.
+"${WASM_CARGO[@]}" test --profile wasm -p pads-web --target "$WASM_TARGET" \
   --target-dir "$WASM_TARGET_DIR" "${WASM_BUILD_STD[@]}" --tests

@@ -10,7 +10,7 @@
 import { download } from './charts-io.js';
 import { engine, errorText } from './engine.js';
 import { state } from './state.js';
-import { registerLinkPart } from './storage.js';
+import { registerLinkPart, save } from './storage.js';
 import { $, csvText, fmt } from './tables.js';
 import { redraw, registerView } from './views.js';
 
@@ -173,7 +173,7 @@ function message(text, error = false) {
 function changed() {
   renderList();
   store();
-  registerLinkPart('p', hashPart);
+  save();
   redraw();
 }
 

@@ -7,6 +7,7 @@
 //
 //   python3 scripts/serve.py --port 8732 --dir OLD/www & python3 scripts/serve.py --port 8731 &
 //   N=4 node tests/e2e/ab-page.mjs http://127.0.0.1:8732/ http://127.0.0.1:8731/
+// AB_WORKERS=1 measures both pages as worker pages (two builds of today's page).
 import { chromium } from 'playwright-core';
 const [before, after] = process.argv.slice(2);
 if (!before || !after) throw new Error('usage: node ab-page.mjs URL_BEFORE URL_AFTER');
@@ -22,6 +23,7 @@ for (let k = 0; k < N; k++) {
     await page.waitForSelector('body[data-ready="true"]', { timeout: 60000 });
     res[which].load.push(await page.evaluate(() => window.padsLoad.navigationToFirstChartMs)); console.log(which, JSON.stringify(await page.evaluate(() => window.padsLoad)));
     await page.waitForTimeout(500);
+    const mode = which === 'before' && !process.env.AB_WORKERS ? 'before' : 'after';
     const r = await page.evaluate(async (which) => {
       const el = document.getElementById('mag-limit');
       const frame = () => new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
@@ -51,7 +53,7 @@ for (let k = 0; k < N; k++) {
         await new Promise((r) => setTimeout(r, 50));
       }
       return out;
-    }, which);
+    }, mode);
     res[which].charts.push(...r.map((x) => x.charts));
     res[which].whole.push(...r.map((x) => x.whole));
     res[which].blocked.push(...r.map((x) => x.blocked));

@@ -859,6 +859,7 @@ function layoutProblems(p) {
       const wrap = table.closest('.table-wrap');
       const name = table.dataset.testid || table.className;
       if (!wrap) { problems.push(`${name}: not in a scrolling wrapper`); continue; }
+      if (wrap.getClientRects().length === 0) continue; // hidden (e.g. the Δ tables without pins)
       const card = wrap.closest('.card').getBoundingClientRect();
       const w = wrap.getBoundingClientRect();
       if (w.right > card.right + 0.5 || w.left < card.left - 0.5) problems.push(`${name}: wrapper outside its card`);
@@ -899,10 +900,15 @@ test('every chart and table fits a phone; the controls are a drawer', async () =
     await page.waitForFunction(() => /\(seed \d+\)\.$/.test(document.getElementById('mc-status').textContent), null, { timeout: 60_000 });
     await page.locator('#encoder').scrollIntoViewIfNeeded();
     await page.waitForFunction(() => window.padsEncoderState.runs > 0, null, { timeout: 60_000 });
+    // A pinned design: its Δ tables (figure, baseline, current, Δ) are checked too.
+    await page.click('#pin-current');
+    await page.waitForFunction(() => document.querySelectorAll('table.ab tbody tr').length > 0
+      && [...document.querySelectorAll('.ab-wrap')].every((w) => !w.hidden), null, { timeout: 60_000 });
     await page.evaluate(() => window.scrollTo(0, 0));
     assert.deepEqual(await layoutProblems(page), [], `${w}×${h}`);
     const drawn = await page.$$eval('.chart canvas', (cs) => cs.filter((c) => !c.hidden).map((c) => c.parentElement.id));
-    assert.deepEqual(drawn.sort(), ['chart-attitude', 'chart-compare', 'chart-encoder-error', 'chart-encoder-histogram',
+    // (The budget's bars are a chart when a design is pinned.)
+    assert.deepEqual(drawn.sort(), ['chart-attitude', 'chart-budget', 'chart-compare', 'chart-encoder-error', 'chart-encoder-histogram',
       'chart-gaps', 'chart-gyro', 'chart-montecarlo', 'chart-sky', 'chart-sweep'], `${w}×${h}: every chart drawn`);
     await page.screenshot({ path: path.join(OUT, `layout-${w}x${h}.png`) });
     await page.screenshot({ path: path.join(OUT, `layout-${w}x${h}-full.png`), fullPage: true });
@@ -918,6 +924,7 @@ test('every chart and table fits a phone; the controls are a drawer', async () =
       await page.screenshot({ path: path.join(OUT, `layout-${w}x${h}-controls.png`) });
       await page.click('#controls-toggle');
     }
+    await page.click('[data-testid="pin-remove"]');
   }
   await page.setViewportSize({ width: 1280, height: 800 });
   assert.deepEqual(consoleErrors.slice(errors), [], 'no console errors');

@@ -183,7 +183,11 @@ test('bad input is refused in words naming the field and its allowed range', asy
   assert.ok(err.includes(freedom.label) && err.includes('200') && err.includes(freedom.allowed), err);
   await setInput(0, 'tracker.gimbal_freedom_deg', '20:90');
   await page.click('#trade-run');
-  await page.waitForFunction((e) => document.getElementById('trade-error').textContent !== e, err);
+  // (The page clears the previous error when the run starts: wait for the new one.)
+  await page.waitForFunction((e) => {
+    const t = document.getElementById('trade-error').textContent;
+    return t !== '' && t !== e;
+  }, err);
   err = await page.textContent('#trade-error');
   assert.ok(err.includes(freedom.label), err);
   assert.equal(await page.evaluate(() => window.padsTrade.study), null, 'nothing ran');

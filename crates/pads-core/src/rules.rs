@@ -227,9 +227,24 @@ pub fn markdown_table(rules: &[&FieldRule]) -> String {
 /// configuration) into a [`ScenarioError`]: the field is the path, the
 /// reason a short phrase with the position in the text, the allowed values those serde lists.
 pub(crate) fn path_error(e: serde_path_to_error::Error<serde_json::Error>) -> ValidationErrors {
+    path_error_located(e, true)
+}
+
+/// [`path_error`] for a document the user did not write (a trade point's scenario, assembled by
+/// pads): the field path only, no line and column of the generated text.
+pub(crate) fn path_error_unlocated(
+    e: serde_path_to_error::Error<serde_json::Error>,
+) -> ValidationErrors {
+    path_error_located(e, false)
+}
+
+fn path_error_located(
+    e: serde_path_to_error::Error<serde_json::Error>,
+    with_location: bool,
+) -> ValidationErrors {
     let path = e.path().to_string();
     let inner = e.into_inner();
-    let location = if inner.line() > 0 {
+    let location = if with_location && inner.line() > 0 {
         format!(" at line {} column {}", inner.line(), inner.column())
     } else {
         String::new()

@@ -60,7 +60,8 @@ fn printed_text(c: &PrintedCase) -> String {
 fn scenario(json: serde_json::Value) -> Scenario {
     // The documents below are written by this module and covered by the test that resolves
     // every preset; a malformed one would fall back to the default scenario there and fail it.
-    serde_json::from_value(json).unwrap_or_default()
+    // (From text: a `Value` deserialiser would compile the scenario schema a second time.)
+    serde_json::from_str(&json.to_string()).unwrap_or_default()
 }
 
 /// Every preset, Table 3-1 first.

@@ -1270,8 +1270,12 @@ impl CheckedDefinition {
                 set_path(&mut doc, field.path, v.json());
             }
         }
-        let scenario: Scenario =
-            serde_path_to_error::deserialize(doc).map_err(crate::rules::path_error)?;
+        // Read from text, as a user's document is: deserialising from a `Value` would compile
+        // the whole scenario schema a second time (≈ 200 KB of the page's module).
+        let text = doc.to_string();
+        let mut de = serde_json::Deserializer::from_str(&text);
+        let scenario: Scenario = serde_path_to_error::deserialize(&mut de)
+            .map_err(crate::rules::path_error_unlocated)?;
         Ok(scenario)
     }
 }
