@@ -50,6 +50,12 @@ const DECIMALS = /** @type {Record<string, number>} */ ({ arcsec: 2, deg: 2, s: 
 
 // ---------- the pins as data: labels for the charts, the link, the storage ----------
 
+/** The baseline design (the pin chosen as baseline), or null when none is pinned.
+ * @returns {Pin | null} */
+export function baselinePin() {
+  return pins.baseline >= 0 && pins.baseline < pins.list.length ? pins.list[pins.baseline] : null;
+}
+
 /** The pins as the engine's overlay methods take them. @returns {PinnedDesign[]} */
 export function overlayPins() {
   return pins.list.map((p, i) => ({ label: i === pins.baseline ? `${p.name} (baseline)` : p.name, scenario: p.scenario }));

@@ -22,7 +22,7 @@ export const state = {
   renderedRevision: 0,
   availability: /** @type {AvailabilityResult | null} */ (null),
   covariance: /** @type {CovarianceResult | null} */ (null),
-  compare: /** @type {{result: CompareResult, doc: string} | null} */ (null),
+  compare: /** @type {{result: CompareResult, doc: string, baseline: {name: string, result: CompareResult} | null} | null} */ (null),
   montecarlo: /** @type {{result: MonteCarloResult, doc: string} | null} */ (null),
   /** the loaded user catalog: its CSV text, name, summary, and whether it is kept */
   userCatalog: /** @type {{name: string, text: string, info: CatalogInfo, stored: boolean} | null} */ (null),

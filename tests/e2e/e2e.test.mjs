@@ -717,10 +717,27 @@ test('the tracker kinds compared on the scenario are the CLI\'s', async () => {
     { single_gimbal: 'single-axis gimbal', two_axis: 'two-axis gimbal', fixed_head: 'fixed heads' }[k.kind],
     String(k.sightings_per_orbit), `${k.max_gap_deg.toFixed(2)}° (${(k.max_gap_s / 60).toFixed(1)} min)`]));
   assert.deepEqual(rows.map((r) => r[3]), native.kinds.map((k) => `${k.mean_sigma_arcsec.map((x) => x.toFixed(2)).join(' / ')} ″`));
+  // Mass and power beside the accuracy: the CLI's hardware totals (printed to 0.1 kg, 1 W).
+  assert.deepEqual(rows.map((r) => r.slice(6, 8)), native.kinds.map((k) => [`${k.hardware.mass_kg.toFixed(1)} kg`, `${k.hardware.power_w.toFixed(0)} W`]));
+  assert.equal(rows[0][6], '31.8 kg', 'single gimbal: report Table 2-1, 70 lb');
   assert.ok((await downloaded('[data-download="compare"][data-format="svg"]')).includes('two-axis gimbal'), 'comparison chart');
   const csv = (await downloaded('#download-compare-csv')).trim().split('\n');
   assert.equal(csv.length, 4);
   assert.deepEqual(JSON.parse(await downloaded('#download-compare-json')).kinds.map((k) => k.kind), native.kinds.map((k) => k.kind));
+  // Pinned as baseline, then a wider gimbal: each kind's Δ is the difference of the two CLI runs.
+  await page.click('#pin-current');
+  await change('#gimbal-freedom', '60');
+  const wider = { tracker: { gimbal_min_deg: -60, gimbal_max_deg: 60 } };
+  const after = cli(['compare'], wider);
+  await page.click('#compare-run');
+  await page.waitForFunction(() => /^Compared in/.test(document.getElementById('compare-status').textContent));
+  assert.match(await page.textContent('#compare-delta-head'), /Δ budget vs baseline/);
+  const deltas = await page.$$eval('#compare-rows tr', (trs) => trs.map((tr) => tr.cells[9].textContent));
+  const sig = (x, d) => (Number(x.toFixed(d)) > 0 ? `+${x.toFixed(d)}` : x.toFixed(d));
+  assert.deepEqual(deltas, after.kinds.map((k, i) => `${k.budget_total_arcsec.map((x, a) => sig(x - native.kinds[i].budget_total_arcsec[a], 2)).join(' / ')} ″, ${sig(k.hardware.mass_kg - native.kinds[i].hardware.mass_kg, 1)} kg`));
+  const csvDelta = (await downloaded('#download-compare-csv')).trim().split('\n');
+  assert.ok(csvDelta[0].endsWith('delta_mass_kg,delta_power_w'), csvDelta[0]);
+  await page.click('[data-testid="pin-remove"]');
   await change('#gimbal-freedom', '31');
   assert.match(await page.textContent('#compare-status'), /earlier version/);
   assert.deepEqual(consoleErrors.slice(errors), [], 'no console errors, no foreign requests');
