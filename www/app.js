@@ -18,12 +18,15 @@ import { attachCatalog, restoreUserCatalog } from './catalog.js';
 import { whenChartsResize, wireChartDownloads } from './charts.js';
 import { compareScenarioDrawn, initCompare } from './compare.js';
 import { attachControls, decorateControls, showErrors, writeControls } from './controls.js';
+import { initControlView, setTyping, showResolved } from './control-view.js';
 import { initCovariance } from './covariance.js';
 import { initDocumentIo } from './document-io.js';
 import { initEncoder } from './encoder.js';
 import { engine, errorText } from './engine.js';
 import { initMonteCarlo, montecarloScenarioDrawn } from './montecarlo.js';
 import { initPins, restorePins } from './pins.js';
+import { initVerdict } from './verdict.js';
+import { initHistory } from './history.js';
 import { initSightings } from './sightings.js';
 import { state } from './state.js';
 import { attachStorage, restore, save } from './storage.js';
@@ -48,6 +51,7 @@ try {
 /** Replaces the document (a preset, an import, the default). @param {Scenario} doc */
 function loadDocument(doc) {
   state.scenario = doc;
+  setTyping(null);
   writeControls();
   submit();
 }
@@ -88,6 +92,8 @@ function setViewHooks() {
     validated(v, doc) {
       $('scenario-title').textContent = typeof doc.name === 'string' && doc.name !== '' ? `Scenario: ${doc.name}` : '';
       showErrors(v.errors);
+      if (v.resolved) state.resolved = v.resolved;
+      showResolved();
       if (!v.valid) $('stale').hidden = state.lastValid === null;
       $('status').textContent = v.valid ? 'Updating…'
         : `${v.errors.length} invalid input${v.errors.length > 1 ? 's' : ''}: see the highlighted fields.`;
@@ -117,6 +123,7 @@ async function main() {
   const engineReadyMs = performance.now();
   const ruleMap = new Map(rules.map((/** @type {{field: string}} */ r) => [r.field, r]));
   decorateControls(ruleMap);
+  await initControlView(gyros, presets);
   fillGyroPresets(gyros);
   initDocumentIo(presets, limits, loadDocument);
   attachCatalog(limits, () => { invalidateAll(); writeControls(); submit(); });
@@ -138,6 +145,9 @@ async function main() {
   initCompare();
   initMonteCarlo();
   initTrackers(ruleMap);
+  // Last of the views: always in view, it runs after the charts in the viewport (the engine's
+  // cached analyses make it cheap then).
+  initVerdict();
   initInteractive();
   wireChartDownloads();
   setViewHooks();
@@ -145,6 +155,7 @@ async function main() {
   if (state.lastValid && !(await engine.call('validate', [state.scenario])).valid) {
     await runPass(structuredClone(state.lastValid), 0, false);
   }
+  initHistory(loadDocument);
   await submit();
   attachControls(submit);
   attachStorage();

@@ -10,6 +10,7 @@ import { deletePath, getPath, setPath } from './doc-paths.js';
 import { state } from './state.js';
 import { $ } from './tables.js';
 import { showCatalogState } from './catalog.js';
+import { customValues, setTyping, showResolved } from './control-view.js';
 
 /** @typedef {import('./pkg/pads_web.js').FieldRule} FieldRule */
 /** @typedef {import('./pkg/pads_web.js').ScenarioError} ScenarioError */
@@ -67,7 +68,11 @@ export function readControl(el) {
   const v = kind === 'number' ? parseNumberText(el.value) : (el.value === '' ? undefined : el.value);
   if (v === undefined) deletePath(doc, path);
   else setPath(doc, path, v);
-  if (v === undefined) return;
+  if (v === undefined) {
+    // "custom" in a preset select: the preset's values stay, now the document's own.
+    if (el.tagName === 'SELECT') for (const [p, x] of customValues(path)) setPath(doc, p, x);
+    return;
+  }
   // Mutually exclusive fields: a choice clears its alternative.
   if (path === 'orbit.preset') {
     deletePath(doc, 'orbit.altitude_km');
@@ -118,6 +123,7 @@ export function writeControls() {
   const sl = doc.sun_longitude_deg;
   $('season').value = [0, 90, 180, 270].includes(sl) ? String(sl) : (sl === undefined ? '0' : '');
   showCatalogState();
+  showResolved();
   for (const f of afterWriteControls) f();
 }
 
@@ -194,6 +200,7 @@ export function attachControls(submit) {
   form.addEventListener('input', (/** @type {Event} */ ev) => {
     const el = /** @type {HTMLInputElement} */ (ev.target);
     if (!el.dataset.path) return;
+    setTyping(el.tagName === 'INPUT' ? el : null);
     readControl(el);
     if (el.tagName === 'SELECT') writeControls();
     else if (el.dataset.kind === 'symmetric') {

@@ -8,6 +8,7 @@ interface Window {
   padsLoad: Record<string, number>;
   padsLongTasks: { start: number; duration: number }[];
   padsPins: typeof import('./pins.js').pins;
+  padsHistory: typeof import('./history.js').history;
   padsTrade: Record<string, any>;
   padsInteractive: Map<string, any>;
 }

@@ -14,6 +14,9 @@
 export const state = {
   /** the document being edited (may be invalid) */
   scenario: /** @type {Scenario} */ ({}),
+  /** the engine's resolution of the last document that validated (what the controls show for
+   *  the fields the document leaves out: control-view.js) */
+  resolved: /** @type {import('./pkg/pads_web.js').ResolvedScenario | null} */ (null),
   /** the last document that validated and was drawn */
   lastValid: /** @type {Scenario | null} */ (null),
   /** bumped on every accepted edit */

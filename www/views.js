@@ -109,7 +109,15 @@ export function invalidateAll() {
 /** An accepted edit of `state.scenario`: a new revision, drawn as soon as possible. */
 export function submit() {
   state.revision += 1;
+  for (const f of submitListeners) f();
   return runPass(structuredClone(state.scenario), state.revision);
+}
+
+/** Called on every accepted edit, before its pass (history.js records the document). */
+const submitListeners = /** @type {(() => void)[]} */ ([]);
+/** @param {() => void} f */
+export function onSubmit(f) {
+  submitListeners.push(f);
 }
 
 /** Redraws the views whose size changed (a resize): the current revision again (unchanged
