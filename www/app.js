@@ -27,6 +27,7 @@ import { initMonteCarlo, montecarloScenarioDrawn } from './montecarlo.js';
 import { initPins, restorePins } from './pins.js';
 import { initVerdict } from './verdict.js';
 import { initHistory } from './history.js';
+import { initHelp } from './help.js';
 import { initSightings } from './sightings.js';
 import { state } from './state.js';
 import { attachStorage, restore, save } from './storage.js';
@@ -124,6 +125,7 @@ async function main() {
   const ruleMap = new Map(rules.map((/** @type {{field: string}} */ r) => [r.field, r]));
   decorateControls(ruleMap);
   await initControlView(gyros, presets);
+  initHelp(ruleMap);
   fillGyroPresets(gyros);
   initDocumentIo(presets, limits, loadDocument);
   attachCatalog(limits, () => { invalidateAll(); writeControls(); submit(); });

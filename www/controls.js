@@ -162,6 +162,34 @@ export function decorateControls(rules) {
   }
 }
 
+const NUM = String.raw`[−-]?[\d.]+(?:e[−+-]?\d+)?`;
+/** The engine's allowed range ("0 ≤ x ≤ 180 deg") in words ("between 0 and 180 deg"). @param {string} allowed */
+export function allowedInWords(allowed) {
+  const forms = /** @type {[RegExp, (a: string, b: string, u: string) => string][]} */ ([
+    [new RegExp(`^(${NUM}) ≤ x ≤ (${NUM})\\s*(.*)$`), (a, b, u) => `between ${a} and ${b}${u ? ` ${u}` : ''}`],
+    [new RegExp(`^(${NUM}) < x ≤ (${NUM})\\s*(.*)$`), (a, b, u) => `greater than ${a} and at most ${b}${u ? ` ${u}` : ''}`],
+    [new RegExp(`^(${NUM}) ≤ x < (${NUM})\\s*(.*)$`), (a, b, u) => `at least ${a} and less than ${b}${u ? ` ${u}` : ''}`],
+    [new RegExp(`^(${NUM}) < x < (${NUM})\\s*(.*)$`), (a, b, u) => `strictly between ${a} and ${b}${u ? ` ${u}` : ''}`],
+  ]);
+  for (const [re, words] of forms) {
+    const m = allowed.match(re);
+    if (m) return words(m[1], m[2], m[3]);
+  }
+  return allowed;
+}
+
+/**
+ * A field error in words, control first, then the document path: "Sun exclusion must be between
+ * 0 and 180 deg; you entered 200. (tracker.sun_exclusion_deg: out of range)".
+ * @param {ScenarioError} e @param {string} [label] the control's label (none: the path leads)
+ */
+export function errorInWords(e, label) {
+  const who = label || e.field;
+  const entered = e.value === '' ? '' : `; you entered ${e.value}`;
+  const rule = /^(a|an|one|at|the|valid) /.test(e.allowed) ? e.allowed : allowedInWords(e.allowed);
+  return `${who} must be ${rule}${entered}. (${e.field}: ${e.reason})`;
+}
+
 /** Each field error at the control editing it, the others below the controls.
  * @param {ScenarioError[]} errors */
 export function showErrors(errors) {
@@ -172,13 +200,15 @@ export function showErrors(errors) {
   }
   const unplaced = [];
   for (const e of errors) {
-    const msg = `${e.field} = ${e.value}: ${e.reason} (allowed: ${e.allowed})`;
     // The control editing this field (array elements belong to the array's control).
     // (`tracker.heads[1].fov_deg` is edited at the path `tracker.heads.1.fov_deg`.)
     const field = e.field.replace(/\[(\d+)\]\./g, '.$1.').replace(/\[\d+\]$/, '');
     const el = all.find((c) => c.dataset.path === field && c.dataset.kind !== 'symmetric')
       || all.find((c) => field.startsWith(`${c.dataset.path}.`));
-    if (el && !el.disabled && !el.closest('[hidden]')) {
+    const placed = el && !el.disabled && !el.closest('[hidden]') ? el : null;
+    const label = placed?.closest('.field')?.querySelector('label')?.textContent?.trim();
+    const msg = errorInWords(e, label);
+    if (el && placed) {
       el.setAttribute('aria-invalid', 'true');
       const box = $(`${el.id}-error`);
       box.textContent = box.textContent ? `${box.textContent}\n${msg}` : msg;

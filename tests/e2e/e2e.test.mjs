@@ -221,7 +221,7 @@ test('the page loads, matches the CLI, keeps its state and reports invalid input
 
   // An invalid value: the engine's message at the control; the last valid result stays.
   await change('#mag-limit', '99');
-  const message = 'tracker.mag_limit = 99.0: out of range (allowed: −2 ≤ x ≤ 20 mag)';
+  const message = 'Magnitude limit must be between −2 and 20 mag; you entered 99.0. (tracker.mag_limit: out of range)';
   assert.equal((await page.textContent('#mag-limit-error')).trim(), message);
   assert.equal(await page.getAttribute('#mag-limit', 'aria-invalid'), 'true');
   assert.deepEqual(await shown(), s30);

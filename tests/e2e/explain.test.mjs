@@ -239,3 +239,45 @@ test('the verdict bar equals the budget and follows every change; navigation and
   await page.setViewportSize({ width: 1440, height: 900 });
   assert.deepEqual(b.consoleErrors, []);
 });
+
+test('help in place opens by keyboard and by tap; errors say the control and the range in words', async () => {
+  await open(page, url);
+  // Every scenario control has its help button, carrying the document path it explains.
+  const missing = await page.$$eval('#controls [data-path]', (els) => els
+    .filter((el) => !el.closest('.field')?.querySelector(`.help-button[data-help-for="${el.dataset.path}"]`))
+    .map((el) => el.id));
+  assert.deepEqual(missing, [], 'controls without help');
+  const n = await page.locator('#controls .help-button').count();
+  assert.ok(n >= 30, `${n} help buttons`);
+  // Keyboard: focus, Enter opens (what it is, the range, the report, typical, raising it), Escape closes.
+  const button = page.locator('.help-button[data-help-for="tracker.sun_exclusion_deg"]');
+  await button.focus();
+  await page.keyboard.press('Enter');
+  const panel = page.locator('#sun-exclusion-help');
+  assert.equal(await panel.isVisible(), true);
+  const text = await panel.textContent();
+  for (const part of ['Allowed:', 'In the report:', 'Typical:', 'Raising it:', 'tracker.sun_exclusion_deg']) assert.ok(text.includes(part), `${part} in "${text}"`);
+  assert.equal(await button.getAttribute('aria-expanded'), 'true');
+  await page.keyboard.press('Escape');
+  assert.equal(await panel.isVisible(), false);
+  assert.equal(await page.evaluate(() => document.activeElement?.getAttribute('data-help-for')), 'tracker.sun_exclusion_deg', 'focus stays on the button');
+  // An error in words: the control's label, the range, what was typed; then the path.
+  const rules = cli(['rules']);
+  const rule = rules[0].rules.find((r) => r.field === 'tracker.sun_exclusion_deg');
+  await type('#sun-exclusion', '200');
+  const err = (await page.textContent('#sun-exclusion-error')).trim();
+  assert.deepEqual([rule.min, rule.min_bound, rule.max, rule.max_bound, rule.unit], [0, 'inclusive', 180, 'exclusive', 'deg']);
+  assert.equal(err, 'Sun exclusion must be at least 0 and less than 180 deg; you entered 200.0. (tracker.sun_exclusion_deg: out of range)');
+  await type('#sun-exclusion', '45');
+  // Touch: a phone taps the button open.
+  const phone = await b.browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const p = b.watch(await phone.newPage());
+  await open(p, url);
+  await p.tap('#controls-toggle');
+  await p.waitForTimeout(300);
+  await p.tap('.help-button[data-help-for="tracker.mag_limit"]');
+  assert.equal(await p.isVisible('#mag-limit-help'), true);
+  await p.screenshot({ path: path.join(OUT, 'explain-help-390.png') });
+  await phone.close();
+  assert.deepEqual(b.consoleErrors, []);
+});
