@@ -11,8 +11,8 @@ ensure_brotli
 ensure_node
 cargo build -q -p pads-cli
 cd tests/e2e
-# playwright-core only (no browser download: it never fetches one); exact versions from the lock.
-want=$(node -p "require('./package.json').devDependencies['playwright-core']")
-have=$(node -p "try { require('./node_modules/playwright-core/package.json').version } catch { '' }")
+# playwright-core (no browser download: it never fetches one) and axe-core; exact versions from the lock.
+want=$(node -p "Object.entries(require('./package.json').devDependencies).map(([k, v]) => k + '@' + v).join(' ')")
+have=$(node -p "Object.keys(require('./package.json').devDependencies).map((k) => { try { return k + '@' + require('./node_modules/' + k + '/package.json').version } catch { return '' } }).join(' ')")
 [ "$have" = "$want" ] || npm ci --no-audit --no-fund
 npm test

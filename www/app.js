@@ -35,7 +35,7 @@ import { initSweep } from './sweep.js';
 import { initTrade } from './trade-view.js';
 import { initInteractive } from './interactive.js';
 import { initTrackers } from './trackers.js';
-import { $ } from './tables.js';
+import { $, scrollableTables } from './tables.js';
 import { invalidateAll, redraw, runPass, setHooks, submit } from './views.js';
 
 /** @typedef {import('./pkg/pads_web.js').Scenario} Scenario */
@@ -152,6 +152,7 @@ async function main() {
   initVerdict();
   initInteractive();
   wireChartDownloads();
+  scrollableTables();
   setViewHooks();
   // Show the last valid result first (what was on screen), then the document's own state.
   if (state.lastValid && !(await engine.call('validate', [state.scenario])).valid) {

@@ -159,6 +159,8 @@ export class ChartView {
   show(what) {
     if (this.showing === what) return;
     this.showing = what;
+    // Its export buttons work when a chart is shown.
+    for (const b of downloadButtons(this.name)) b.disabled = what === 'note';
     for (const el of /** @type {HTMLElement[]} */ ([...this.box.children])) {
       el.hidden = !(what === 'canvas' ? el === this.canvas : el.dataset.kind === what);
     }
@@ -209,13 +211,42 @@ export class ChartView {
  *  of the chart it names. */
 export function wireChartDownloads() {
   const buttons = document.querySelectorAll('[data-download], [data-enc-download]');
-  for (const b of /** @type {HTMLElement[]} */ ([...buttons])) {
+  for (const b of /** @type {HTMLButtonElement[]} */ ([...buttons])) {
+    const name = b.dataset.download || b.dataset.encDownload || '';
+    const box = document.getElementById(`chart-${name}`);
+    const what = box?.getAttribute('aria-label') || box?.closest('section')?.querySelector('h2')?.textContent || name;
+    b.setAttribute('aria-label', `Download the chart “${what}” as ${(b.dataset.format || 'svg').toUpperCase()}`);
+    // Disabled until the chart is drawn (ChartView.show).
+    b.disabled = charts.get(name)?.showing !== 'canvas' && charts.get(name)?.showing !== 'image';
     b.addEventListener('click', async () => {
       const c = charts.get(b.dataset.download || b.dataset.encDownload || '');
       if (!c) return;
       const svg = await c.svg();
       if (svg) downloadChart(svg, c.name, b.dataset.format || 'svg');
     });
+  }
+}
+
+/** The export buttons of the chart `name`. @param {string} name @returns {HTMLButtonElement[]} */
+function downloadButtons(name) {
+  return /** @type {HTMLButtonElement[]} */ ([...document.querySelectorAll(`[data-download="${name}"], [data-enc-download="${name}"]`)]);
+}
+
+/**
+ * Names a section's table downloads for assistive technology ("Download the Compare trackers
+ * table as CSV") and enables them when their result exists.
+ * @param {string[]} ids the buttons' ids @param {boolean} ready whether the result exists
+ */
+export function tableDownloads(ids, ready) {
+  for (const id of ids) {
+    const b = /** @type {HTMLButtonElement | null} */ (document.getElementById(id));
+    if (!b) continue;
+    if (!b.hasAttribute('aria-label')) {
+      // The visible text ("CSV", "Δ JSON") is part of the name (WCAG 2.5.3).
+      const h = b.closest('section')?.querySelector('h2')?.textContent || id;
+      b.setAttribute('aria-label', `Download the ${h} table as ${b.textContent?.trim() || (/json$/i.test(id) ? 'JSON' : 'CSV')}`);
+    }
+    b.disabled = !ready;
   }
 }
 

@@ -4,7 +4,7 @@
 // chart, in its own worker; with a pinned baseline, each kind's Δ against the baseline's same kind.
 
 import { download } from './charts-io.js';
-import { ChartView } from './charts.js';
+import { ChartView, tableDownloads } from './charts.js';
 import { Cancelled, errorText, WorkerRunner } from './engine.js';
 import { baselinePin } from './pins.js';
 import { state } from './state.js';
@@ -52,11 +52,13 @@ async function runCompare() {
   } catch (e) {
     if (e instanceof Cancelled) return;
     state.compare = null;
+    tableDownloads(COMPARE_DOWNLOADS, false);
     fillTable($('compare-rows'), []);
     $('compare-status').textContent = errorText(e);
     return;
   }
   state.compare = { result: r, doc: JSON.stringify(doc), baseline: base };
+  tableDownloads(COMPARE_DOWNLOADS, true);
   const axes = (/** @type {number[]} */ v, /** @type {number} */ d) => `${v.map((x) => fmt(x, d)).join(' / ')} ″`;
   const frontier = (/** @type {CompareResult['kinds'][number]} */ k) => [k.on_mass_frontier ? 'mass' : '', k.on_power_frontier ? 'power' : ''].filter(Boolean).join(', ') || '—';
   $('compare-delta-head').hidden = !base;
@@ -111,7 +113,10 @@ export function compareScenarioDrawn(doc) {
   }
 }
 
+const COMPARE_DOWNLOADS = ['download-compare-csv', 'download-compare-json'];
+
 export function initCompare() {
+  tableDownloads(COMPARE_DOWNLOADS, false);
   chart = new ChartView('compare', 0.5);
   $('compare-run').addEventListener('click', runCompare);
   $('download-compare-csv').addEventListener('click', () => {

@@ -4,7 +4,7 @@
 // only), and the covariance history's CSV/JSON downloads.
 
 import { download } from './charts-io.js';
-import { ChartView } from './charts.js';
+import { ChartView, tableDownloads } from './charts.js';
 import { errorText } from './engine.js';
 import { pinOverlay } from './pins.js';
 import { state } from './state.js';
@@ -27,7 +27,10 @@ function covarianceCsv(c) {
   return csvText(head, c.history.map((r) => [r.t_s, r.sighting_index, r.period_index, r.gimbal_deg, ...r.pre_sigma_arcsec, ...r.post_sigma_arcsec, r.pre_rss_arcsec, r.post_rss_arcsec, ...r.post_bias_sigma_deg_per_h]));
 }
 
+const COV_DOWNLOADS = ['download-covariance-csv', 'download-covariance-json'];
+
 export function initCovariance() {
+  tableDownloads(COV_DOWNLOADS, false);
   registerChart(new ChartView('attitude', 0.55), 'attitudeHistoryOverlaySvg', pinOverlay());
   registerView({
     id: 'covariance',
@@ -36,9 +39,11 @@ export function initCovariance() {
       const c = await ctx.call('covariance', [doc]);
       state.covariance = c;
       render(c);
+      tableDownloads(COV_DOWNLOADS, true);
     },
     fail(e) {
       state.covariance = null;
+      tableDownloads(COV_DOWNLOADS, false);
       $('cov-mean').textContent = errorText(e);
     },
   });

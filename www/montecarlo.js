@@ -4,7 +4,7 @@
 // MC RMS vs covariance σ per axis, its chart and CSV/JSON.
 
 import { download } from './charts-io.js';
-import { ChartView } from './charts.js';
+import { ChartView, tableDownloads } from './charts.js';
 import { Cancelled, engine, errorText, WorkerRunner } from './engine.js';
 import { state } from './state.js';
 import { $, axisColumns, csvText, fillTable, fmt } from './tables.js';
@@ -55,6 +55,7 @@ async function runMonteCarlo() {
     });
     const d = await runner.call('chart', ['montecarlo', doc, { runs, seed, width: layout.width, height: layout.height }]);
     state.montecarlo = { result, doc: docText };
+    tableDownloads(['download-mc-csv', 'download-mc-json'], true);
     render(result);
     await chart.drawSvg(d.svg, layout);
     chart.setSource({ runner, chart: 'montecarlo', doc, spec: { runs, seed }, layout: d.layout });
@@ -99,6 +100,7 @@ export function montecarloScenarioDrawn(doc) {
 }
 
 export function initMonteCarlo() {
+  tableDownloads(['download-mc-csv', 'download-mc-json'], false);
   chart = new ChartView('montecarlo', 0.62);
   $('mc-run').addEventListener('click', runMonteCarlo);
   $('mc-cancel').addEventListener('click', () => {

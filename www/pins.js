@@ -11,7 +11,8 @@ import { download } from './charts-io.js';
 import { engine, errorText } from './engine.js';
 import { state } from './state.js';
 import { registerLinkPart, save } from './storage.js';
-import { $, csvText, fmt } from './tables.js';
+import { tableDownloads } from './charts.js';
+import { $, csvText, fmt, scrollableTables } from './tables.js';
 import { redraw, registerView } from './views.js';
 
 /** @typedef {import('./pkg/pads_web.js').Scenario} Scenario */
@@ -309,6 +310,7 @@ function tableOf(/** @type {typeof TABLES[number]} */ t) {
   const anchor = card.querySelector(t.after);
   if (anchor) anchor.after(wrap);
   else card.appendChild(wrap);
+  scrollableTables();
   return wrap;
 }
 
@@ -339,6 +341,7 @@ function renderDiff(d, baselineName) {
     }
   }
   $('pins-downloads').hidden = !d;
+  tableDownloads(['download-pins-csv', 'download-pins-json'], !!d);
 }
 
 /** @param {DiffResult} d */

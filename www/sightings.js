@@ -3,6 +3,7 @@
 
 import { download, csvCell } from './charts-io.js';
 import { whenAvailability } from './availability.js';
+import { tableDownloads } from './charts.js';
 import { state } from './state.js';
 import { $, fillTable, fmt } from './tables.js';
 
@@ -23,7 +24,12 @@ function sightingsCsv(a) {
 }
 
 export function initSightings() {
-  whenAvailability(render);
+  const ids = ['download-sightings-csv', 'download-sightings-json'];
+  tableDownloads(ids, false);
+  whenAvailability((a) => {
+    render(a);
+    tableDownloads(ids, true);
+  });
   $('download-sightings-csv').addEventListener('click', () => {
     if (state.availability) download('pads-sightings.csv', 'text/csv', sightingsCsv(state.availability));
   });

@@ -72,3 +72,17 @@ export function csvText(head, rows) {
 /** The column names of one quantity per axis: `prefix_roll`, `prefix_pitch`, `prefix_yaw`.
  * @param {string} prefix */
 export const axisColumns = (prefix) => ['roll', 'pitch', 'yaw'].map((a) => `${prefix}_${a}`);
+
+/**
+ * Makes every table wrapper that may scroll sideways reachable by keyboard: focusable, a region
+ * named after its table (the section's heading). Idempotent; new wrappers (pins) call it again.
+ */
+export function scrollableTables() {
+  for (const w of /** @type {HTMLElement[]} */ ([...document.querySelectorAll('.table-wrap')])) {
+    if (w.hasAttribute('tabindex')) continue;
+    w.tabIndex = 0;
+    w.setAttribute('role', 'region');
+    const h = w.closest('section')?.querySelector('h2, h3')?.textContent || 'table';
+    w.setAttribute('aria-label', `${h}: table (scrolls sideways)`);
+  }
+}

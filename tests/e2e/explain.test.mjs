@@ -15,9 +15,9 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdirSync } from 'node:fs';
+import { mkdirSync, readFileSync } from 'node:fs';
 import path from 'node:path';
-import { OUT, cli, drawn, launch, open, startServer } from './lib.mjs';
+import { OUT, ROOT, cli, drawn, launch, open, startServer } from './lib.mjs';
 
 let server;
 let url;
@@ -279,5 +279,43 @@ test('help in place opens by keyboard and by tap; errors say the control and the
   assert.equal(await p.isVisible('#mag-limit-help'), true);
   await p.screenshot({ path: path.join(OUT, 'explain-help-390.png') });
   await phone.close();
+  assert.deepEqual(b.consoleErrors, []);
+});
+
+/** axe-core's violations of `impact` serious or critical in the page (or under `selector`). */
+async function axeViolations(p, selector) {
+  await p.evaluate(readFileSync(path.join(ROOT, 'tests', 'e2e', 'node_modules', 'axe-core', 'axe.min.js'), 'utf8'));
+  const all = await p.evaluate(async (sel) => (await window.axe.run(sel ? { include: [sel] } : document, { resultTypes: ['violations'] }))
+    .violations.map((v) => ({ id: v.id, impact: v.impact, help: v.help, nodes: v.nodes.slice(0, 5).map((n) => n.target.join(' ')) })), selector ?? null);
+  return all.filter((v) => v.impact === 'serious' || v.impact === 'critical');
+}
+
+test('accessibility: axe-core finds no serious or critical violation; exports named and disabled until their result', async () => {
+  for (const [w, h] of [[1440, 900], [390, 844]]) {
+    await page.setViewportSize({ width: w, height: h });
+    await open(page, url);
+    // Before any run: the on-demand charts' and tables' exports are disabled, every one named.
+    const exports = await page.$$eval('[data-download], [data-enc-download], [id^="download-"]', (bs) => bs.map((x) => ({
+      id: x.id || `${x.dataset.download || x.dataset.encDownload}.${x.dataset.format}`, name: x.getAttribute('aria-label') || '', disabled: x.disabled })));
+    for (const e of exports) assert.match(e.name, /^Download the /, `${e.id} has a name: "${e.name}"`);
+    for (const id of ['sweep.svg', 'compare.png', 'montecarlo.svg', 'download-compare-csv', 'download-mc-json']) {
+      assert.equal(exports.find((e) => e.id === id)?.disabled, true, `${id} disabled before its result`);
+    }
+    assert.equal(exports.find((e) => e.id === 'attitude.svg')?.disabled, false, 'a drawn chart exports');
+    assert.equal(exports.find((e) => e.id === 'attitude.svg')?.name, 'Download the chart “Attitude sigma over time” as SVG'.replace('Attitude sigma over time', await page.getAttribute('#chart-attitude', 'aria-label')));
+    assert.deepEqual(await axeViolations(page), [], `${w}×${h}: the page`);
+    await page.locator('#encoder').scrollIntoViewIfNeeded();
+    await page.waitForFunction(() => window.padsEncoderState.runs > 0, null, { timeout: 60_000 });
+    assert.deepEqual(await axeViolations(page, '#encoder'), [], `${w}×${h}: the encoder section`);
+    // The file inputs are reachable by keyboard and their label shows the focus.
+    if (w < 900) {
+      await page.click('#controls-toggle'); // the controls are a drawer on a phone
+      await page.waitForTimeout(300);
+    }
+    await page.focus('#import-scenario');
+    const ring = await page.$eval('label[for="import-scenario"]', (l) => getComputedStyle(l).outlineStyle);
+    assert.equal(ring, 'solid', 'the focused file input\'s label has a focus ring');
+  }
+  await page.setViewportSize({ width: 1440, height: 900 });
   assert.deepEqual(b.consoleErrors, []);
 });
