@@ -6,6 +6,7 @@ import { ChartView } from './charts.js';
 import { errorText } from './engine.js';
 import { pinOverlay } from './pins.js';
 import { state } from './state.js';
+import { availabilityText } from './interpret.js';
 import { $, fillTable, fmt } from './tables.js';
 import { registerChart, registerView } from './views.js';
 
@@ -21,6 +22,7 @@ function renderSummary(a) {
   $('catalog-info').textContent = `${a.catalog.name}, ${a.catalog.star_count} stars`;
   const r = a.rejections;
   $('rejections').textContent = `mag ${r.magnitude}, sun ${r.sun}, gimbal ${r.gimbal}, earth ${r.earth}, moon ${r.moon}`;
+  $('interpret-availability').textContent = availabilityText(a);
 }
 
 /** @param {FidelitySummary[]} list */

@@ -4,6 +4,7 @@
 
 import { ChartView } from './charts.js';
 import { errorText } from './engine.js';
+import { budgetText } from './interpret.js';
 import { pinOverlay } from './pins.js';
 import { $, fillTable, fmt } from './tables.js';
 import { registerChart, registerView } from './views.js';
@@ -29,6 +30,7 @@ function render(b) {
   rows.push({ cls: 'goal', cells: ['', { text: `goal ${fmt(b.goal_arcsec, 2)}″: margin`, th: true }, ...verdict, '', ''] });
   fillTable($('budget-rows'), rows);
   $('budget-note').textContent = b.notes.join(' ');
+  $('interpret-budget').textContent = budgetText(b);
 }
 
 export function initBudget() {

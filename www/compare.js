@@ -6,6 +6,7 @@
 import { download } from './charts-io.js';
 import { ChartView, tableDownloads } from './charts.js';
 import { Cancelled, errorText, WorkerRunner } from './engine.js';
+import { compareText } from './interpret.js';
 import { baselinePin } from './pins.js';
 import { state } from './state.js';
 import { $, axisColumns, csvText, fillTable, fmt } from './tables.js';
@@ -73,6 +74,7 @@ async function runCompare() {
       `${fmt(k.hardware.mass_kg, 1)} kg`, `${fmt(k.hardware.power_w, 0)} W`, frontier(k),
       ...(delta === null ? (base ? ['—'] : []) : [delta])];
   }));
+  $('interpret-compare').textContent = compareText(r);
   $('compare-notes').textContent = [`goal ${fmt(r.goal_arcsec, 2)}″ per axis.`,
     'Mass and power: the scenario\'s hardware section (report Table 2-1 for the single gimbal); "frontier": no other kind is both lighter (or uses less power) and more accurate (RSS of the mean σ).',
     ...r.notes, ...r.kinds.flatMap((k) => k.notes.map((n) => `${KIND_LABEL[k.kind]}: ${n}`))].join(' ');

@@ -6,6 +6,7 @@
 import { download } from './charts-io.js';
 import { ChartView, tableDownloads } from './charts.js';
 import { errorText } from './engine.js';
+import { attitudeText } from './interpret.js';
 import { pinOverlay } from './pins.js';
 import { state } from './state.js';
 import { $, csvText, fmt } from './tables.js';
@@ -19,6 +20,7 @@ function render(c) {
   $('cov-mean').textContent = `${f(c.performance.mean_sigma_arcsec)} ″`;
   $('cov-bias').textContent = `${c.final_bias_sigma_deg_per_h.map((x) => fmt(x, 4)).join(' / ')} °/h`;
   $('cov-updates').textContent = `${c.updates} (${c.sightings_per_period} per ${fmt(c.period_s, 0)} s)`;
+  $('interpret-attitude').textContent = attitudeText(c);
 }
 
 /** @param {CovarianceResult} c */

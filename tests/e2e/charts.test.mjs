@@ -214,8 +214,8 @@ test('every tracker kind: settings, editor, views', async () => {
   await page.fill('#head-1-fov-deg', '90');
   await page.waitForFunction(() => document.getElementById('head-1-fov-deg-error').textContent !== '');
   const err = await page.textContent('#head-1-fov-deg-error');
-  assert.match(err, /tracker\.heads\[1\]\.fov_deg = 90/);
-  assert.match(err, /0 < x ≤ 60/);
+  // In words, the control first, then the document path (issue 14 §4).
+  assert.equal(err, 'Field of view must be greater than 0 and at most 60 deg; you entered 90.0. (tracker.heads[1].fov_deg: out of range)');
   await page.fill('#head-1-fov-deg', '15');
   await page.fill('#head-1-boresight-body', '0, 0.707, -0.707');
   await settled();

@@ -319,3 +319,38 @@ test('accessibility: axe-core finds no serious or critical violation; exports na
   await page.setViewportSize({ width: 1440, height: 900 });
   assert.deepEqual(b.consoleErrors, []);
 });
+
+test('each result card says what it means, with the numbers of the CLI', async () => {
+  await open(page, url);
+  await page.click('#reset');
+  await drawn(page);
+  const d = await doc();
+  // The budget: the worst axis (least margin), its largest row, and the total with that row halved.
+  const bud = cli(['budget'], d);
+  const w = bud.margin_arcsec.indexOf(Math.min(...bud.margin_arcsec));
+  const axis = ['roll', 'pitch', 'yaw'][w];
+  const top = bud.rows.reduce((m, r) => (r.sigma_arcsec[w] > m.sigma_arcsec[w] ? r : m));
+  const t = bud.total_arcsec[w];
+  const s = top.sigma_arcsec[w];
+  const halved = Math.sqrt(t * t - s * s + s * s / 4);
+  const text = await page.textContent('[data-testid="interpret-budget"]');
+  assert.ok(text.includes(`The largest term on ${axis} is ${top.name} (${s.toFixed(2)}″ of ${t.toFixed(2)}″ RSS): halving it would give ${halved.toFixed(2)}″.`), text);
+  assert.ok(text.startsWith(bud.meets_goal.every(Boolean) ? 'Meets' : 'Fails'), text);
+  // The availability: the longest gap, and the rejection that loses the most stars.
+  const av = cli(['availability'], d);
+  const a = await page.textContent('[data-testid="interpret-availability"]');
+  assert.ok(a.includes(`The longest gap is ${av.gaps.max_deg.toFixed(1)}° of orbit (${(av.gaps.max_s / 60).toFixed(1)} min)`), a);
+  assert.ok(a.includes(`the magnitude limit (${av.rejections.magnitude})`), a);
+  // The comparison: the two-axis gimbal takes more measurements but is worse in pitch (and yaw).
+  const cmp = cli(['compare'], d);
+  const single = cmp.kinds.find((k) => k.kind === 'single_gimbal');
+  const two = cmp.kinds.find((k) => k.kind === 'two_axis');
+  const worse = ['roll', 'pitch', 'yaw'].filter((_, i) => two.mean_sigma_arcsec[i] > single.mean_sigma_arcsec[i]);
+  assert.ok(worse.includes('pitch') && two.sightings_per_orbit > single.sightings_per_orbit, 'the default shows the effect');
+  await page.click('#compare-run');
+  await page.waitForFunction(() => /^Compared in/.test(document.getElementById('compare-status').textContent), null, { timeout: 60_000 });
+  const c = await page.textContent('[data-testid="interpret-compare"]');
+  assert.ok(c.startsWith(`The two-axis gimbal makes ${(two.sightings_per_orbit / single.sightings_per_orbit).toFixed(1)}× the single gimbal's measurements but its ${worse.join(' and ')} σ is worse`), c);
+  await page.locator('#card-budget').screenshot({ path: path.join(OUT, 'explain-budget-card.png') });
+  assert.deepEqual(b.consoleErrors, []);
+});
