@@ -6,7 +6,7 @@
 SHELL := /bin/bash
 .DEFAULT_GOAL := help
 
-.PHONY: help serve wasm test fmt-check clippy doc-check test-native test-wasm typecheck test-e2e fuzz-smoke fuzz-long catalog-check python test-python npm-package test-npm
+.PHONY: help serve wasm test fmt-check clippy doc-check package-check test-native test-wasm typecheck test-e2e fuzz-smoke fuzz-long catalog-check python test-python npm-package test-npm
 
 help:
 	@echo "make serve   build the wasm and serve the page on http://127.0.0.1:8080"
@@ -20,7 +20,7 @@ serve: wasm
 wasm:
 	bash scripts/build-wasm.sh
 
-test: fmt-check clippy doc-check test-native catalog-check fuzz-smoke test-wasm typecheck test-e2e test-python test-npm
+test: fmt-check clippy doc-check test-native catalog-check package-check fuzz-smoke test-wasm typecheck test-e2e test-python test-npm
 
 fmt-check:
 	cargo fmt --all -- --check
@@ -51,6 +51,10 @@ test-e2e: wasm
 # the committed catalog/hipparcos8.bin (needs npm and pip; see catalog/README.md).
 catalog-check:
 	python3 catalog/build_catalog.py --check
+
+# The pads-core crate as published: library, embedded data and examples, no test fixtures.
+package-check:
+	bash scripts/package-check.sh
 
 # Bounded fuzzing of the scenario and catalog parsers (≤ 2 min); fuzz-long for a local run.
 fuzz-smoke:

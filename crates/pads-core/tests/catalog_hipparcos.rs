@@ -19,7 +19,7 @@ use pads_core::catalog::binary::{EMBEDDED_HIPPARCOS_BIN, decode};
 use pads_core::catalog::{Catalog, MagnitudeSystem, Star, unit_vector};
 use sha2::{Digest, Sha256};
 
-const MANIFEST: &str = include_str!("../../../catalog/hipparcos8.manifest.json");
+const MANIFEST: &str = include_str!("../data/hipparcos8.manifest.json");
 const MAS_PER_DEG: f64 = 3.6e6;
 
 fn manifest() -> serde_json::Value {

@@ -1137,7 +1137,7 @@ mod tests {
         let e = Pads::new();
         let scenario = r#"{"catalog": "user", "fidelity": "seed1974"}"#;
         assert_eq!(e.analysis(scenario).unwrap_err().kind(), "no_user_catalog");
-        let csv = include_str!("../../../catalog/seed1974.csv");
+        let csv = include_str!("../../pads-core/data/seed1974.csv");
         let info = e.load_user_catalog(csv, "my list").unwrap();
         assert_eq!(info.name, "my list");
         assert_eq!(info.star_count, Catalog::seed1974().stars.len());

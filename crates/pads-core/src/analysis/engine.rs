@@ -683,7 +683,7 @@ mod tests {
     #[test]
     fn a_replaced_user_catalog_is_freed() {
         let e = Engine::new();
-        let csv = include_str!("../../../../catalog/seed1974.csv");
+        let csv = include_str!("../../data/seed1974.csv");
         e.load_user_catalog(csv, "first").unwrap();
         let first = Arc::downgrade(&e.user_catalog().unwrap());
         let s = doc(r#"{"catalog": "user", "fidelity": "seed1974"}"#);

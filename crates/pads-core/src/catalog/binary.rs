@@ -1,4 +1,4 @@
-//! The compact embedded form of the shipped Hipparcos extract (`catalog/hipparcos8.bin`).
+//! The compact embedded form of the shipped Hipparcos extract (`crates/pads-core/data/hipparcos8.bin`, also at `catalog/hipparcos8.bin`).
 //!
 //! The file is written by `catalog/build_catalog.py` (provenance and rebuild: `catalog/README.md`)
 //! and decoded here into a [`Catalog`]: every Hipparcos star to V = 8.0, positions ICRS at epoch
@@ -49,7 +49,7 @@ use super::{Catalog, MagnitudeSystem, Star};
 use crate::astro::time::J2000_JD;
 
 /// The shipped catalog file, embedded in the library.
-pub const EMBEDDED_HIPPARCOS_BIN: &[u8] = include_bytes!("../../../../catalog/hipparcos8.bin");
+pub const EMBEDDED_HIPPARCOS_BIN: &[u8] = include_bytes!("../../data/hipparcos8.bin");
 
 /// File magic of the format.
 pub const MAGIC: &[u8; 8] = b"PADSCAT\0";

@@ -112,7 +112,7 @@ pub struct Catalog {
 pub const SEED1974_EQUINOX_JD: f64 = J2000_JD - 34.0 * DAYS_PER_JULIAN_YEAR;
 
 /// The report's star list (App. A.2) as reconstructed, bundled (see `catalog/README.md`).
-const SEED1974_CSV: &str = include_str!("../../../../catalog/seed1974.csv");
+const SEED1974_CSV: &str = include_str!("../../data/seed1974.csv");
 
 /// Summary of a catalog for result documents.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

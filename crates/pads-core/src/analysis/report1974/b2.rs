@@ -1,7 +1,7 @@
 //! Report App. B.2: the printed PADSCO covariance histories of the eight test cases, and their
 //! recomputation in the 1974-fidelity and corrected modes (spec §6).
 //!
-//! The printed rows (`tests/fixtures/b2-rows.json`, parsed from the report OCR with the report
+//! The printed rows (`crates/pads-core/data/b2-rows.json`, parsed from the report OCR with the report
 //! line of each row) give, per sighting, S1..S3 (pre-update) and T1..T3 (post-update) 1σ
 //! attitude error in arcsec, printed to 0.1″. A row is `*_validated` when its printed RSS
 //! columns agree with its components, i.e. the OCR read it correctly.
@@ -21,7 +21,7 @@ use serde::{Deserialize, Serialize};
 use std::sync::OnceLock;
 
 /// The printed rows, as bundled.
-const B2_ROWS_JSON: &str = include_str!("../../../../../tests/fixtures/b2-rows.json");
+const B2_ROWS_JSON: &str = include_str!("../../../data/b2-rows.json");
 
 /// A case's parameters, as printed in the B.2 case table.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
