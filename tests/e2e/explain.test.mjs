@@ -15,7 +15,7 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { mkdirSync, readFileSync } from 'node:fs';
+import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import path from 'node:path';
 import { OUT, ROOT, cli, drawn, launch, open, startServer } from './lib.mjs';
 
@@ -145,6 +145,14 @@ test('the controls show the values the engine uses, for every report case and gy
   assert.equal(await page.inputValue('#preset'), cases[cases.length - 1], 'the link of a case shows the case');
   await type('#mag-limit', '4.5');
   assert.equal(await page.inputValue('#preset'), '', 'edited away from the case');
+  // An imported file shows its values (boresight N's angle, STIM300's σ in the boxes).
+  const file = path.join(OUT, 'explain-import.json');
+  writeFileSync(file, JSON.stringify({ tracker: { boresight: 'N' }, gyro: { preset: 'stim300' } }));
+  await page.setInputFiles('#import-scenario', file);
+  await page.waitForFunction(() => window.padsState.scenario.gyro?.preset === 'stim300');
+  await drawn(page);
+  await checkControls('an imported file');
+  assert.equal(await page.inputValue('#boresight-deg'), '90');
   await page.screenshot({ path: path.join(OUT, 'explain-controls-1440.png') });
   assert.deepEqual(b.consoleErrors, []);
 });
@@ -182,6 +190,16 @@ test('undo and redo step through the edits; a burst of typing is one step', asyn
   // The results follow: the budget is the redone document's.
   const native = cli(['batch'], d2);
   assert.equal(await page.textContent('#verdict-sightings'), String(native.availability.sightings_per_orbit));
+  // The history is bounded: 105 edits alternating between two boxes (no burst) keep 100 steps.
+  await page.evaluate(() => {
+    for (let i = 0; i < 105; i++) {
+      const el = /** @type {HTMLInputElement} */ (document.getElementById(i % 2 ? 'mag-limit' : 'sun-exclusion'));
+      el.value = String(i % 2 ? 3 + i / 100 : 30 + i / 10);
+      el.dispatchEvent(new Event('input', { bubbles: true }));
+    }
+  });
+  await drawn(page);
+  assert.equal(await page.evaluate(() => window.padsHistory.past.length), 100);
   // A new edit after an undo drops the redo steps.
   await page.click('#undo');
   await drawn(page);
