@@ -377,7 +377,38 @@ pub fn field_infos(scenario: &crate::Scenario) -> Vec<TradeFieldInfo> {
             schedule: f.schedule,
             current: resolved.as_ref().and_then(|r| f.current(scenario, r)),
         })
+        .chain(resolved.iter().flat_map(hardware_infos))
         .collect()
+}
+
+/// The mass and power of each assembly of the scenario's tracker kind, as trade inputs
+/// (`hardware.<kind>[<i>].mass_kg`, `.power_w`), labelled by the assembly's name.
+fn hardware_infos(r: &ResolvedScenario) -> Vec<TradeFieldInfo> {
+    use crate::scenario::trade::{HARDWARE_MASS_KG, HARDWARE_POWER_W, assemblies};
+    let kind = r.tracker_kinds.kind.name();
+    let mut out = Vec::new();
+    for (i, a) in assemblies(&r.hardware, kind).iter().enumerate() {
+        for (field, quantity, what, value) in [
+            (&HARDWARE_MASS_KG, "mass_kg", "mass", a.mass_kg),
+            (&HARDWARE_POWER_W, "power_w", "power", a.power_w),
+        ] {
+            let rule = field.rule.copied();
+            out.push(TradeFieldInfo {
+                path: format!("hardware.{kind}[{i}].{quantity}"),
+                label: format!("{} {what}", a.name),
+                kind: field.kind,
+                unit: field.unit().into(),
+                allowed: rule.map(|r| r.allowed()).unwrap_or_default(),
+                rule,
+                choices: Vec::new(),
+                default_spec: field.default_values.into(),
+                default_values: field.default_list(),
+                schedule: false,
+                current: Some(TradeValue::Number(value)),
+            });
+        }
+    }
+    out
 }
 
 /// Which points of a study to evaluate: `{start, count}` in grid order, or a list of indices
@@ -555,7 +586,7 @@ impl TradeStudy {
                 .iter()
                 .zip(&self.schedule_axes)
                 .map(|(a, &schedule)| PlanAxis {
-                    path: a.field.path.into(),
+                    path: a.path.clone(),
                     label: a.field.label.into(),
                     unit: a.field.unit().into(),
                     kind: a.field.kind,
@@ -564,7 +595,7 @@ impl TradeStudy {
                     current: self
                         .base
                         .as_ref()
-                        .and_then(|r| a.field.current(&self.checked.scenario, r)),
+                        .and_then(|r| a.current(&self.checked.scenario, r)),
                 })
                 .collect(),
             shape: self.checked.shape(),

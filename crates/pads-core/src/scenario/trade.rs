@@ -356,6 +356,7 @@ use super::budget as b;
 use super::calibration as cal;
 use super::filter as f;
 use super::gyro as g;
+use super::hardware as hw;
 use super::kinds as k;
 use super::orbit as o;
 use super::tracker as t;
@@ -872,9 +873,91 @@ pub fn trade_fields() -> &'static [TradeField] {
     TRADE_FIELDS
 }
 
-/// The field at a document path.
+/// The field at a document path (a hardware assembly's `hardware.<kind>[<i>].mass_kg` or
+/// `.power_w`: [`HARDWARE_MASS_KG`], [`HARDWARE_POWER_W`]).
 pub fn trade_field(path: &str) -> Option<&'static TradeField> {
-    TRADE_FIELDS.iter().find(|f| f.path == path)
+    TRADE_FIELDS
+        .iter()
+        .find(|f| f.path == path)
+        .or_else(|| hardware_path(path).map(|h| h.field))
+}
+
+/// The mass of one hardware assembly, `hardware.<kind>[<i>].mass_kg` (kind `single_gimbal`,
+/// `two_axis` or `fixed_head`; `i` its place in the kind's list, the default list when the
+/// scenario has none — report Table 2-1 for the single gimbal). Varying it moves the point's
+/// `mass_kg`, not its accuracy: vary it with an accuracy input to draw the accuracy–mass trade.
+pub static HARDWARE_MASS_KG: TradeField = TradeField {
+    path: "hardware.<kind>[<i>].mass_kg",
+    label: "Assembly mass",
+    kind: FieldKind::Number,
+    rule: Some(&hw::MASS_KG),
+    choices: &[],
+    default_values: "1:20:1",
+    schedule: false,
+    replaces: &[],
+    current: |_, _| None,
+};
+
+/// The power of one hardware assembly, `hardware.<kind>[<i>].power_w` (see [`HARDWARE_MASS_KG`]).
+pub static HARDWARE_POWER_W: TradeField = TradeField {
+    path: "hardware.<kind>[<i>].power_w",
+    label: "Assembly power",
+    kind: FieldKind::Number,
+    rule: Some(&hw::POWER_W),
+    choices: &[],
+    default_values: "0:50:5",
+    schedule: false,
+    replaces: &[],
+    current: |_, _| None,
+};
+
+/// A hardware assembly's field at `path`: `hardware.<kind>[<i>].mass_kg | power_w`.
+#[derive(Debug, Clone, Copy)]
+pub struct HardwarePath {
+    /// The tracker kind's list (`single_gimbal`, `two_axis`, `fixed_head`).
+    pub kind: &'static str,
+    /// The assembly's place in the list.
+    pub index: usize,
+    /// `mass_kg` or `power_w`.
+    pub quantity: &'static str,
+    /// [`HARDWARE_MASS_KG`] or [`HARDWARE_POWER_W`].
+    pub field: &'static TradeField,
+}
+
+/// Reads `hardware.<kind>[<i>].mass_kg | power_w` (none for any other path).
+pub fn hardware_path(path: &str) -> Option<HardwarePath> {
+    let rest = path.strip_prefix("hardware.")?;
+    let (kind, rest) = rest.split_once('[')?;
+    let kind = ["single_gimbal", "two_axis", "fixed_head"]
+        .into_iter()
+        .find(|k| *k == kind)?;
+    let (index, quantity) = rest.split_once("].")?;
+    if index.is_empty() || !index.bytes().all(|b| b.is_ascii_digit()) || index.len() > 3 {
+        return None;
+    }
+    let (quantity, field) = match quantity {
+        "mass_kg" => ("mass_kg", &HARDWARE_MASS_KG),
+        "power_w" => ("power_w", &HARDWARE_POWER_W),
+        _ => return None,
+    };
+    Some(HardwarePath {
+        kind,
+        index: index.parse().ok()?,
+        quantity,
+        field,
+    })
+}
+
+/// The assemblies of `kind` in a resolved hardware configuration.
+pub(crate) fn assemblies<'a>(
+    h: &'a crate::hardware::HardwareConfig,
+    kind: &str,
+) -> &'a [crate::hardware::Assembly] {
+    match kind {
+        "single_gimbal" => &h.single_gimbal,
+        "two_axis" => &h.two_axis,
+        _ => &h.fixed_head,
+    }
 }
 
 /// Decimal places of a number as written (`None` in exponent form).
@@ -1022,8 +1105,28 @@ fn range_values(text: &str, parts: &[&str], at: &str) -> Result<Vec<TradeValue>,
 pub struct TradeAxis {
     /// The field.
     pub field: &'static TradeField,
+    /// The document path varied (the field's path, or a hardware assembly's indexed path).
+    pub path: String,
     /// Its values, in order.
     pub values: Vec<TradeValue>,
+}
+
+impl TradeAxis {
+    /// The axis' value in `scenario` (resolved as `resolved`), when it has one.
+    pub fn current(&self, scenario: &Scenario, resolved: &ResolvedScenario) -> Option<TradeValue> {
+        match hardware_path(&self.path) {
+            Some(h) => assemblies(&resolved.hardware, h.kind)
+                .get(h.index)
+                .map(|a| {
+                    TradeValue::Number(if h.quantity == "mass_kg" {
+                        a.mass_kg
+                    } else {
+                        a.power_w
+                    })
+                }),
+            None => self.field.current(scenario, resolved),
+        }
+    }
 }
 
 /// A definition checked as a whole: the base document, the axes and the metrics.
@@ -1084,8 +1187,25 @@ impl TradeDefinition {
             ));
         }
         let mut axes: Vec<TradeAxis> = Vec::new();
+        let base_hardware = self.scenario.resolve().ok().map(|r| r.hardware);
         for (i, v) in self.vary.iter().enumerate() {
-            let Some(field) = trade_field(v.path.trim()) else {
+            let path = v.path.trim();
+            if let (Some(h), Some(hw)) = (hardware_path(path), &base_hardware) {
+                let n = assemblies(hw, h.kind).len();
+                if h.index >= n {
+                    errors.push(ScenarioError::new(
+                        format!("vary[{i}].path"),
+                        json_string(&v.path),
+                        format!(
+                            "hardware.{}[i] with 0 ≤ i < {n} (the kind's assemblies)",
+                            h.kind
+                        ),
+                        "no such assembly",
+                    ));
+                    continue;
+                }
+            }
+            let Some(field) = trade_field(path) else {
                 errors.push(ScenarioError::new(
                     format!("vary[{i}].path"),
                     json_string(&v.path),
@@ -1095,7 +1215,7 @@ impl TradeDefinition {
                 continue;
             };
             let conflict = axes.iter().find(|a| {
-                a.field.path == field.path
+                a.path == path
                     || a.field.replaces.contains(&field.path)
                     || field.replaces.contains(&a.field.path)
             });
@@ -1103,13 +1223,17 @@ impl TradeDefinition {
                 errors.push(ScenarioError::new(
                     format!("vary[{i}].path"),
                     json_string(&v.path),
-                    format!("a field other than {} (already varied)", a.field.path),
+                    format!("a field other than {} (already varied)", a.path),
                     "the same quantity twice",
                 ));
                 continue;
             }
             match parse_values(field, &v.values, &format!("vary[{i}].values")) {
-                Ok(values) => axes.push(TradeAxis { field, values }),
+                Ok(values) => axes.push(TradeAxis {
+                    field,
+                    path: path.to_string(),
+                    values,
+                }),
                 Err(e) => errors.push(e),
             }
         }
@@ -1208,6 +1332,41 @@ fn set_path(doc: &mut Value, path: &str, value: Value) {
     }
 }
 
+/// Sets a hardware assembly's mass or power in `doc`, writing the kind's resolved list first
+/// when the document has none (so that the other assemblies keep their defaults).
+fn set_assembly(
+    doc: &mut Value,
+    scenario: &Scenario,
+    h: HardwarePath,
+    value: Value,
+) -> Result<(), ValidationErrors> {
+    let has_list = doc
+        .get("hardware")
+        .and_then(|x| x.get(h.kind))
+        .is_some_and(Value::is_array);
+    if !has_list {
+        let resolved = scenario.resolve()?;
+        let list = serde_json::to_value(assemblies(&resolved.hardware, h.kind))
+            .unwrap_or_else(|_| Value::Array(Vec::new()));
+        set_path(doc, &format!("hardware.{}", h.kind), list);
+    }
+    let item = doc
+        .get_mut("hardware")
+        .and_then(|x| x.get_mut(h.kind))
+        .and_then(|x| x.get_mut(h.index))
+        .and_then(Value::as_object_mut)
+        .ok_or_else(|| {
+            ScenarioError::new(
+                format!("hardware.{}", h.kind),
+                format!("[{}]", h.index),
+                "an assembly of the kind's list",
+                "no such assembly",
+            )
+        })?;
+    item.insert(h.quantity.to_string(), value);
+    Ok(())
+}
+
 impl CheckedDefinition {
     /// The number of values of each axis.
     pub fn shape(&self) -> Vec<usize> {
@@ -1262,7 +1421,9 @@ impl CheckedDefinition {
             for r in field.replaces {
                 remove_path(&mut doc, r);
             }
-            if field.path == GIMBAL_FREEDOM_DEG.field {
+            if let Some(h) = hardware_path(&self.axes[k].path) {
+                set_assembly(&mut doc, &self.scenario, h, v.json())?;
+            } else if field.path == GIMBAL_FREEDOM_DEG.field {
                 let g = GIMBAL_FREEDOM_DEG.check(v.number().unwrap_or(f64::NAN))?;
                 set_path(&mut doc, "tracker.gimbal_min_deg", serde_json::json!(-g));
                 set_path(&mut doc, "tracker.gimbal_max_deg", serde_json::json!(g));
