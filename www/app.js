@@ -23,6 +23,7 @@ import { initDocumentIo } from './document-io.js';
 import { initEncoder } from './encoder.js';
 import { engine, errorText } from './engine.js';
 import { initMonteCarlo, montecarloScenarioDrawn } from './montecarlo.js';
+import { initMount } from './mount-view.js';
 import { initPins, restorePins } from './pins.js';
 import { initSightings } from './sightings.js';
 import { state } from './state.js';
@@ -135,6 +136,7 @@ async function main() {
   initSightings();
   initSweep();
   initTrade(loadDocument);
+  initMount();
   initCompare();
   initMonteCarlo();
   initTrackers(ruleMap);

@@ -9,5 +9,6 @@ interface Window {
   padsLongTasks: { start: number; duration: number }[];
   padsPins: typeof import('./pins.js').pins;
   padsTrade: Record<string, any>;
+  padsMount: Record<string, any>;
   padsInteractive: Map<string, any>;
 }

@@ -872,3 +872,37 @@ export interface TwoAxisUpdate {
 export interface TwoAxisReadout { panel: "outer" | "inner"; orbit_angle_deg: number; update: TwoAxisUpdate | null }
 export type ChartReadout = SkyReadout | CelestialReadout | GapReadout | AttitudeReadout | GyroReadout
   | SweepReadout | CompareReadout | MonteCarloReadout | HeadsReadout | TwoAxisReadout;
+// ---------- mounting map on the page (issue 18 §4): mountMapPlan(), mountMapPart(), mountMapSvg(), mountMapPick(), mountJoint() ----------
+/** The map's options (absent: 4°, 1 date, 365 days). */
+export interface MountOptions { resolution_deg?: number; dates?: number; span_days?: number }
+/** `mountMapPlan()`: the map's size, a key that changes exactly when its figures can, and the
+ *  scenario's fixed heads (empty for another kind). */
+export interface MountPlan {
+  directions: number;
+  dates: number;
+  resolution_deg: number;
+  key: string;
+  tracker_kind: "single_gimbal" | "two_axis" | "fixed_head";
+  heads: [number, number, number][];
+}
+/** Outage seconds per orbit by cause (mean over the dates). */
+export interface MountOutageTimes { sun_s: number; earth_s: number; moon_s: number; too_few_stars_s: number }
+/** One body direction's figures (as `pads mount-map` prints them). */
+export interface MountDirection {
+  boresight_body: [number, number, number];
+  azimuth_deg: number;
+  elevation_deg: number;
+  available_fraction: number;
+  worst_available_fraction: number;
+  worst_date: number;
+  max_outage_s: number;
+  outage_by_cause: MountOutageTimes;
+  mean_stars_in_fov: number;
+}
+/** `mountMapPick()`: the direction nearest the cursor. */
+export interface MountReadout { azimuth_deg: number; elevation_deg: number; index: number; direction: MountDirection; class: string }
+/** `mountJoint()`: the fixed heads together and each alone. */
+export interface MountJoint {
+  joint: { at_least_one_fraction: number; at_least_two_fraction: number; worst_at_least_one_fraction: number; max_combined_outage_s: number };
+  heads: MountDirection[];
+}
