@@ -7,9 +7,10 @@
 //   enabled only then. Its time from the click to the last draw (performance.now() in the
 //   page) is printed and written to target/e2e/mount-timings.json (not an assertion).
 // - wasm against native: every direction of the pool's map against `pads mount-map` (the
-//   native CLI) on the same document — same count, same lattice directions, fractions within
-//   1e-12 and outages within 1e-6 s (float rounding of different libm builds only; the figures
-//   are exact where both agree, which the Rust test of pads-web checks in-process).
+//   native CLI) on the same document — same count, the lattice directions within 1e-15 (the
+//   wasm and native sin/cos differ in the last bit), fractions within 1e-12 and outages within
+//   1e-6 s (that rounding carried through; the pieces' equality with the core map is exact in
+//   the Rust test of pads-web, in-process).
 // - Hover: the readout's printed figures (available %, worst date %, longest outage, the four
 //   causes in s, mean stars) against that direction of the CLI's JSON and of the shared engine
 //   worker's own mountMapPart (another `Pads` than the pool's), at the printed precision.
@@ -170,8 +171,8 @@ test('wrong input is refused in words naming the field, the value and the range'
     assert.equal(await page.isDisabled(id), true, `${id} disabled before a map`);
   }
   for (const [field, value, re] of [
-    ['#mount-resolution', '0.5', /resolution_deg = 0\.5: allowed 1 ≤ x ≤ 30/],
-    ['#mount-resolution', '31', /resolution_deg = 31: allowed 1 ≤ x ≤ 30/],
+    ['#mount-resolution', '0.5', /resolution_deg = 0\.5: allowed 1 ≤ x ≤ 30 deg/],
+    ['#mount-resolution', '31', /resolution_deg = 31(\.0)?: allowed 1 ≤ x ≤ 30 deg/],
     ['#mount-resolution', 'fine', /resolution_deg: "fine" is not a number/],
   ]) {
     await page.fill(field, value);
@@ -192,6 +193,7 @@ test('wrong input is refused in words naming the field, the value and the range'
 });
 
 test('the default map: drawn, equal to the native CLI, hover readout equals the engine', async () => {
+  for (const id of ['#mount-resolution', '#mount-dates', '#mount-span']) await page.fill(id, '');
   await page.selectOption('#tracker-kind', 'fixed_head');
   await settled(page);
   await page.click('[data-testid="head-add"]');
@@ -209,14 +211,18 @@ test('the default map: drawn, equal to the native CLI, hover readout equals the 
   assert.equal(native.directions.length, m.directions.length);
   let maxFrac = 0;
   let maxOut = 0;
+  let maxDir = 0;
   m.directions.forEach((d, i) => {
     const n = native.directions[i];
-    assert.deepEqual(d.boresight_body, n.boresight_body, `direction ${i}`);
+    const dv = Math.max(...d.boresight_body.map((x, k) => Math.abs(x - n.boresight_body[k])));
+    assert.ok(dv <= 1e-15, `direction ${i}: ${d.boresight_body} against ${n.boresight_body}`);
+    maxDir = Math.max(maxDir, dv);
     maxFrac = Math.max(maxFrac, Math.abs(d.available_fraction - n.available_fraction), Math.abs(d.worst_available_fraction - n.worst_available_fraction));
     maxOut = Math.max(maxOut, Math.abs(d.max_outage_s - n.max_outage_s));
   });
   assert.ok(maxFrac <= 1e-12, `fractions differ by ${maxFrac}`);
   assert.ok(maxOut <= 1e-6, `outages differ by ${maxOut} s`);
+  console.log(`wasm against native: directions within ${maxDir}, fractions within ${maxFrac}, outages within ${maxOut} s`);
 
   for (const [fx, fy] of [[0.5, 0.55], [0.3, 0.5], [0.62, 0.8]]) {
     const r = await hoverAt(fx, fy);
