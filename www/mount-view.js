@@ -43,7 +43,7 @@ let chart;
  * their JSON text as last drawn, the chart's layout and SVG width as last drawn, timing.
  * @type {{optionsText: string, plan: MountPlan, directions: (MountDirection | undefined)[], count: number,
  *   dirsText: string, layout: import('./charts.js').Layout | null, svgWidth: number, run: number,
- *   startedAt: number, ms: number, done: boolean, cancelled: boolean} | null}
+ *   startedAt: number, ms: number, done: boolean, finished: boolean, cancelled: boolean} | null}
  */
 let map = null;
 /** Bumped by every run and cancel: a piece of an older run is dropped. */
@@ -57,7 +57,7 @@ const info = {
   get map() {
     if (!map) return null;
     return {
-      run: map.run, running: !map.done, done: map.count, total: map.plan.directions, ms: map.ms, cancelled: map.cancelled,
+      run: map.run, running: !map.finished, done: map.count, total: map.plan.directions, ms: map.ms, cancelled: map.cancelled,
       key: map.plan.key, optionsText: map.optionsText, directions: gathered(),
     };
   },
@@ -140,12 +140,13 @@ async function runMap() {
     return;
   }
   lastOptionsText = optionsText;
-  cancelRuns();
+  // A run in progress is stopped (its workers terminated); idle workers are kept (warm).
+  if (map && !map.done) cancelRuns();
   const run = ++runId;
   const docText = JSON.stringify(doc);
   map = {
     optionsText, plan, directions: new Array(plan.directions), count: 0, dirsText: '[]', layout: null, svgWidth: 0,
-    run, startedAt: performance.now(), ms: 0, done: false, cancelled: false,
+    run, startedAt: performance.now(), ms: 0, done: false, finished: false, cancelled: false,
   };
   clearReadout();
   setRunning(true);
@@ -189,7 +190,9 @@ async function runMap() {
   if (run !== runId || !map) return;
   map.done = true;
   await redraw();
+  if (run !== runId || !map) return;
   map.ms = performance.now() - map.startedAt;
+  map.finished = true;
   setRunning(false);
   setDownloads(true);
   $('mount-status').textContent = `${n} directions × ${plan.dates} date${plan.dates > 1 ? 's' : ''} in ${(map.ms / 1000).toFixed(2)} s on ${POOL_SIZE} workers.`;
@@ -205,6 +208,7 @@ function cancelMap() {
   cancelRuns();
   setRunning(false);
   map.done = true;
+  map.finished = true;
   map.cancelled = true;
   $('mount-status').textContent = `Cancelled: ${map.count} of ${map.plan.directions} directions computed.`;
   if (map.count) setDownloads(true);
@@ -356,7 +360,7 @@ function showHeadChoice(count) {
       o.textContent = `Head ${i + 1}`;
       sel.appendChild(o);
     }
-    sel.value = Number(keep) < count ? keep : '0';
+    sel.value = keep !== '' && Number(keep) < count ? keep : '0';
   }
   sel.disabled = count === 0;
 }

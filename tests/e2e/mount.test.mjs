@@ -4,8 +4,7 @@
 // What is compared with what:
 // - The default map (4°: 2 578 directions, one orbit) computed in the worker pool: every
 //   direction gathered, the chart drawn on its canvas without a chart error, the downloads
-//   enabled only then. Its time from the click to the last draw (performance.now() in the
-//   page) is printed and written to target/e2e/mount-timings.json (not an assertion).
+//   enabled only then.
 // - wasm against native: every direction of the pool's map against `pads mount-map` (the
 //   native CLI) on the same document — same count, the lattice directions within 1e-15 (the
 //   wasm and native sin/cos differ in the last bit), fractions within 1e-12 and outages within
@@ -20,6 +19,8 @@
 //   differs from before).
 // - Wrong input: a resolution out of range (0.5°, 31°) or a fractional date count is refused in
 //   words naming the field, the value and the allowed range, and nothing runs.
+// - Timings (printed, and written to target/e2e/mount-timings.json; not assertions): the first
+//   default map (the pool's workers started by it), three more (warm pool), one over 12 dates.
 // - Phone width (390 × 844): the map draws without a chart error, inside the viewport.
 // Screenshots go to target/e2e/.
 
@@ -44,6 +45,8 @@ const dirs = [];
 let context;
 let page;
 const consoleErrors = [];
+/** The first default map's time (workers started by it). */
+const first = { ms: 0 };
 
 function startServer() {
   return new Promise((resolve, reject) => {
@@ -96,9 +99,10 @@ async function open(p, url) {
 
 /** Computes the map with the options as typed and waits for its end; the page's info on it. */
 async function runMap(p) {
+  const prev = await p.evaluate(() => window.padsMount.map?.run ?? 0);
   await p.click('#mount-run');
-  await p.waitForFunction(() => window.padsMount.map && !window.padsMount.map.running
-    && window.padsMount.map.done === window.padsMount.map.total, null, { timeout: 180_000 });
+  await p.waitForFunction((r) => window.padsMount.map && window.padsMount.map.run > r && !window.padsMount.map.running
+    && window.padsMount.map.done === window.padsMount.map.total, prev, { timeout: 180_000 });
   await p.waitForFunction(() => !document.getElementById('mount-csv').disabled);
   return p.evaluate(() => window.padsMount.map);
 }
@@ -203,8 +207,7 @@ test('the default map: drawn, equal to the native CLI, hover readout equals the 
   assert.equal(m.directions.length, 2578);
   assert.equal(await page.locator('#chart-mount [data-testid="chart-error"]:visible').count(), 0);
   assert.equal(await page.isVisible('#chart-mount canvas'), true);
-  console.log(`mount map (2 578 directions, one orbit) on the page: ${m.ms.toFixed(0)} ms`);
-  writeFileSync(path.join(OUT, 'mount-timings.json'), `${JSON.stringify({ default_map_ms: m.ms, pool: await page.evaluate(() => window.padsMount.poolSize) }, null, 2)}\n`);
+  first.ms = m.ms;
 
   const doc = await page.evaluate(() => window.padsState.scenario);
   const native = cli(['mount-map', '--format', 'json'], doc);
@@ -266,6 +269,18 @@ test('click places the chosen head there; the joint availability follows', async
   // The link carries the placement.
   assert.ok(await page.evaluate(() => location.hash.length > 1 || location.search.length > 1));
   assert.deepEqual(consoleErrors, []);
+});
+
+test('timings: the default map again (warm pool) and over 12 dates', async () => {
+  const warm = [];
+  for (let i = 0; i < 3; i++) warm.push((await runMap(page)).ms);
+  await page.fill('#mount-dates', '12');
+  const dates12 = (await runMap(page)).ms;
+  await page.fill('#mount-dates', '');
+  const t = { cold_default_map_ms: first.ms, warm_default_map_ms: warm, dates12_ms: dates12, pool: await page.evaluate(() => window.padsMount.poolSize) };
+  console.log(`mount map on the page: ${JSON.stringify(t)}`);
+  writeFileSync(path.join(OUT, 'mount-timings.json'), `${JSON.stringify(t, null, 2)}\n`);
+  assert.equal(await page.locator('#chart-mount [data-testid="chart-error"]:visible').count(), 0);
 });
 
 test('phone width 390 px: the map draws without a chart error', async () => {
