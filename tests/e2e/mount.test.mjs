@@ -21,6 +21,7 @@
 //   words naming the field, the value and the allowed range, and nothing runs.
 // - Timings (printed, and written to target/e2e/mount-timings.json; not assertions): the first
 //   default map (the pool's workers started by it), three more (warm pool), one over 12 dates.
+// - Cancel: the pool stops (no direction added after it), fewer than all directions done.
 // - Phone width (390 × 844): the map draws without a chart error, inside the viewport.
 // Screenshots go to target/e2e/.
 
@@ -281,6 +282,21 @@ test('timings: the default map again (warm pool) and over 12 dates', async () =>
   console.log(`mount map on the page: ${JSON.stringify(t)}`);
   writeFileSync(path.join(OUT, 'mount-timings.json'), `${JSON.stringify(t, null, 2)}\n`);
   assert.equal(await page.locator('#chart-mount [data-testid="chart-error"]:visible').count(), 0);
+});
+
+test('cancel stops the pool: fewer than all directions, no direction added after it', async () => {
+  await page.fill('#mount-dates', '24');
+  await page.click('#mount-run');
+  await page.waitForFunction(() => window.padsMount.map && window.padsMount.map.running && window.padsMount.map.done > 0, null, { timeout: 60_000 });
+  await page.click('#mount-cancel');
+  const m = await page.evaluate(() => window.padsMount.map);
+  assert.equal(m.cancelled, true);
+  assert.ok(m.done < m.total, `${m.done} of ${m.total}`);
+  assert.match(await page.textContent('#mount-status'), new RegExp(`Cancelled: ${m.done} of ${m.total} directions`));
+  await new Promise((r) => setTimeout(r, 1500));
+  assert.equal(await page.evaluate(() => window.padsMount.map.done), m.done, 'nothing added after the cancel');
+  assert.equal(await page.isDisabled('#mount-cancel'), true);
+  await page.fill('#mount-dates', '');
 });
 
 test('phone width 390 px: the map draws without a chart error', async () => {
