@@ -8,6 +8,7 @@
 //! `pads_core::mounting::mount_map` for the same scenario and options — what `pads mount-map`
 //! prints.
 
+use crate::Pads;
 use crate::api::{self, ApiError};
 use pads_charts::ChartSize;
 use pads_charts::mount::{MountMapChart, MountReadout};
@@ -24,7 +25,6 @@ use pads_core::tracker::kinds::TrackerKind;
 use serde::{Deserialize, Serialize};
 use std::cell::RefCell;
 use std::hash::{Hash, Hasher};
-use crate::Pads;
 use wasm_bindgen::prelude::*;
 
 /// The map's options as the page sends them (absent fields take the CLI's defaults).
@@ -80,7 +80,7 @@ pub fn parse_options(options_text: &str) -> Result<MapArgs, ApiError> {
                 "options",
                 options_text.chars().take(80).collect::<String>(),
                 "{resolution_deg?, dates?, span_days?} (numbers)",
-                &e.to_string(),
+                e.to_string(),
             ))
         })?
     };
@@ -130,10 +130,13 @@ fn hash_of(text: &str) -> u64 {
     h.finish()
 }
 
+/// Hash and length of a directions text, and the directions parsed from it.
+type Parsed = Option<(u64, usize, std::rc::Rc<Vec<MountDirection>>)>;
+
 thread_local! {
     /// The directions last parsed (hash and length of their text): a hover picks on the map
     /// just drawn from the same text.
-    static PARSED: RefCell<Option<(u64, usize, std::rc::Rc<Vec<MountDirection>>)>> =
+    static PARSED: RefCell<Parsed> =
         const { RefCell::new(None) };
 }
 
@@ -153,7 +156,7 @@ fn parse_directions(text: &str) -> Result<std::rc::Rc<Vec<MountDirection>>, ApiE
             "directions",
             text.chars().take(60).collect::<String>(),
             "MountDirection[] (as mountMapPart returns them)",
-            &e.to_string(),
+            e.to_string(),
         ))
     })?;
     let d = std::rc::Rc::new(d);
@@ -401,9 +404,10 @@ impl Pads {
         crate::call(|| {
             let s = crate::scenario_text(&scenario)?;
             let o = crate::scenario_text(&options)?;
-            Ok(Box::new(self.inner.mount_map_pick(
-                &s, &o, directions, width, height, x, y,
-            )?))
+            Ok(Box::new(
+                self.inner
+                    .mount_map_pick(&s, &o, directions, width, height, x, y)?,
+            ))
         })
     }
 
@@ -469,7 +473,8 @@ mod tests {
         let svg = p.mount_map_svg(FIXED, opts, &text, 900.0, 520.0).unwrap();
         assert!(svg.contains("ram") && svg.contains("nadir"));
         let (map, heads) = p.mount_map_of(FIXED, opts, &text).unwrap();
-        let chart = MountMapChart::new(&map, &heads, ChartSize::new(900.0, 520.0).unwrap()).unwrap();
+        let chart =
+            MountMapChart::new(&map, &heads, ChartSize::new(900.0, 520.0).unwrap()).unwrap();
         let (x, y) = chart.position_px(&got[5]).unwrap();
         let r = p
             .mount_map_pick(FIXED, opts, &text, 900.0, 520.0, x, y)
