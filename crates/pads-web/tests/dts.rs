@@ -234,6 +234,28 @@ fn typescript_declarations_name_every_field() {
     let r = serde_json::to_value(r).unwrap();
     assert_eq!(r["outage"]["cause"], "earth");
     keys(&r, &mut all);
+    // The mounting map on the page: plan, directions, pick and joint figures.
+    let fixed =
+        r#"{"tracker": {"kind": "fixed_head", "heads": [{}, {"boresight_body": [0, 1, 0]}]}}"#;
+    let opts = r#"{"resolution_deg": 30}"#;
+    keys(
+        &serde_json::to_value(e.mount_map_plan(fixed, opts).unwrap()).unwrap(),
+        &mut all,
+    );
+    let dirs = e
+        .mount_map_part(fixed, opts, 0.0, 20.0, &mut |_, _| true)
+        .unwrap();
+    keys(&serde_json::to_value(&dirs).unwrap(), &mut all);
+    let text = serde_json::to_string(&dirs).unwrap();
+    let pick = e
+        .mount_map_pick(fixed, opts, &text, 900.0, 520.0, 450.0, 300.0)
+        .unwrap();
+    assert!(pick.is_some());
+    keys(&serde_json::to_value(pick).unwrap(), &mut all);
+    keys(
+        &serde_json::to_value(e.mount_joint(fixed, opts).unwrap()).unwrap(),
+        &mut all,
+    );
     // The epoch's inner fields are opaque in the declarations (`epoch: unknown`).
     let epoch_keys: BTreeSet<String> = {
         let mut s = BTreeSet::new();
