@@ -42,7 +42,7 @@ let chart;
  * The map on screen: its options (JSON text), plan, the directions so far (by lattice index),
  * their JSON text as last drawn, the chart's layout and SVG width as last drawn, timing.
  * @type {{optionsText: string, plan: MountPlan, directions: (MountDirection | undefined)[], count: number,
- *   dirsText: string, layout: import('./charts.js').Layout | null, svgWidth: number, run: number,
+ *   dirsText: string, layout: import('./charts.js').Layout | null, svgWidth: number, drawnDoc: Scenario | null, run: number,
  *   startedAt: number, ms: number, done: boolean, finished: boolean, cancelled: boolean} | null}
  */
 let map = null;
@@ -50,6 +50,10 @@ let map = null;
 let runId = 0;
 /** The options of the last valid run (the joint availability uses its dates). */
 let lastOptionsText = '{}';
+/** The newest valid document this view has run on (`state.lastValid` becomes it only once
+ *  every view of its pass is drawn, after this view's own recompute or redraw starts). */
+let currentDoc = /** @type {Scenario | null} */ (null);
+const docNow = () => currentDoc || state.lastValid;
 
 const info = {
   poolSize: POOL_SIZE,
@@ -122,7 +126,7 @@ function setDownloads(/** @type {boolean} */ enabled) {
 /** Computes the map of the current scenario and options in the pool. */
 async function runMap() {
   $('mount-error').textContent = '';
-  const doc = state.lastValid;
+  const doc = docNow();
   if (!doc) {
     $('mount-error').textContent = 'The scenario is invalid: correct the highlighted fields first.';
     return;
@@ -145,7 +149,7 @@ async function runMap() {
   const run = ++runId;
   const docText = JSON.stringify(doc);
   map = {
-    optionsText, plan, directions: new Array(plan.directions), count: 0, dirsText: '[]', layout: null, svgWidth: 0,
+    optionsText, plan, directions: new Array(plan.directions), count: 0, dirsText: '[]', layout: null, svgWidth: 0, drawnDoc: null,
     run, startedAt: performance.now(), ms: 0, done: false, finished: false, cancelled: false,
   };
   clearReadout();
@@ -246,7 +250,7 @@ function redraw() {
 
 async function drawNow() {
   const m = map;
-  const doc = state.lastValid;
+  const doc = docNow();
   if (!m || !m.count || !doc) return;
   const layout = chart.layout();
   const dirsText = JSON.stringify(gathered());
@@ -254,6 +258,7 @@ async function drawNow() {
     const r = await chart.draw('mountMapSvg', [doc, m.optionsText, dirsText], {}, layout);
     m.layout = layout;
     m.dirsText = dirsText;
+    m.drawnDoc = doc;
     m.svgWidth = r.ok.width || layout.width;
     info.draws += 1;
   } catch (e) {
@@ -274,7 +279,7 @@ function chartPixels(ev) {
 /** The direction under chart pixel (x, y). @param {number} x @param {number} y @returns {Promise<MountReadout | null>} */
 async function pick(x, y) {
   const m = map;
-  const doc = state.lastValid;
+  const doc = m?.drawnDoc;
   if (!m || !m.layout || !doc) return null;
   return engine.call('mountMapPick', [doc, m.optionsText, m.dirsText, m.layout.width, m.layout.height, x, y]);
 }
@@ -432,6 +437,7 @@ export function initMount() {
     card: $('card-mount'),
     key: (v) => v.resolved,
     async run(doc, ctx) {
+      currentDoc = doc;
       const plan = /** @type {MountPlan} */ (await ctx.call('mountMapPlan', [doc, lastOptionsText]));
       showHeadChoice(plan.heads.length);
       showJoint(await ctx.call('mountJoint', [doc, lastOptionsText]));

@@ -19,6 +19,9 @@
 //   differs from before).
 // - Wrong input: a resolution out of range (0.5°, 31°) or a fractional date count is refused in
 //   words naming the field, the value and the allowed range, and nothing runs.
+// - Edits: a head's boresight redraws the rings only (the map's run unchanged); the first head's
+//   field recomputes the map by itself, whose directions are then the engine's for the new
+//   document (exactly: the same wasm code).
 // - Timings (printed, and written to target/e2e/mount-timings.json; not assertions): the first
 //   default map (the pool's workers started by it), three more (warm pool), one over 12 dates.
 // - Cancel: the pool stops (no direction added after it), fewer than all directions done.
@@ -270,6 +273,24 @@ test('click places the chosen head there; the joint availability follows', async
   // The link carries the placement.
   assert.ok(await page.evaluate(() => location.hash.length > 1 || location.search.length > 1));
   assert.deepEqual(consoleErrors, []);
+});
+
+test('an edit of a boresight redraws the heads; an edit of the first head field of view recomputes the map', async () => {
+  const m0 = await page.evaluate(() => ({ run: window.padsMount.map.run, draws: window.padsMount.draws }));
+  await page.fill('#head-0-boresight-body', '0, 0.6, -0.8');
+  await settled(page);
+  await page.waitForFunction((d) => window.padsMount.draws > d, m0.draws);
+  assert.equal(await page.evaluate(() => window.padsMount.map.run), m0.run, 'a boresight does not change the map');
+  await page.fill('#head-0-fov-deg', '15');
+  await settled(page);
+  await page.waitForFunction((r) => window.padsMount.map.run > r && !window.padsMount.map.running
+    && window.padsMount.map.done === window.padsMount.map.total, m0.run, { timeout: 120_000 });
+  const doc = await page.evaluate(() => window.padsState.scenario);
+  const m = await page.evaluate(() => window.padsMount.map);
+  const own = await page.evaluate((d) => window.padsEngine.call('mountMapPart', d, '{}', 0, 40), doc);
+  assert.deepEqual(m.directions.slice(0, 40), own, 'the recomputed map is the new head\'s');
+  await page.fill('#head-0-fov-deg', '');
+  await settled(page);
 });
 
 test('timings: the default map again (warm pool) and over 12 dates', async () => {
