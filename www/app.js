@@ -24,6 +24,7 @@ import { initDocumentIo } from './document-io.js';
 import { initEncoder } from './encoder.js';
 import { engine, errorText } from './engine.js';
 import { initMonteCarlo, montecarloScenarioDrawn } from './montecarlo.js';
+import { initMount } from './mount-view.js';
 import { initPins, restorePins } from './pins.js';
 import { initVerdict } from './verdict.js';
 import { initHistory } from './history.js';
@@ -144,6 +145,7 @@ async function main() {
   initSightings();
   initSweep();
   initTrade(loadDocument);
+  initMount();
   initCompare();
   initMonteCarlo();
   initTrackers(ruleMap);

@@ -10,5 +10,6 @@ interface Window {
   padsPins: typeof import('./pins.js').pins;
   padsHistory: typeof import('./history.js').history;
   padsTrade: Record<string, any>;
+  padsMount: Record<string, any>;
   padsInteractive: Map<string, any>;
 }
