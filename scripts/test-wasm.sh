@@ -35,6 +35,7 @@ done
 # user catalog.
 mc=crates/pads-web/tests/montecarlo/scenario.json
 "$pads" montecarlo --scenario "$mc" --runs 50 --seed 3 > "$ref/montecarlo.json"
+"$pads" calibration --scenario crates/pads-web/tests/calibration/scenario.json --format json > "$ref/calibration.json"
 cargo run -q -p pads-web --example native_chart -- montecarlo "$mc" 800 450 50 3 > "$ref/montecarlo.svg"
 cargo run -q -p pads-web --example native_chart -- compare crates/pads-web/tests/scenarios/baseline.json 800 450 \
   > "$ref/compare.svg"

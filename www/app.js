@@ -23,6 +23,7 @@ import { initDocumentIo } from './document-io.js';
 import { initEncoder } from './encoder.js';
 import { engine, errorText } from './engine.js';
 import { initMonteCarlo, montecarloScenarioDrawn } from './montecarlo.js';
+import { calibrationScenarioDrawn, initCalibration } from './calibration.js';
 import { initPins, restorePins } from './pins.js';
 import { initSightings } from './sightings.js';
 import { state } from './state.js';
@@ -97,6 +98,7 @@ function setViewHooks() {
         $('stale').hidden = true;
         $('status').textContent = 'Up to date.';
         montecarloScenarioDrawn(doc);
+        calibrationScenarioDrawn(doc);
         compareScenarioDrawn(doc);
       }
       save();
@@ -138,6 +140,7 @@ async function main() {
   initCompare();
   initMonteCarlo();
   initTrackers(ruleMap);
+  initCalibration(ruleMap);
   initInteractive();
   wireChartDownloads();
   setViewHooks();

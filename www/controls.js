@@ -124,36 +124,39 @@ export function writeControls() {
 /** Units, ranges and defaults from the engine's rules next to each control, and a box for
  * its errors. @param {Map<string, FieldRule>} rules */
 export function decorateControls(rules) {
-  for (const el of controls()) {
-    const rule = rules.get(el.dataset.rule || el.dataset.path || '');
-    const field = /** @type {HTMLElement} */ (el.closest('.field'));
-    if (el.tagName === 'INPUT' && el.dataset.kind !== 'text') {
-      el.type = 'text';
-      el.inputMode = 'decimal';
-    }
-    if (rule) {
-      const hint = document.createElement('p');
-      hint.className = 'hint';
-      hint.id = `${el.id}-rule`;
-      hint.textContent = el.dataset.kind === 'symmetric'
-        ? `0 < G ≤ 180 ${rule.unit}`
-        : `${rule.allowed}; default ${rule.default}`;
-      field.appendChild(hint);
-      const unit = document.createElement('span');
-      unit.className = 'unit';
-      unit.textContent = rule.unit;
-      el.after(unit);
-      if (el.dataset.kind !== 'symmetric') el.placeholder = rule.default;
-      el.title = rule.description;
-    }
-    const err = document.createElement('p');
-    err.className = 'error';
-    err.id = `${el.id}-error`;
-    err.setAttribute('role', 'alert');
-    err.dataset.testid = `error-${el.id}`;
-    field.appendChild(err);
-    el.setAttribute('aria-describedby', [`${el.id}-rule`, err.id].filter((id) => $(id)).join(' '));
+  for (const el of controls()) decorateControl(el, rules.get(el.dataset.rule || el.dataset.path || ''));
+}
+
+/** One control's unit, range and default (from its rule, if any) and its error box (the
+ * control sits in a `.field`). @param {HTMLInputElement} el @param {FieldRule | undefined} rule */
+export function decorateControl(el, rule) {
+  const field = /** @type {HTMLElement} */ (el.closest('.field'));
+  if (el.tagName === 'INPUT' && el.dataset.kind !== 'text') {
+    el.type = 'text';
+    el.inputMode = 'decimal';
   }
+  if (rule) {
+    const hint = document.createElement('p');
+    hint.className = 'hint';
+    hint.id = `${el.id}-rule`;
+    hint.textContent = el.dataset.kind === 'symmetric'
+      ? `0 < G ≤ 180 ${rule.unit}`
+      : `${rule.allowed}; default ${rule.default}`;
+    field.appendChild(hint);
+    const unit = document.createElement('span');
+    unit.className = 'unit';
+    unit.textContent = rule.unit;
+    el.after(unit);
+    if (el.dataset.kind !== 'symmetric') el.placeholder = rule.default;
+    el.title = rule.description;
+  }
+  const err = document.createElement('p');
+  err.className = 'error';
+  err.id = `${el.id}-error`;
+  err.setAttribute('role', 'alert');
+  err.dataset.testid = `error-${el.id}`;
+  field.appendChild(err);
+  el.setAttribute('aria-describedby', [`${el.id}-rule`, err.id].filter((id) => $(id)).join(' '));
 }
 
 /** Each field error at the control editing it, the others below the controls.
@@ -166,12 +169,15 @@ export function showErrors(errors) {
   }
   const unplaced = [];
   for (const e of errors) {
-    const msg = `${e.field} = ${e.value}: ${e.reason} (allowed: ${e.allowed})`;
     // The control editing this field (array elements belong to the array's control).
     // (`tracker.heads[1].fov_deg` is edited at the path `tracker.heads.1.fov_deg`.)
     const field = e.field.replace(/\[(\d+)\]\./g, '.$1.').replace(/\[\d+\]$/, '');
     const el = all.find((c) => c.dataset.path === field && c.dataset.kind !== 'symmetric')
       || all.find((c) => field.startsWith(`${c.dataset.path}.`));
+    // A control with `data-label` says it in words first (which control, what is allowed).
+    const msg = el && el.dataset.label && el.dataset.path === field
+      ? `${el.dataset.label} must be ${e.allowed}; you entered ${e.value} (${e.reason}; ${e.field})`
+      : `${e.field} = ${e.value}: ${e.reason} (allowed: ${e.allowed})`;
     if (el && !el.disabled && !el.closest('[hidden]')) {
       el.setAttribute('aria-invalid', 'true');
       const box = $(`${el.id}-error`);

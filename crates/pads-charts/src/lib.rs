@@ -42,6 +42,7 @@
 pub mod attitude;
 pub mod backend;
 pub mod budget;
+pub mod calibration;
 pub mod celestial;
 pub mod compare;
 pub mod encoder;

@@ -17,6 +17,7 @@
 //! TypeScript declarations of the shapes: `src/pads.d.ts`, emitted into `pads_web.d.ts`.
 
 pub mod api;
+pub mod calibration;
 pub mod charts;
 pub mod presets;
 

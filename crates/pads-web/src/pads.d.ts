@@ -759,6 +759,61 @@ export interface TradeReadout {
   y_px: number;
 }
 
+// ---------- calibration on the page: calibration(), calibrationBudget(), calibrationChartSvg() ----------
+
+/** One calibration state's observability (`CalibrationResult.states`). */
+export interface StateObservability {
+  index: number;
+  state: string;
+  group: "gyro_scale_factor" | "gyro_misalignment" | "tracker_misalignment";
+  /** "ppm" or "arcsec": the unit of the σ fields. */
+  unit: string;
+  prior_sigma: number;
+  open_loop_sigma: number;
+  final_sigma: number;
+  sigma_ratio: number;
+  best_sigma_ratio: number;
+  best_ratio_t_s: number;
+  observable: boolean;
+}
+
+/** `calibration()`: the 18-state in-flight calibration filter (as `pads calibration --format json`). */
+export interface CalibrationResult {
+  config: NonNullable<ResolvedScenario["calibration"]>;
+  states: StateObservability[];
+  observable_ratio_threshold: number;
+  information: {
+    scaled_eigenvalues: number[];
+    rank: number;
+    unobservable_directions: number;
+    null_checks: { direction: string; relative_residual: number }[];
+  };
+  performance: { window_start_s: number; window_s: number; mean_sigma_arcsec: Axes; rms_spread_arcsec: Axes; rms_sigma_arcsec: Axes };
+  final_attitude_sigma_arcsec: Axes;
+  final_bias_sigma_deg_per_h: Axes;
+  /** RMS attitude σ over the window by source, arcsec per axis. */
+  contributions: {
+    initial_uncertainty_arcsec: Axes; tracker_noise_arcsec: Axes; gyro_angle_random_walk_arcsec: Axes;
+    gyro_rate_random_walk_arcsec: Axes; gyro_scale_factor_arcsec: Axes; gyro_misalignment_arcsec: Axes;
+    tracker_misalignment_arcsec: Axes; total_rms_arcsec: Axes;
+  };
+  history: {
+    t_s: number; attitude_sigma_arcsec: Axes; bias_sigma_deg_per_h: Axes; scale_factor_sigma_ppm: Axes;
+    misalignment_sigma_arcsec: [number, number, number, number, number, number]; tracker_misalignment_sigma_arcsec: Axes;
+  }[];
+  updates: number;
+  skipped_sightings: { t_s: number; maneuver_index: number }[];
+  notes: string[];
+}
+
+/** `calibrationBudget()`: the budget rows fed by the calibration filter, the budget's total and goal. */
+export interface CalibrationBudget {
+  rows: BudgetResult["rows"];
+  total_arcsec: Axes;
+  goal_arcsec: number;
+  meets_goal: [boolean, boolean, boolean];
+}
+
 // ---------- designs compared: summary(), diff() ----------
 
 /** `summary()`: a design's trade metrics and summaries (a `pads batch` line without `line`). */

@@ -296,6 +296,59 @@ fn the_default_document_round_trips() {
     assert_eq!(a, b, "the default document is the default scenario");
 }
 
+/// Calibration on the page (`calibration()` of `tests/calibration/scenario.json`: a roll and a
+/// negative-rate pitch manoeuvre) against `pads calibration --format json`: every number to the
+/// tolerance above, except the information's eigenvalues, compared on the scale of the largest
+/// (those of the null space are its round-off by design), and the time of the best σ ratio of a
+/// barely determined state (ratio > 0.99, flat over the run); the chart from that result draws.
+#[wasm_bindgen_test]
+fn calibration_equals_the_native_cli() {
+    let pads = pads_web::Pads::new();
+    let scenario = scenario_object(include_str!("calibration/scenario.json"));
+    let mut native: Value =
+        serde_json::from_str(reference!("calibration.json")).expect("native reference parses");
+    let r = pads
+        .calibration(scenario, JsValue::UNDEFINED, JsValue::UNDEFINED)
+        .unwrap_or_else(|e| panic!("{e:?}"));
+    let mut wasm = to_json(&r);
+    assert_eq!(native["config"]["maneuvers"].as_array().unwrap().len(), 2);
+    let eig = |v: &mut Value| -> Vec<f64> {
+        let e = v["information"]["scaled_eigenvalues"].take();
+        e.as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect()
+    };
+    let (we, ne) = (eig(&mut wasm), eig(&mut native));
+    // A barely determined state's σ ratio is flat to 1 % over the run: the time of its
+    // smallest value is decided by round-off (its value is compared).
+    for v in [&mut wasm, &mut native] {
+        for s in v["states"].as_array_mut().unwrap() {
+            if s["best_sigma_ratio"].as_f64().unwrap() > 0.99 {
+                s.as_object_mut().unwrap().remove("best_ratio_t_s");
+            }
+        }
+    }
+    assert_eq!(we.len(), 18);
+    let largest = ne.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    for (i, (a, b)) in we.iter().zip(&ne).enumerate() {
+        assert!(
+            (a - b).abs() <= 1e-12 * largest + ABS_TOL,
+            "eigenvalue {i}: wasm {a} vs native {b}"
+        );
+    }
+    assert_same("calibration", &wasm, &native);
+    let svg = pads
+        .calibration_chart_svg(r, WIDTH, HEIGHT)
+        .unwrap_or_else(|e| panic!("{e:?}"));
+    assert!(
+        svg.contains("2 manoeuvre(s)"),
+        "{}",
+        &svg[..200.min(svg.len())]
+    );
+}
+
 #[wasm_bindgen_test]
 fn montecarlo_equals_the_native_core() {
     let pads = pads_web::Pads::new();
