@@ -900,6 +900,9 @@ test('every chart and table fits a phone; the controls are a drawer', async () =
     await page.waitForFunction(() => /\(seed \d+\)\.$/.test(document.getElementById('mc-status').textContent), null, { timeout: 60_000 });
     await page.locator('#encoder').scrollIntoViewIfNeeded();
     await page.waitForFunction(() => window.padsEncoderState.runs > 0, null, { timeout: 60_000 });
+    // The calibration section computes (and draws) when in view.
+    await page.locator('#calibration').scrollIntoViewIfNeeded();
+    await page.waitForFunction(() => window.padsCharts.charts.get('calibration').showing === 'canvas', null, { timeout: 60_000 });
     // A pinned design: its Δ tables (figure, baseline, current, Δ) are checked too.
     await page.click('#pin-current');
     await page.waitForFunction(() => document.querySelectorAll('table.ab tbody tr').length > 0
@@ -908,7 +911,7 @@ test('every chart and table fits a phone; the controls are a drawer', async () =
     assert.deepEqual(await layoutProblems(page), [], `${w}×${h}`);
     const drawn = await page.$$eval('.chart canvas', (cs) => cs.filter((c) => !c.hidden).map((c) => c.parentElement.id));
     // (The budget's bars are a chart when a design is pinned.)
-    assert.deepEqual(drawn.sort(), ['chart-attitude', 'chart-budget', 'chart-compare', 'chart-encoder-error', 'chart-encoder-histogram',
+    assert.deepEqual(drawn.sort(), ['chart-attitude', 'chart-budget', 'chart-calibration', 'chart-compare', 'chart-encoder-error', 'chart-encoder-histogram',
       'chart-gaps', 'chart-gyro', 'chart-montecarlo', 'chart-sky', 'chart-sweep'], `${w}×${h}: every chart drawn`);
     await page.screenshot({ path: path.join(OUT, `layout-${w}x${h}.png`) });
     await page.screenshot({ path: path.join(OUT, `layout-${w}x${h}-full.png`), fullPage: true });

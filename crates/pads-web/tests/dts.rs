@@ -55,6 +55,16 @@ fn typescript_declarations_name_every_field() {
         &serde_json::to_value(api::gyro_presets()).unwrap(),
         &mut all,
     );
+    // Calibration on the page: the result (with a manoeuvre) and the budget rows it feeds.
+    let cal = r#"{"filter": {"duration_s": 20000}, "calibration": {"maneuvers":
+        [{"start_s": 3000, "axis": "roll", "rate_deg_per_s": 1, "turns": 1}]}}"#;
+    let r = e.calibration(cal, 20.0).unwrap();
+    assert!(!r.history.is_empty() && !r.config.maneuvers.is_empty());
+    keys(&serde_json::to_value(&r).unwrap(), &mut all);
+    keys(
+        &serde_json::to_value(e.calibration_budget(cal).unwrap()).unwrap(),
+        &mut all,
+    );
     // The encoder simulator's result and rules (a small run: every key is there at any size).
     let enc = Pads::new();
     let r = enc
