@@ -6,6 +6,7 @@
 //! stays at its prior.
 
 use crate::layout::{AxisSpec, Block, Figure, FigureSpec, LegendEntry, PanelSpec, RowSpec, layout};
+use crate::montecarlo::log_range;
 use crate::plot::{
     Area, BLUE, DrawResult, GREEN, GREY, Mark, ORANGE, PURPLE, Pen, SKY, VERMILLION, draw_over,
     draw_under, render_figure,
@@ -24,21 +25,6 @@ const MIS: [(&str, RGBColor); 6] = [
     ("M31", ORANGE),
     ("M32", PURPLE),
 ];
-
-/// Positive finite range of values, padded by a factor on the log axis.
-fn log_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
-    let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
-    for v in values {
-        if v.is_finite() && v > 0.0 {
-            lo = lo.min(v);
-            hi = hi.max(v);
-        }
-    }
-    if !lo.is_finite() || hi <= 0.0 {
-        return (0.1, 10.0);
-    }
-    (lo / 1.3, (hi * 1.3).max(lo * 2.0))
-}
 
 fn row(panel: PanelSpec, weight: f64) -> Block {
     Block::Row(RowSpec {

@@ -25,7 +25,7 @@ use serde::Serialize;
 const AXES: [(&str, RGBColor); 3] = [("roll", BLUE), ("pitch", GREEN), ("yaw", ORANGE)];
 
 /// Positive finite range of values, padded by a factor on the log axis.
-fn log_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
+pub(crate) fn log_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     let (mut lo, mut hi) = (f64::INFINITY, 0.0f64);
     for v in values {
         if v.is_finite() && v > 0.0 {

@@ -252,6 +252,15 @@ mod tests {
         );
         let svg = calibration_chart_svg(&serde_json::to_string(&r).unwrap(), 800.0, 600.0).unwrap();
         assert!(svg.starts_with("<svg"), "{}", &svg[..80]);
+        for text in [
+            "1 manoeuvre(s), information rank",
+            "σ, ppm",
+            "misalignment M32",
+            "tracker yaw",
+            "manoeuvre start",
+        ] {
+            assert!(svg.contains(text), "{text}");
+        }
         assert!(calibration_chart_svg("{}", 800.0, 600.0).is_err());
     }
 }
