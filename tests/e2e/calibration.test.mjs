@@ -163,6 +163,7 @@ test('the section equals pads calibration; add and remove a manoeuvre; downloads
   const first = await shownResult();
   assert.deepEqual(first.doc.calibration, doc.calibration);
   const want = cli(first.doc);
+  console.log(`calibration on the page: ${await page.textContent('[data-testid="cal-status"]')}`);
   assertSame(first.result, want);
   // The controls show the document.
   assert.equal(await page.inputValue('#cal-sf-sigma'), '200');
