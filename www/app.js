@@ -25,6 +25,7 @@ import { initEncoder } from './encoder.js';
 import { engine, errorText } from './engine.js';
 import { initMonteCarlo, montecarloScenarioDrawn } from './montecarlo.js';
 import { initMount } from './mount-view.js';
+import { calibrationScenarioDrawn, initCalibration } from './calibration.js';
 import { initPins, restorePins } from './pins.js';
 import { initVerdict } from './verdict.js';
 import { initHistory } from './history.js';
@@ -105,6 +106,7 @@ function setViewHooks() {
         $('stale').hidden = true;
         $('status').textContent = 'Up to date.';
         montecarloScenarioDrawn(doc);
+        calibrationScenarioDrawn(doc);
         compareScenarioDrawn(doc);
       }
       save();
@@ -152,6 +154,7 @@ async function main() {
   // Last of the views: always in view, it runs after the charts in the viewport (the engine's
   // cached analyses make it cheap then).
   initVerdict();
+  initCalibration(ruleMap);
   initInteractive();
   wireChartDownloads();
   scrollableTables();

@@ -12,4 +12,5 @@ interface Window {
   padsTrade: Record<string, any>;
   padsMount: Record<string, any>;
   padsInteractive: Map<string, any>;
+  padsCalibration: Record<string, any>;
 }
