@@ -17,6 +17,7 @@ use crate::plot::{
     Area, BLUE, DrawResult, GREEN, GREY, INK, Mark, ORANGE, Pen, VERMILLION, draw_over, draw_under,
     fmt_num, render_figure,
 };
+use crate::printed::PrintedMarkers;
 use crate::{ChartError, ChartSize, ChartView};
 use pads_core::ResolvedScenario;
 use pads_core::covariance::CovarianceResult;
@@ -121,6 +122,8 @@ struct Data {
     settle_h: Option<f64>,
     /// Pinned designs' RSS σ, x in hours.
     overlays: Vec<OverlaySeries>,
+    /// The report's printed σ values (the page's guide), x in hours.
+    markers: Option<PrintedMarkers>,
 }
 
 /// What the attitude chart shows under the cursor: the values at the cursor's time
@@ -154,6 +157,8 @@ pub struct UpdateReadout {
 pub struct AttitudeChart {
     data: Data,
     fig: Figure,
+    title: String,
+    view: ChartView,
 }
 
 const AXES: [(&str, RGBColor); 3] = [("roll", BLUE), ("pitch", GREEN), ("yaw", ORANGE)];
@@ -162,6 +167,7 @@ const AXES: [(&str, RGBColor); 3] = [("roll", BLUE), ("pitch", GREEN), ("yaw", O
 fn spec(
     title: &str,
     overlays: &[OverlaySeries],
+    markers: Option<&PrintedMarkers>,
     goal_arcsec: Option<f64>,
     settle: bool,
     updates: bool,
@@ -190,6 +196,7 @@ fn spec(
         overlays.iter().map(|o| o.label.as_str()),
         " (RSS)",
     ));
+    entries.extend(markers.map(PrintedMarkers::legend));
     let mut top = PanelSpec::new(
         "attitude",
         AxisSpec::linear(x.0, x.1),
@@ -239,6 +246,7 @@ pub(crate) fn sample_spec() -> FigureSpec {
     spec(
         "Attitude 1σ (corrected) — mean after 6.0 h: roll 4.72″, pitch 8.53″, yaw 6.61″; final bias 0.0030 °/h",
         &[],
+        None,
         Some(3.6),
         true,
         true,
@@ -282,7 +290,22 @@ impl AttitudeChart {
                     y: o.y.clone(),
                 })
                 .collect(),
+            markers: None,
         };
+        Ok(Self::lay_out(data, h.title, view))
+    }
+
+    /// The chart with the report's printed σ values drawn as rings over it (`t` in s), the σ
+    /// axis widened to show them and a legend entry; replaces earlier markers.
+    pub fn with_printed_markers(self, markers: &PrintedMarkers) -> Result<Self, ChartError> {
+        markers.check()?;
+        let mut data = self.data;
+        data.markers = Some(markers.scaled(1.0 / 3600.0));
+        Ok(Self::lay_out(data, &self.title, self.view))
+    }
+
+    /// Ranges and layout of the chart's data in a view.
+    fn lay_out(data: Data, title: &str, view: ChartView) -> Self {
         let t0 = data.t_h[0];
         let t_end = data.t_h[data.t_h.len() - 1].max(t0 + 1e-6);
         let x = view.x_or(t0, t_end);
@@ -297,6 +320,11 @@ impl AttitudeChart {
             let (a, b) = log_range(&o.x, &[o.y.as_slice()], x);
             (lo, hi) = (lo.min(a), hi.max(b));
         }
+        if let Some(m) = &data.markers {
+            for v in m.values_in(x) {
+                (lo, hi) = (lo.min(v / 1.3), hi.max(v * 1.3));
+            }
+        }
         if let Some(g) = data.goal_arcsec {
             lo = lo.min(g / 1.3);
             hi = hi.max(g * 1.3);
@@ -306,8 +334,9 @@ impl AttitudeChart {
             log_range(&data.bias_t_h, &b, x)
         });
         let spec = spec(
-            h.title,
+            title,
             &data.overlays,
+            data.markers.as_ref(),
             data.goal_arcsec,
             data.settle_h.is_some(),
             !data.update_t_h.is_empty(),
@@ -315,10 +344,12 @@ impl AttitudeChart {
             (lo, hi),
             bias_y,
         );
-        Ok(Self {
-            data,
+        Self {
             fig: layout(&spec, view.size.width_px, view.size.height_px),
-        })
+            data,
+            title: title.to_string(),
+            view,
+        }
     }
 
     /// Where the caption, legend and panels ("attitude": h × arcsec, log; "bias": h × deg/h,
@@ -394,6 +425,9 @@ impl AttitudeChart {
             d.t_h.iter().copied().zip(d.rss.iter().copied()),
             INK.stroke_width(2),
         )?;
+        if let Some(m) = &d.markers {
+            m.draw(&pen, AXES.map(|(_, c)| c))?;
+        }
         if let Some(bottom) = fig.layout.panel("bias") {
             let pen = Pen {
                 area: root,

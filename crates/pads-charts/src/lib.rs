@@ -54,6 +54,7 @@ pub mod mount;
 pub mod overlay;
 pub mod pick;
 mod plot;
+pub mod printed;
 pub mod sky;
 pub mod sphere;
 pub mod sweep;

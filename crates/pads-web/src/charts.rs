@@ -55,6 +55,10 @@ pub struct ViewSpec {
     /// most 4: as the `…OverlaySvg` methods take them; absent or empty: the plain chart).
     #[serde(default)]
     pub pins: Option<serde_json::Value>,
+    /// The App. B.2 case (`"C1"` … `"C8"`) whose printed post-update σ the attitude chart
+    /// draws as rings (the page's "Reproduce the report" guide); absent: none.
+    #[serde(default)]
+    pub b2_case: Option<String>,
 }
 
 /// A chart drawn: its SVG and where its plots are (axis mappings for a crosshair and zoom).
@@ -70,13 +74,39 @@ fn view_error(field: &str, value: String, allowed: &str, reason: &str) -> ApiErr
     ApiError::Argument(ScenarioError::new(field, value, allowed, reason))
 }
 
+/// The printed post-update σ of App. B.2 case `case` (its rows with all three values).
+pub fn b2_markers(case: &str) -> Result<pads_charts::printed::PrintedMarkers, ApiError> {
+    use pads_core::analysis::report1974::b2;
+    let c = b2::cases().iter().find(|c| c.case == case).ok_or_else(|| {
+        let names: Vec<&str> = b2::cases().iter().map(|c| c.case.as_str()).collect();
+        view_error(
+            "view.b2_case",
+            case.into(),
+            &names.join(", "),
+            "no such App. B.2 case",
+        )
+    })?;
+    let rows: Vec<[f64; 3]> = c.rows.iter().filter_map(|r| r.post()).collect();
+    let times = c
+        .rows
+        .iter()
+        .filter(|r| r.post().is_some())
+        .map(|r| r.t)
+        .collect();
+    Ok(pads_charts::printed::PrintedMarkers {
+        label: format!("report App. B.2 case {case}: printed σ after update"),
+        t: times,
+        sigma_arcsec: [0, 1, 2].map(|i| rows.iter().map(|r| r[i]).collect()),
+    })
+}
+
 /// Parses a view and checks it for the chart `name`.
 pub fn parse_view(name: &str, text: &str) -> Result<(ViewSpec, ChartView), ApiError> {
     let spec: ViewSpec = serde_json::from_str(text).map_err(|e| {
         view_error(
             "view",
             text.chars().take(80).collect(),
-            "{width, height, x_min?, x_max?, days?, runs?, seed?, pins?}",
+            "{width, height, x_min?, x_max?, days?, runs?, seed?, pins?, b2_case?}",
             &e.to_string(),
         )
     })?;
@@ -349,17 +379,18 @@ impl Pads {
                         Ok(pads_charts::attitude::covariance_overlay(label, &pc)?)
                     })
                     .collect::<Result<Vec<_>, ApiError>>()?;
-                chart_out!(
-                    mode,
-                    Attitude,
-                    pads_charts::attitude::covariance_chart_with_overlays(
-                        &c,
-                        Some(s.budget.goal_arcsec),
-                        Some(s.filter.settle_s),
-                        view,
-                        &overlays,
-                    )?
-                )
+                let chart = pads_charts::attitude::covariance_chart_with_overlays(
+                    &c,
+                    Some(s.budget.goal_arcsec),
+                    Some(s.filter.settle_s),
+                    view,
+                    &overlays,
+                )?;
+                let chart = match &spec.b2_case {
+                    Some(case) => chart.with_printed_markers(&b2_markers(case)?)?,
+                    None => chart,
+                };
+                chart_out!(mode, Attitude, chart)
             }
             "heads" => {
                 let heads = &s.tracker_kinds.heads;

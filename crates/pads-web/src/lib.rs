@@ -18,6 +18,7 @@
 
 pub mod api;
 pub mod charts;
+pub mod guide;
 pub mod presets;
 
 use api::ApiError;

@@ -800,6 +800,8 @@ export interface ChartViewSpec {
   seed?: number;
   /** Pinned designs drawn over the attitude, gap and gyro charts (at most 4). */
   pins?: PinnedDesign[];
+  /** App. B.2 case ("C1" … "C8") whose printed σ the attitude chart draws as rings (guide). */
+  b2_case?: string;
 }
 export interface RectPx { left: number; top: number; width: number; height: number }
 /** Data lo…hi ↦ pixels px_at_lo…px_at_hi (y: px_at_lo is the bottom). */
@@ -872,3 +874,59 @@ export interface TwoAxisUpdate {
 export interface TwoAxisReadout { panel: "outer" | "inner"; orbit_angle_deg: number; update: TwoAxisUpdate | null }
 export type ChartReadout = SkyReadout | CelestialReadout | GapReadout | AttitudeReadout | GyroReadout
   | SweepReadout | CompareReadout | MonteCarloReadout | HeadsReadout | TwoAxisReadout;
+
+// ---- "Reproduce the report" guide and the 1974 mode's inputs (Pads.guideSteps, guideCompare, reportInputs; guide.rs) ----
+
+/** A value printed in the report: one number, or roll / pitch / yaw. */
+export interface PrintedValue {
+  quantity: string;
+  unit: "" | "deg" | "arcsec" | "deg/h";
+  text: string;
+  values: number[];
+  /** The printed precision used as the agreement tolerance. */
+  tolerance: number;
+  /** App. B.2: the printed RSS columns confirm the reading. */
+  validated: boolean;
+}
+/** One report case of the guide. */
+export interface GuideStep {
+  id: string;
+  group: "Table 3-1" | "App. B.2" | "Table 3-5";
+  title: string;
+  description: string;
+  scenario: Scenario;
+  printed_text: string;
+  printed: PrintedValue[];
+  /** The core's explanation where the recomputation differs from the print. */
+  explanation: string;
+  /** The App. B.2 case drawn as rings on the attitude chart. */
+  b2_case: string | null;
+}
+export interface GuideRow {
+  printed: PrintedValue;
+  computed: (number | null)[];
+  /** computed − printed. */
+  difference: (number | null)[];
+  agrees: boolean;
+}
+export interface GuideComparison {
+  step: string;
+  rows: GuideRow[];
+  agreeing: number;
+  explanation: string;
+}
+/** An input of the report's cases beside the document's. */
+export interface ReportInput {
+  input: string;
+  path: string;
+  report: string;
+  current: string;
+  same: boolean;
+  /** Set by "use the report's catalog, orbit and season". */
+  one_click: boolean;
+}
+export interface ReportInputs {
+  inputs: ReportInput[];
+  /** The document with the report's catalog, orbit and season. */
+  document: Scenario;
+}
