@@ -30,6 +30,8 @@ import { attachStorage, restore, save } from './storage.js';
 import { initSweep } from './sweep.js';
 import { initTrade } from './trade-view.js';
 import { initInteractive } from './interactive.js';
+import { initGuide } from './guide.js';
+import { initReportMode } from './report-mode.js';
 import { initTrackers } from './trackers.js';
 import { $ } from './tables.js';
 import { invalidateAll, redraw, runPass, setHooks, submit } from './views.js';
@@ -139,6 +141,8 @@ async function main() {
   initMonteCarlo();
   initTrackers(ruleMap);
   initInteractive();
+  initReportMode(loadDocument);
+  initGuide(await engine.call('guideSteps', []), loadDocument);
   wireChartDownloads();
   setViewHooks();
   // Show the last valid result first (what was on screen), then the document's own state.

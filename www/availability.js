@@ -32,6 +32,14 @@ function renderComparison(list) {
     `${fmt(Math.max(...c.final_bias_sigma_deg_per_h), 4)} °/h`]));
 }
 
+/** Listeners of a new 1974-vs-corrected comparison (the erratum paragraph, report-mode.js). */
+const onComparison = /** @type {((list: FidelitySummary[]) => void)[]} */ ([]);
+
+/** Calls `f` with every comparison drawn. @param {(list: FidelitySummary[]) => void} f */
+export function whenComparison(f) {
+  onComparison.push(f);
+}
+
 /** Listeners of a new availability result (the sightings table). */
 const onAvailability = /** @type {((a: AvailabilityResult) => void)[]} */ ([]);
 
@@ -64,7 +72,9 @@ export function initFidelityComparison() {
     id: 'comparison',
     card: $('card-summary'),
     async run(doc, ctx) {
-      renderComparison(await ctx.call('fidelityComparison', [doc]));
+      const list = await ctx.call('fidelityComparison', [doc]);
+      renderComparison(list);
+      for (const f of onComparison) f(list);
     },
     fail(e) { fillTable($('comparison'), [[{ text: errorText(e), colspan: 8 }]]); },
   });

@@ -62,6 +62,10 @@ const resizes = new ResizeObserver((entries) => {
   }
 });
 
+/** More view fields of a chart, by chart name (guide.js: `b2_case` on the attitude chart).
+ * @type {Map<string, () => Record<string, unknown>>} */
+export const viewExtras = new Map();
+
 export class ChartView {
   /** @param {string} name the box is `#chart-<name>` @param {number} aspect height / width */
   constructor(name, aspect) {
@@ -119,6 +123,8 @@ export class ChartView {
     const iv = this.interactive;
     // An overlay chart's pinned designs (args[1], pins.js) travel in the view.
     const pins = Array.isArray(args[1]) && args[1].length ? { pins: args[1] } : {};
+    // Layers of other modules in the view (guide.js: the printed App. B.2 σ).
+    Object.assign(pins, viewExtras.get(this.name)?.() || {});
     const reply = iv
       ? await engine.post('drawView', [this.name, iv.chartName(), args[0], { ...iv.spec(), ...pins }, layout], opts)
       : await engine.post('drawChart', [this.name, method, args, layout], opts);

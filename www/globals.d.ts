@@ -10,4 +10,5 @@ interface Window {
   padsPins: typeof import('./pins.js').pins;
   padsTrade: Record<string, any>;
   padsInteractive: Map<string, any>;
+  padsGuide: { step: string; comparison: import('./pkg/pads_web.js').GuideComparison };
 }
