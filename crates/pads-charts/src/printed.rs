@@ -76,3 +76,59 @@ impl PrintedMarkers {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    //! Compared: the chart's SVG with and without markers — the legend entry, one ring per
+    //! printed value inside the view, the σ axis widened to a value outside the data — and a
+    //! length mismatch refused naming the field.
+    use super::*;
+    use crate::attitude::{AttitudeChart, AttitudeHistory};
+    use crate::{ChartSize, ChartView};
+
+    fn chart() -> AttitudeChart {
+        let t: Vec<f64> = (0..=100).map(|i| i as f64 * 864.0).collect();
+        let s: Vec<f64> = t.iter().map(|x| 5.0 + (x / 5000.0).sin()).collect();
+        let rss: Vec<f64> = s.iter().map(|v| v * 3f64.sqrt()).collect();
+        AttitudeChart::new(
+            &AttitudeHistory {
+                t_s: &t,
+                sigma_arcsec: [&s, &s, &s],
+                rss_arcsec: &rss,
+                bias_t_s: &[],
+                bias_sigma_deg_per_h: [&[], &[], &[]],
+                update_t_s: &[],
+                goal_arcsec: None,
+                settle_s: None,
+                title: "markers test",
+            },
+            ChartView::new(ChartSize::new(800.0, 450.0).unwrap()),
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn printed_values_are_rings_with_a_legend_entry() {
+        let plain = chart().svg().unwrap();
+        let m = PrintedMarkers {
+            label: "printed σ".into(),
+            t: vec![3600.0, 7200.0],
+            sigma_arcsec: [vec![4.0, 4.5], vec![5.0, 5.5], vec![60.0, 6.0]],
+        };
+        let marked = chart().with_printed_markers(&m).unwrap();
+        let svg = marked.svg().unwrap();
+        let circles = |s: &str| s.matches("<circle").count();
+        // 6 rings, and the legend's ring.
+        assert_eq!(circles(&svg), circles(&plain) + 7);
+        assert!(svg.contains("printed σ") && !plain.contains("printed σ"));
+        // 60″ is above every σ of the history: the axis now reaches it.
+        let y = &marked.layout().panel("attitude").unwrap().y;
+        assert!(y.hi >= 60.0, "{y:?}");
+        let bad = PrintedMarkers {
+            sigma_arcsec: [vec![1.0], vec![1.0, 2.0], vec![1.0, 2.0]],
+            ..m
+        };
+        let e = chart().with_printed_markers(&bad).err().unwrap();
+        assert_eq!(e.field_error().unwrap().field, "markers.sigma_arcsec[0]");
+    }
+}
