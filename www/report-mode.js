@@ -37,7 +37,7 @@ export function erratumText(list) {
     + `(roll / pitch / yaw; ${old.count} sightings per orbit, ${old.catalog})${oldOver === 0 ? `, within the report's ${REPORT_GOAL_ARCSEC}″ on every axis` : ''}; `
     + `corrected, ${s3(cor.mean_sigma_arcsec)}″ (${cor.count} sightings, ${cor.catalog}). `
     + (over.length
-      ? `Once corrected the report's ${REPORT_GOAL_ARCSEC}″ claim fails in ${over.map(([a, v]) => `${a} (${fmt(v, 2)}″)`).join(' and ')}.`
+      ? `Once corrected the report's ${REPORT_GOAL_ARCSEC}″ claim fails in ${over.map(([a, v]) => `${a} (${fmt(v, 2)}″)`).join(', ')}.`
       : `Corrected, every axis stays within the report's ${REPORT_GOAL_ARCSEC}″ here (pitch ${fmt(pitch, 2)}″).`);
 }
 
@@ -48,7 +48,7 @@ function render(r, load) {
   for (const i of r.inputs) {
     const li = document.createElement('li');
     li.className = i.same ? 'same' : 'differs';
-    li.dataset.path = i.path;
+    li.dataset.input = i.path;
     li.dataset.same = String(i.same);
     li.textContent = `${i.input}: the report used ${i.report}; ${i.same ? 'so does this scenario' : `this scenario: ${i.current}`}`;
     list.appendChild(li);

@@ -109,7 +109,7 @@ test('1974 mode: the report\'s inputs listed, the one-click reproduces Table 3-1
   await page.waitForSelector('body[data-ready="true"]', { timeout: 90_000 });
   await settled();
   await page.waitForSelector('[data-testid="report-mode"]:not([hidden])');
-  const differs = await page.$$eval('#report-inputs li[data-same="false"]', (xs) => xs.map((x) => x.dataset.path));
+  const differs = await page.$$eval('#report-inputs li[data-same="false"]', (xs) => xs.map((x) => x.dataset.input));
   for (const p of ['catalog', 'orbit.preset', 'sun_longitude_deg']) assert.ok(differs.includes(p), `${p} listed as differing: ${differs}`);
   await page.click('[data-testid="use-report-inputs"]');
   await until(() => window.padsState.scenario.catalog === 'seed1974' && window.padsState.renderedRevision === window.padsState.revision, null, 'the one-click');
@@ -148,7 +148,8 @@ test('the erratum paragraph carries the fidelity comparison\'s numbers', async (
     assert.ok(text.includes(`${c.count} sightings`), `${c.fidelity} count`);
   }
   const pitch = list.find((c) => c.fidelity === 'corrected').mean_sigma_arcsec[1];
-  assert.equal(/claim fails in [^.]*pitch/.test(text), pitch > 3.6, `pitch ${pitch} against 3.6″: "${text}"`);
+  const failsInPitch = text.includes('claim fails in') && text.includes(`pitch (${pitch.toFixed(2)}″)`);
+  assert.equal(failsInPitch, pitch > 3.6, `pitch ${pitch} against 3.6″: "${text}"`);
 });
 
 test('the guide: every step\'s printed values are the core\'s, its computed ones the CLI\'s; B.2 rings', async () => {
@@ -173,6 +174,7 @@ test('the guide: every step\'s printed values are the core\'s, its computed ones
     const computed = c.rows.map((r) => r.computed);
     if (step.group === 'Table 3-1') {
       const r = t31[i].case;
+      const note = t31[i].note;
       const want = [];
       if (r.printed_count !== null) want.push([r.printed_count]);
       if (r.printed_max_gap_deg !== null) want.push([r.printed_max_gap_deg]);
@@ -182,7 +184,7 @@ test('the guide: every step\'s printed values are the core\'s, its computed ones
       if (r.printed_count !== null) got.push([a.sightings.length]);
       if (r.printed_max_gap_deg !== null) got.push([a.gaps.max_deg]);
       computed.forEach((v, k) => close(v[0], got[k][0], `${step.id} row ${k}`));
-      assert.equal(c.explanation, c.agreeing === c.rows.length ? '' : r.note, `${step.id} explanation`);
+      assert.equal(c.explanation, c.agreeing === c.rows.length ? '' : note, `${step.id} explanation`);
     } else if (step.group === 'App. B.2') {
       const fixture = b2.find((x) => x.case === step.b2_case);
       const rows = fixture.rows.filter((r) => r.T1 !== null && r.T2 !== null && r.T3 !== null);
@@ -223,6 +225,7 @@ test('the guide: every step\'s printed values are the core\'s, its computed ones
 });
 
 test('the guide by keyboard and at phone width', async () => {
+  if (await page.isVisible('[data-testid="guide-end"]')) await page.click('[data-testid="guide-end"]');
   await page.click('[data-testid="guide-start"]');
   await until(() => document.getElementById('guide-counter').textContent.startsWith('Step 1 of'), null, 'step 1');
   await page.focus('[data-testid="guide-next"]');
