@@ -19,7 +19,7 @@ import { invalidateAll, redraw, registerView } from './views.js';
 const guide = { steps: /** @type {GuideStep[]} */ ([]), at: -1 };
 
 /** Decimals of a printed value's precision. @param {number} tol */
-const decimals = (tol) => (tol >= 1 ? 2 : tol >= 0.04 ? 2 : tol >= 0.004 ? 3 : 6);
+const decimals = (tol) => (tol === 0 ? 0 : tol >= 0.04 ? 2 : tol >= 0.004 ? 3 : tol >= 0.0004 ? 5 : 6);
 
 /** @param {(number | null)[]} v @param {number} d */
 const triple = (v, d) => v.map((x) => fmt(x, d)).join(' / ');
@@ -38,7 +38,8 @@ function renderComparison(c) {
         { text: r.printed.quantity, th: true, note: r.printed.validated ? null : 'OCR reading not confirmed' },
         `${r.printed.text}${unit}`,
         `${triple(r.computed, d)}${unit}`,
-        triple(r.difference.map((x) => (x === null ? null : x)), d),
+        // (no "-0.00": a difference below the shown digits is 0)
+        triple(r.difference.map((x) => (x === null ? null : Math.abs(x) < 0.5 * 10 ** -d ? 0 : x)), d),
         { text: r.agrees ? 'agrees' : 'differs', cls: r.agrees ? 'pass' : 'fail' },
       ],
     };
