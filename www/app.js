@@ -36,6 +36,8 @@ import { attachStorage, restore, save } from './storage.js';
 import { initSweep } from './sweep.js';
 import { initTrade } from './trade-view.js';
 import { initInteractive } from './interactive.js';
+import { initGuide } from './guide.js';
+import { initReportMode } from './report-mode.js';
 import { initTrackers } from './trackers.js';
 import { $, scrollableTables } from './tables.js';
 import { invalidateAll, redraw, runPass, setHooks, submit } from './views.js';
@@ -156,6 +158,8 @@ async function main() {
   initVerdict();
   initCalibration(ruleMap);
   initInteractive();
+  initReportMode(loadDocument);
+  initGuide(await engine.call('guideSteps', []), loadDocument);
   wireChartDownloads();
   scrollableTables();
   setViewHooks();

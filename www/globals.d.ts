@@ -13,4 +13,5 @@ interface Window {
   padsMount: Record<string, any>;
   padsInteractive: Map<string, any>;
   padsCalibration: Record<string, any>;
+  padsGuide: { step: string; comparison: import('./pkg/pads_web.js').GuideComparison };
 }

@@ -19,6 +19,7 @@
 pub mod api;
 pub mod calibration;
 pub mod charts;
+pub mod guide;
 pub mod mount;
 pub mod presets;
 
