@@ -157,7 +157,8 @@ fn table_3_5_scenario(row: &table_3_5::Table35Row) -> Scenario {
         }
     });
     // Written here and resolved by this module's tests.
-    serde_json::from_str(&doc.to_string()).unwrap_or_default()
+    // (Through `Scenario::from_json`, as every document: one copy of the schema in the module.)
+    Scenario::from_json(&doc.to_string()).unwrap_or_default()
 }
 
 /// Every step, in the report's order of presentation.

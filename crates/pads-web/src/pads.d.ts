@@ -962,6 +962,7 @@ export interface MountReadout { azimuth_deg: number; elevation_deg: number; inde
 export interface MountJoint {
   joint: { at_least_one_fraction: number; at_least_two_fraction: number; worst_at_least_one_fraction: number; max_combined_outage_s: number };
   heads: MountDirection[];
+}
 
 // ---- "Reproduce the report" guide and the 1974 mode's inputs (Pads.guideSteps, guideCompare, reportInputs; guide.rs) ----
 

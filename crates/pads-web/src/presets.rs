@@ -60,8 +60,9 @@ fn printed_text(c: &PrintedCase) -> String {
 fn scenario(json: serde_json::Value) -> Scenario {
     // The documents below are written by this module and covered by the test that resolves
     // every preset; a malformed one would fall back to the default scenario there and fail it.
-    // (From text: a `Value` deserialiser would compile the scenario schema a second time.)
-    serde_json::from_str(&json.to_string()).unwrap_or_default()
+    // (Through `Scenario::from_json`: any other deserialiser would compile the scenario schema
+    // into the page's module a second time.)
+    Scenario::from_json(&json.to_string()).unwrap_or_default()
 }
 
 /// Every preset, Table 3-1 first.
