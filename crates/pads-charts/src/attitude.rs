@@ -11,6 +11,7 @@
 use crate::layout::{
     AxisSpec, Block, ChartLayout, Figure, FigureSpec, LegendEntry, PanelSpec, RowSpec, layout,
 };
+use crate::error_trace::{ErrorTrace, TraceData, TraceReadout};
 use crate::overlay::{OverlaySeries, check_series, colour, dashed_entries, dashed_line};
 use crate::pick::{interpolate, nearest_index};
 use crate::plot::{
@@ -121,6 +122,8 @@ struct Data {
     settle_h: Option<f64>,
     /// Pinned designs' RSS σ, x in hours.
     overlays: Vec<OverlaySeries>,
+    /// A simulated run's error, drawn in the "error" panel.
+    trace: Option<TraceData>,
 }
 
 /// What the attitude chart shows under the cursor: the values at the cursor's time
@@ -139,6 +142,9 @@ pub struct AttitudeReadout {
     pub bias_sigma_deg_per_h: Option<[f64; 3]>,
     /// The update nearest in time.
     pub nearest_update: Option<UpdateReadout>,
+    /// The simulated error at that time (when the chart draws a trace).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub simulated: Option<TraceReadout>,
 }
 
 /// A measurement update.
@@ -168,6 +174,7 @@ fn spec(
     x: (f64, f64),
     y: (f64, f64),
     bias_y: Option<(f64, f64)>,
+    trace: Option<(&TraceData, (f64, f64))>,
 ) -> FigureSpec {
     let mut entries: Vec<LegendEntry> = AXES
         .iter()
@@ -198,16 +205,50 @@ fn spec(
         "attitude 1σ, arcsec",
     );
     let mut blocks = vec![Block::Legend(entries)];
+    let top_weight = if trace.is_some() { 0.4 } else { 0.64 };
+    let trace_row = trace.map(|(t, y)| {
+        let mut p = PanelSpec::new(
+            "error",
+            AxisSpec::linear(x.0, x.1),
+            AxisSpec::linear(y.0, y.1),
+            "time, h",
+            "simulated error, arcsec",
+        );
+        if bias_y.is_some() {
+            p.x_labels = false;
+            p.x_desc.clear();
+        }
+        (
+            Block::Legend(t.legend()),
+            Block::Row(RowSpec {
+                panels: vec![p],
+                weight: 0.3,
+                min_plot_h: 90,
+                plot_aspect: None,
+            }),
+        )
+    });
+    if trace_row.is_some() && bias_y.is_none() {
+        top.x_labels = false;
+        top.x_desc.clear();
+    }
+    let push_trace = |blocks: &mut Vec<Block>| {
+        if let Some((legend, row)) = trace_row {
+            blocks.push(legend);
+            blocks.push(row);
+        }
+    };
     match bias_y {
         Some(b) => {
             top.x_labels = false;
             top.x_desc.clear();
             blocks.push(Block::Row(RowSpec {
                 panels: vec![top],
-                weight: 0.64,
+                weight: top_weight,
                 min_plot_h: 160,
                 plot_aspect: None,
             }));
+            push_trace(&mut blocks);
             blocks.push(Block::Row(RowSpec {
                 panels: vec![PanelSpec::new(
                     "bias",
@@ -216,17 +257,20 @@ fn spec(
                     "time, h",
                     "bias 1σ, deg/h",
                 )],
-                weight: 0.36,
+                weight: if trace.is_some() { 0.3 } else { 0.36 },
                 min_plot_h: 90,
                 plot_aspect: None,
             }));
         }
-        None => blocks.push(Block::Row(RowSpec {
-            panels: vec![top],
-            weight: 1.0,
-            min_plot_h: 160,
-            plot_aspect: None,
-        })),
+        None => {
+            blocks.push(Block::Row(RowSpec {
+                panels: vec![top],
+                weight: if trace.is_some() { 0.6 } else { 1.0 },
+                min_plot_h: 160,
+                plot_aspect: None,
+            }));
+            push_trace(&mut blocks);
+        }
     }
     FigureSpec {
         caption: title.to_string(),
@@ -245,6 +289,7 @@ pub(crate) fn sample_spec() -> FigureSpec {
         (0.0, 24.0),
         (1.0, 40.0),
         Some((1e-3, 0.05)),
+        None,
     )
 }
 
@@ -262,8 +307,23 @@ impl AttitudeChart {
         view: ChartView,
         overlays: &[OverlaySeries],
     ) -> Result<Self, ChartError> {
+        Self::with_layers(h, view, overlays, None)
+    }
+
+    /// [`AttitudeChart::with_overlays`] with, when given, a simulated run's error per axis in
+    /// the ±1σ envelope drawn in a panel "error" below the σ panel; no trace: the chart of
+    /// [`AttitudeChart::with_overlays`] (byte-identical).
+    pub fn with_layers(
+        h: &AttitudeHistory<'_>,
+        view: ChartView,
+        overlays: &[OverlaySeries],
+        trace: Option<&ErrorTrace>,
+    ) -> Result<Self, ChartError> {
         check(h)?;
         check_series(overlays)?;
+        if let Some(t) = trace {
+            t.check()?;
+        }
         let hours = |v: &[f64]| v.iter().map(|t| t / 3600.0).collect::<Vec<f64>>();
         let data = Data {
             t_h: hours(h.t_s),
@@ -282,6 +342,7 @@ impl AttitudeChart {
                     y: o.y.clone(),
                 })
                 .collect(),
+            trace: trace.map(TraceData::new),
         };
         let t0 = data.t_h[0];
         let t_end = data.t_h[data.t_h.len() - 1].max(t0 + 1e-6);
@@ -314,6 +375,7 @@ impl AttitudeChart {
             x,
             (lo, hi),
             bias_y,
+            data.trace.as_ref().map(|t| (t, t.y_range(x))),
         );
         Ok(Self {
             data,
@@ -321,8 +383,8 @@ impl AttitudeChart {
         })
     }
 
-    /// Where the caption, legend and panels ("attitude": h × arcsec, log; "bias": h × deg/h,
-    /// log) are.
+    /// Where the caption, legend and panels ("attitude": h × arcsec, log; "error": h × arcsec,
+    /// when a trace is drawn; "bias": h × deg/h, log) are.
     pub fn layout(&self) -> &ChartLayout {
         &self.fig.layout
     }
@@ -353,6 +415,7 @@ impl AttitudeChart {
                 index,
                 t_h: d.update_t_h[index],
             }),
+            simulated: d.trace.as_ref().and_then(|tr| tr.pick(t_h)),
         })
     }
 
@@ -394,6 +457,9 @@ impl AttitudeChart {
             d.t_h.iter().copied().zip(d.rss.iter().copied()),
             INK.stroke_width(2),
         )?;
+        if let (Some(panel), Some(t)) = (fig.layout.panel("error"), &d.trace) {
+            t.draw(&Pen { area: root, panel }, AXES.map(|(_, c)| c))?;
+        }
         if let Some(bottom) = fig.layout.panel("bias") {
             let pen = Pen {
                 area: root,
@@ -458,6 +524,19 @@ pub fn covariance_chart_with_overlays(
     view: ChartView,
     overlays: &[OverlaySeries],
 ) -> Result<AttitudeChart, ChartError> {
+    covariance_chart_with_layers(c, goal_arcsec, settle_s, view, overlays, None)
+}
+
+/// [`covariance_chart_with_overlays`] with a simulated run's error trace ([`ErrorTrace`]) in
+/// its ±1σ envelope, when given.
+pub fn covariance_chart_with_layers(
+    c: &CovarianceResult,
+    goal_arcsec: Option<f64>,
+    settle_s: Option<f64>,
+    view: ChartView,
+    overlays: &[OverlaySeries],
+    trace: Option<&ErrorTrace>,
+) -> Result<AttitudeChart, ChartError> {
     let dense = dense_of(c)?;
     let axis = |i: usize| {
         dense
@@ -502,7 +581,7 @@ pub fn covariance_chart_with_overlays(
             4
         ),
     );
-    AttitudeChart::with_overlays(
+    AttitudeChart::with_layers(
         &AttitudeHistory {
             t_s: &dense.t_s,
             sigma_arcsec: [&roll, &pitch, &yaw],
@@ -516,6 +595,7 @@ pub fn covariance_chart_with_overlays(
         },
         view,
         overlays,
+        trace,
     )
 }
 

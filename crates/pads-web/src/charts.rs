@@ -11,7 +11,7 @@ use pads_core::tracker::{fixed_head, two_axis};
 use serde::{Deserialize, Serialize};
 
 /// The charts [`Pads::chart`] draws, by name.
-pub const CHART_NAMES: [&str; 10] = [
+pub const CHART_NAMES: [&str; 11] = [
     "sky",
     "celestial",
     "gaps",
@@ -22,6 +22,7 @@ pub const CHART_NAMES: [&str; 10] = [
     "montecarlo",
     "heads",
     "two-axis",
+    "simulation",
 ];
 
 /// The charts whose x axis (time or orbit angle) zooms.
@@ -55,6 +56,24 @@ pub struct ViewSpec {
     /// most 4: as the `…OverlaySvg` methods take them; absent or empty: the plain chart).
     #[serde(default)]
     pub pins: Option<serde_json::Value>,
+    /// Gyro sample rate of a simulation chart, Hz (default 10).
+    #[serde(default)]
+    pub gyro_rate_hz: Option<f64>,
+    /// A simulated run's error drawn on the attitude chart (absent: none).
+    #[serde(default)]
+    pub simulation: Option<TraceSpec>,
+}
+
+/// The simulated run whose error the attitude chart draws: `pads simulate --runs 1 --seed S
+/// --gyro-rate-hz R`'s `first_run`.
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TraceSpec {
+    /// Seed.
+    pub seed: f64,
+    /// Gyro sample rate, Hz (default 10).
+    #[serde(default)]
+    pub gyro_rate_hz: Option<f64>,
 }
 
 /// A chart drawn: its SVG and where its plots are (axis mappings for a crosshair and zoom).
@@ -76,7 +95,7 @@ pub fn parse_view(name: &str, text: &str) -> Result<(ViewSpec, ChartView), ApiEr
         view_error(
             "view",
             text.chars().take(80).collect(),
-            "{width, height, x_min?, x_max?, days?, runs?, seed?, pins?}",
+            "{width, height, x_min?, x_max?, days?, runs?, seed?, pins?, gyro_rate_hz?, simulation?}",
             &e.to_string(),
         )
     })?;
@@ -169,6 +188,8 @@ pub enum Readout {
     Heads(Option<pads_charts::kinds::HeadsReadout>),
     /// The two-axis chart's.
     TwoAxis(Option<pads_charts::kinds::TwoAxisReadout>),
+    /// The simulation (truth + EKF Monte-Carlo) chart's.
+    Simulation(Option<pads_charts::simulation::SimulationReadout>),
 }
 
 /// A chart's result in a mode: its drawing, or its readout.
@@ -292,6 +313,21 @@ impl Pads {
                     pads_charts::montecarlo::MonteCarloChart::new(&r, size)?
                 );
             }
+            "simulation" => {
+                let r = self.simulation(
+                    text,
+                    spec.runs.unwrap_or(20.0),
+                    spec.seed.unwrap_or(1.0),
+                    spec.gyro_rate_hz
+                        .unwrap_or(pads_core::simulation::DEFAULT_GYRO_RATE_HZ),
+                    &mut |_, _| true,
+                )?;
+                return chart_out!(
+                    mode,
+                    Simulation,
+                    pads_charts::simulation::SimulationChart::new(&r, size)?
+                );
+            }
             "compare" => {
                 let r = self.compare_trackers(text)?;
                 return chart_out!(
@@ -342,6 +378,10 @@ impl Pads {
             }
             "attitude" => {
                 let c = a.covariance()?;
+                let trace = match spec.simulation {
+                    Some(t) => Some(self.simulation_trace(text, t.seed, t.gyro_rate_hz)?),
+                    None => None,
+                };
                 let overlays = pinned
                     .iter()
                     .map(|(label, p)| {
@@ -352,12 +392,13 @@ impl Pads {
                 chart_out!(
                     mode,
                     Attitude,
-                    pads_charts::attitude::covariance_chart_with_overlays(
+                    pads_charts::attitude::covariance_chart_with_layers(
                         &c,
                         Some(s.budget.goal_arcsec),
                         Some(s.filter.settle_s),
                         view,
                         &overlays,
+                        trace.as_ref(),
                     )?
                 )
             }

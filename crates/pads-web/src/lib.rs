@@ -19,6 +19,7 @@
 pub mod api;
 pub mod charts;
 pub mod presets;
+pub mod simulation;
 
 use api::ApiError;
 use serde::Serialize;
