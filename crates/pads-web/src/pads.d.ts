@@ -800,6 +800,10 @@ export interface ChartViewSpec {
   seed?: number;
   /** Pinned designs drawn over the attitude, gap and gyro charts (at most 4). */
   pins?: PinnedDesign[];
+  /** Gyro sample rate of the "simulation" chart, Hz (default 10). */
+  gyro_rate_hz?: number;
+  /** A simulated run's error drawn on the attitude chart (see SimulationResult). */
+  simulation?: TraceSpec;
 }
 export interface RectPx { left: number; top: number; width: number; height: number }
 /** Data lo…hi ↦ pixels px_at_lo…px_at_hi (y: px_at_lo is the bottom). */
@@ -839,12 +843,14 @@ export type GapReadout =
   | { panel: "sightings"; orbit_angle_deg: number; gimbal_relative_deg: number; nearest: SightedStarReadout | null }
   | { panel: "histogram"; gap_deg: number; bin: { lower_deg: number; upper_deg: number; count: number } | null };
 export interface AttitudeReadout {
-  panel: "attitude" | "bias";
+  panel: "attitude" | "error" | "bias";
   t_h: number;
   sigma_arcsec: Axes | null;
   rss_arcsec: number | null;
   bias_sigma_deg_per_h: Axes | null;
   nearest_update: { index: number; t_h: number } | null;
+  /** The simulated error at the cursor (when the view has `simulation`). */
+  simulated?: TraceReadout;
 }
 export interface GyroReadout { panel: "sigma_theta" | "allan"; x_s: number; curves: { label: string; value: number | null }[] }
 export interface SweepReadout { panel: "count" | "gap"; cursor_day: number; day: { day: number; count: number; max_gap_deg: number } }
@@ -871,4 +877,57 @@ export interface TwoAxisUpdate {
 }
 export interface TwoAxisReadout { panel: "outer" | "inner"; orbit_angle_deg: number; update: TwoAxisUpdate | null }
 export type ChartReadout = SkyReadout | CelestialReadout | GapReadout | AttitudeReadout | GyroReadout
-  | SweepReadout | CompareReadout | MonteCarloReadout | HeadsReadout | TwoAxisReadout;
+  | SweepReadout | CompareReadout | MonteCarloReadout | HeadsReadout | TwoAxisReadout | SimulationReadout;
+
+// ---------- simulation on the page (issue 15): Pads.simulate, the attitude chart's error
+// trace (ChartViewSpec.simulation), the "simulation" chart ----------
+
+/** The error history of one simulated run, sampled just before and after every update. */
+export interface ErrorHistory {
+  t_s: number[];
+  post_update: boolean[];
+  /** True − estimated attitude, body frame (roll, pitch, yaw), arcsec. */
+  error_arcsec: Axes[];
+  bias_error_deg_per_h: Axes[];
+  ekf_sigma_arcsec: Axes[];
+  ekf_bias_sigma_deg_per_h: Axes[];
+  covariance_sigma_arcsec: Axes[];
+}
+/** `pads simulate`: N nonlinear truth + EKF runs against the covariance analysis. */
+export interface SimulationResult {
+  runs: number;
+  seed: number;
+  gyro_rate_hz: number;
+  gyro_samples_per_run: number;
+  updates_per_run: number;
+  ekf_states: number;
+  window_s: [number, number];
+  window_samples: number;
+  nees_dof: number;
+  mean_nees: number;
+  nees_bounds_95: [number, number];
+  fraction_nees_inside_95: number;
+  mean_ekf_nees: number;
+  error_rms_arcsec: Axes;
+  covariance_sigma_arcsec: Axes;
+  ekf_sigma_arcsec: Axes;
+  ratio: Axes;
+  ratio_bounds_95: [number, number];
+  bias_error_rms_deg_per_h: Axes;
+  covariance_bias_sigma_deg_per_h: Axes;
+  rejected_measurements: number;
+  first_run: ErrorHistory;
+  notes: string[];
+}
+/** The simulated run drawn on the attitude chart: `pads simulate --runs 1 --seed S`'s first run. */
+export interface TraceSpec { seed: number; gyro_rate_hz?: number }
+export interface TraceSample { index: number; t_s: number; post_update: boolean; error_arcsec: Axes; sigma_arcsec: Axes }
+export interface TraceReadout { error_arcsec: Axes | null; sigma_arcsec: Axes | null; sample: TraceSample }
+export interface SimulationReadout {
+  panel: "rms" | "consistency";
+  category: "roll" | "pitch" | "yaw" | "nees";
+  error_rms_arcsec: number | null;
+  covariance_sigma_arcsec: number | null;
+  value: number | null;
+  bounds_95: [number, number] | null;
+}

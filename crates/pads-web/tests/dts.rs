@@ -184,9 +184,16 @@ fn typescript_declarations_name_every_field() {
     );
     // The interactive charts: every chart's drawing (layout) and a readout at the middle of
     // each of its panels; a sighted star's marker on the sky (a star readout with sightings).
-    let view = r#"{"width": 640, "height": 420, "days": 2, "runs": 10, "seed": 1}"#;
+    let view = r#"{"width": 640, "height": 420, "days": 2, "runs": 3, "seed": 1, "gyro_rate_hz": 1,
+        "simulation": {"seed": 2, "gyro_rate_hz": 1}}"#;
     let kinds_doc = r#"{"catalog": "seed1974", "filter": {"duration_s": 20000},
         "tracker": {"heads": [{}]}}"#;
+    // The truth + EKF simulation (small: 2 runs at 1 Hz).
+    keys(
+        &serde_json::to_value(&*e.simulation(kinds_doc, 2.0, 1.0, 1.0, &mut |_, _| true).unwrap())
+            .unwrap(),
+        &mut all,
+    );
     for name in pads_web::charts::CHART_NAMES {
         let d = e.chart(name, kinds_doc, view).unwrap();
         keys(&serde_json::to_value(&d).unwrap(), &mut all);
