@@ -23,6 +23,7 @@ import { initDocumentIo } from './document-io.js';
 import { initEncoder } from './encoder.js';
 import { engine, errorText } from './engine.js';
 import { initMonteCarlo, montecarloScenarioDrawn } from './montecarlo.js';
+import { initSimulation } from './simulation.js';
 import { initPins, restorePins } from './pins.js';
 import { initSightings } from './sightings.js';
 import { state } from './state.js';
@@ -137,6 +138,7 @@ async function main() {
   initTrade(loadDocument);
   initCompare();
   initMonteCarlo();
+  initSimulation();
   initTrackers(ruleMap);
   initInteractive();
   wireChartDownloads();

@@ -7,6 +7,7 @@ import { download } from './charts-io.js';
 import { ChartView } from './charts.js';
 import { errorText } from './engine.js';
 import { pinOverlay } from './pins.js';
+import { withTrace } from './simulation.js';
 import { state } from './state.js';
 import { $, csvText, fmt } from './tables.js';
 import { registerChart, registerView } from './views.js';
@@ -28,7 +29,8 @@ function covarianceCsv(c) {
 }
 
 export function initCovariance() {
-  registerChart(new ChartView('attitude', 0.55), 'attitudeHistoryOverlaySvg', pinOverlay());
+  const attitude = new ChartView('attitude', 0.55);
+  registerChart(attitude, 'attitudeHistoryOverlaySvg', withTrace(attitude, pinOverlay()));
   registerView({
     id: 'covariance',
     card: $('card-attitude'),

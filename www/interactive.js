@@ -24,7 +24,7 @@ const ZOOMABLE = new Set(['attitude', 'gaps', 'sweep', 'heads', 'two-axis']);
 const ENGINE_CHARTS = /** @type {Record<string, string>} */ ({
   sky: 'sky', gaps: 'gaps', attitude: 'attitude', gyro: 'gyro', heads: 'heads', 'two-axis': 'two-axis',
 });
-const SOURCE_CHARTS = ['sweep', 'compare', 'montecarlo'];
+const SOURCE_CHARTS = ['sweep', 'compare', 'montecarlo', 'simulation'];
 const WHEEL_FACTOR = 1.25;
 
 /** @param {number} v @param {number} d */
@@ -49,9 +49,14 @@ export function describe(name, r) {
   switch (name) {
     case 'attitude': {
       const u = r.nearest_update ? `; nearest update #${r.nearest_update.index + 1} at ${n(r.nearest_update.t_h, 3)} h` : '';
-      if (r.panel === 'bias') return `t = ${n(r.t_h, 3)} h: bias σ ${axes(r.bias_sigma_deg_per_h, 5, ' °/h')}${u}`;
-      return `t = ${n(r.t_h, 3)} h: σ ${axes(r.sigma_arcsec, 2, '″')} (RSS ${n(r.rss_arcsec, 2)}″)${u}`;
+      const e = r.simulated && r.simulated.error_arcsec ? `; simulated error ${axes(r.simulated.error_arcsec, 2, '″')}` : '';
+      if (r.panel === 'bias') return `t = ${n(r.t_h, 3)} h: bias σ ${axes(r.bias_sigma_deg_per_h, 5, ' °/h')}${e}${u}`;
+      return `t = ${n(r.t_h, 3)} h: σ ${axes(r.sigma_arcsec, 2, '″')} (RSS ${n(r.rss_arcsec, 2)}″)${e}${u}`;
     }
+    case 'simulation':
+      return r.category === 'nees'
+        ? `mean NEES / dof ${n(r.value, 3)} (95 % interval ${n(r.bounds_95[0], 3)}–${n(r.bounds_95[1], 3)})`
+        : `${r.category}: RMS error ${n(r.error_rms_arcsec, 3)}″, covariance σ ${n(r.covariance_sigma_arcsec, 3)}″, ratio ${n(r.value, 3)} (95 % interval ${n(r.bounds_95[0], 3)}–${n(r.bounds_95[1], 3)})`;
     case 'sky':
       return r.star ? starText(r.star) : `orbit frame longitude ${n(r.orbit_lon_deg, 1)}°, latitude ${n(r.orbit_lat_deg, 1)}°`;
     case 'celestial':

@@ -6,6 +6,7 @@
 import { download } from './charts-io.js';
 import { ChartView } from './charts.js';
 import { Cancelled, engine, errorText, WorkerRunner } from './engine.js';
+import { runSimulation, simulationChosen, simulationScenarioDrawn } from './simulation.js';
 import { state } from './state.js';
 import { $, axisColumns, csvText, fillTable, fmt } from './tables.js';
 
@@ -25,6 +26,7 @@ function finish() {
 }
 
 async function runMonteCarlo() {
+  if (simulationChosen()) return runSimulation();
   const doc = state.lastValid;
   if (!doc) return;
   runner.cancel();
@@ -95,6 +97,7 @@ function montecarloCsv(r) {
 /** After every drawn revision: marks the result stale when the scenario changed.
  * @param {Scenario} doc */
 export function montecarloScenarioDrawn(doc) {
+  if (simulationChosen()) return simulationScenarioDrawn(doc);
   $('mc-stale').hidden = !state.montecarlo || state.montecarlo.doc === JSON.stringify(doc);
 }
 
