@@ -8,10 +8,10 @@
 //! [`AttitudeChart`] takes a [`ChartView`] whose x range (hours) zooms the time axis (the σ
 //! axes then fit the values inside it), gives its layout, and picks the values at the cursor.
 
+use crate::error_trace::{ErrorTrace, TraceData, TraceReadout};
 use crate::layout::{
     AxisSpec, Block, ChartLayout, Figure, FigureSpec, LegendEntry, PanelSpec, RowSpec, layout,
 };
-use crate::error_trace::{ErrorTrace, TraceData, TraceReadout};
 use crate::overlay::{OverlaySeries, check_series, colour, dashed_entries, dashed_line};
 use crate::pick::{interpolate, nearest_index};
 use crate::plot::{
@@ -815,6 +815,76 @@ mod tests {
             .svg()
             .unwrap();
         assert_eq!(attitude_history_svg(&h, size).unwrap(), full);
+    }
+
+    /// A simulated error trace: an "error" panel (linear, symmetric about 0, covering the
+    /// envelope) between the σ and bias panels, one 1-px polyline per axis colour inside it for
+    /// the error and two lighter ones for ±σ, the legend naming the trace; the readout at a
+    /// sample's time gives that sample exactly (index, time, values) and the linear
+    /// interpolation between samples elsewhere; a trace of unequal lengths is refused naming
+    /// `error_trace`.
+    #[test]
+    fn error_trace_is_drawn_and_picked() {
+        let x = series(100, 864.0, |_| 2.0, |_| 0.01);
+        let h = history(&x, &[], "trace test");
+        let size = ChartSize::new(800.0, 560.0).unwrap();
+        let t_s: Vec<f64> = (0..=40).map(|k| k as f64 * 2000.0).collect();
+        let err: Vec<[f64; 3]> = t_s
+            .iter()
+            .map(|t| [t / 40_000.0, -t / 80_000.0, (t / 9000.0).sin()])
+            .collect();
+        let trace = ErrorTrace {
+            label: "simulated error, seed 9".into(),
+            post_update: vec![false; t_s.len()],
+            error_arcsec: err.clone(),
+            sigma_arcsec: vec![[2.5, 2.5, 2.5]; t_s.len()],
+            t_s: t_s.clone(),
+        };
+        let chart = AttitudeChart::with_layers(&h, size.into(), &[], Some(&trace)).unwrap();
+        let l = chart.layout();
+        let ids: Vec<&str> = l.panels.iter().map(|p| p.id).collect();
+        assert_eq!(ids, ["attitude", "error", "bias"]);
+        let p = l.panel("error").unwrap().clone();
+        assert!(
+            p.y.hi >= 2.5 && (p.y.lo + p.y.hi).abs() < 1e-12,
+            "{:?}",
+            p.y
+        );
+        let svg = chart.svg().unwrap();
+        assert!(svg.contains("simulated error, seed 9 (per axis)"));
+        for colour in ["#0072B2", "#009E73", "#E69F00"] {
+            let inside: Vec<_> = crate::test_util::polylines(&svg, colour)
+                .into_iter()
+                .filter(|l| {
+                    l.len() > 20
+                        && l.iter()
+                            .all(|&(_, y)| y >= p.plot_px.top - 1 && y <= p.plot_px.bottom() + 1)
+                })
+                .collect();
+            assert!(inside.len() >= 3, "{colour}: error and ±σ lines");
+        }
+        let (px, py) = p.to_px(t_s[10] / 3600.0, 0.0);
+        let r = chart.pick(px, py).unwrap();
+        assert_eq!(r.panel, "error");
+        let s = r.simulated.as_ref().unwrap();
+        assert_eq!(s.sample.index, 10);
+        assert_eq!(s.sample.t_s, t_s[10]);
+        assert_eq!(s.sample.error_arcsec, err[10]);
+        let mid = (t_s[10] + t_s[11]) / 2.0;
+        let (px, py) = p.to_px(mid / 3600.0, 0.0);
+        let r = chart.pick(px, py).unwrap();
+        let t = r.t_h * 3600.0;
+        let want = err[10][0] + (err[11][0] - err[10][0]) * (t - t_s[10]) / 2000.0;
+        let got = r.simulated.unwrap().error_arcsec.unwrap()[0];
+        assert!((got - want).abs() < 1e-12, "{got} {want}");
+        let bad = ErrorTrace {
+            sigma_arcsec: vec![[1.0; 3]; 3],
+            ..trace
+        };
+        let e = AttitudeChart::with_layers(&h, size.into(), &[], Some(&bad))
+            .err()
+            .unwrap();
+        assert_eq!(e.field_error().unwrap().field, "error_trace");
     }
 
     /// Overlays (pinned designs): none draws exactly the plain chart; one at a constant 100″

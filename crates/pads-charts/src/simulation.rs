@@ -9,8 +9,8 @@ use crate::layout::{
     layout,
 };
 use crate::plot::{
-    Area, BLUE, DrawResult, GREEN, GREY, INK, Mark, ORANGE, Pen, VERMILLION, draw_over,
-    draw_under, fmt_num, render_figure,
+    Area, BLUE, DrawResult, GREEN, GREY, INK, Mark, ORANGE, Pen, VERMILLION, draw_over, draw_under,
+    fmt_num, render_figure,
 };
 use crate::ticks::Tick;
 use crate::{ChartError, ChartSize};
@@ -68,10 +68,7 @@ fn spec(title: String, rms_top: f64, c: (f64, f64)) -> FigureSpec {
         .map(|(n, c)| LegendEntry::new(format!("{n} RMS error"), Mark::Region(*c, 1.0)))
         .collect();
     entries.push(LegendEntry::new("covariance σ", Mark::Region(GREY, 1.0)));
-    entries.push(LegendEntry::new(
-        "ratio, NEES / dof (dots)",
-        Mark::Dot(INK),
-    ));
+    entries.push(LegendEntry::new("ratio, NEES / dof (dots)", Mark::Dot(INK)));
     entries.push(LegendEntry::new("95 % interval", Mark::Dashed(VERMILLION)));
     FigureSpec {
         caption: title,
@@ -223,10 +220,7 @@ impl<'a> SimulationChart<'a> {
         };
         pen.line([(0.0, 1.0), (4.0, 1.0)], GREY.stroke_width(1))?;
         for (i, (v, [lo, hi])) in Self::consistency(r).into_iter().enumerate() {
-            let (x0, x1) = (
-                i as f64 + (1.0 - BARS) / 2.0,
-                i as f64 + (1.0 + BARS) / 2.0,
-            );
+            let (x0, x1) = (i as f64 + (1.0 - BARS) / 2.0, i as f64 + (1.0 + BARS) / 2.0);
             for b in [lo, hi] {
                 pen.dashed((x0, b), (x1, b), VERMILLION.stroke_width(2))?;
             }
@@ -240,4 +234,67 @@ impl<'a> SimulationChart<'a> {
 /// The chart's SVG.
 pub fn simulation_chart_svg(r: &SimulationResult, size: ChartSize) -> Result<String, ChartError> {
     SimulationChart::new(r, size)?.svg()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn result() -> SimulationResult {
+        SimulationResult {
+            runs: 20,
+            seed: 3,
+            gyro_rate_hz: 10.0,
+            gyro_samples_per_run: 864_000,
+            updates_per_run: 114,
+            ekf_states: 6,
+            window_s: [21_600.0, 86_400.0],
+            window_samples: 170,
+            nees_dof: 6,
+            mean_nees: 6.3,
+            nees_bounds_95: [4.7, 7.5],
+            fraction_nees_inside_95: 0.9,
+            mean_ekf_nees: 6.1,
+            error_rms_arcsec: [4.0, 8.0, 6.0],
+            covariance_sigma_arcsec: [4.2, 7.6, 6.1],
+            ekf_sigma_arcsec: [4.1, 7.7, 6.0],
+            ratio: [4.0 / 4.2, 8.0 / 7.6, 6.0 / 6.1],
+            ratio_bounds_95: [0.69, 1.28],
+            bias_error_rms_deg_per_h: [0.001; 3],
+            covariance_bias_sigma_deg_per_h: [0.001; 3],
+            rejected_measurements: 0,
+            first_run: Default::default(),
+            notes: vec![],
+        }
+    }
+
+    /// The chart of a result: its title gives runs, seed, rate and the NEES with its bounds;
+    /// two panels; one bar per axis (the axis colour) of height RMS error and one grey of
+    /// height σ; the pick names the category under the cursor with its figures (the ratio, or
+    /// NEES / dof with the bounds over dof); a result with a non-finite figure is refused.
+    #[test]
+    fn bars_dots_and_pick() {
+        let r = result();
+        let c = SimulationChart::new(&r, ChartSize::new(900.0, 500.0).unwrap()).unwrap();
+        let svg = c.svg().unwrap();
+        assert!(svg.contains("Nonlinear truth + EKF, 20 runs (seed 3, gyro 10.0 Hz): mean NEES 6.30 in 4.70–7.50 (95 %)"));
+        let ids: Vec<&str> = c.layout().panels.iter().map(|p| p.id).collect();
+        assert_eq!(ids, ["rms", "consistency"]);
+        let rms = c.layout().panel("rms").unwrap().clone();
+        let (x, y) = rms.to_px(1.3, 1.0);
+        let p = c.pick(x, y).unwrap();
+        assert_eq!((p.panel, p.category), ("rms", "pitch"));
+        assert_eq!(p.error_rms_arcsec, Some(8.0));
+        assert_eq!(p.covariance_sigma_arcsec, Some(7.6));
+        let cons = c.layout().panel("consistency").unwrap().clone();
+        let (x, y) = cons.to_px(3.5, 1.0);
+        let p = c.pick(x, y).unwrap();
+        assert_eq!(p.category, "nees");
+        assert!((p.value.unwrap() - 6.3 / 6.0).abs() < 1e-15);
+        assert_eq!(p.bounds_95, Some([4.7 / 6.0, 7.5 / 6.0]));
+        assert!(c.pick(1.0, 1.0).is_none());
+        let mut bad = result();
+        bad.mean_nees = f64::NAN;
+        assert!(SimulationChart::new(&bad, ChartSize::new(900.0, 500.0).unwrap()).is_err());
+    }
 }

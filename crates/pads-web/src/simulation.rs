@@ -119,7 +119,8 @@ impl Pads {
 mod tests {
     use super::*;
 
-    const DOC: &str = r#"{"catalog": "seed1974", "fidelity": "seed1974", "filter": {"duration_s": 20000}}"#;
+    const DOC: &str =
+        r#"{"catalog": "seed1974", "fidelity": "seed1974", "filter": {"duration_s": 20000}}"#;
 
     /// The API's simulation is the core's (`pads simulate`'s) for the same scenario, runs,
     /// seed and rate — exactly, as the same code on the same inputs; it is cached; progress is

@@ -190,8 +190,11 @@ fn typescript_declarations_name_every_field() {
         "tracker": {"heads": [{}]}}"#;
     // The truth + EKF simulation (small: 2 runs at 1 Hz).
     keys(
-        &serde_json::to_value(&*e.simulation(kinds_doc, 2.0, 1.0, 1.0, &mut |_, _| true).unwrap())
-            .unwrap(),
+        &serde_json::to_value(
+            &*e.simulation(kinds_doc, 2.0, 1.0, 1.0, &mut |_, _| true)
+                .unwrap(),
+        )
+        .unwrap(),
         &mut all,
     );
     for name in pads_web::charts::CHART_NAMES {
