@@ -6,11 +6,12 @@
 // - the trace: the attitude chart's SVG has the error panel with one polyline per axis in the
 //   axis colours inside its plot, and the legend names the seed shown; the readout at a pixel of
 //   the error panel is the engine's pick there, and its nearest sample equals the native CLI's
-//   `pads simulate --runs 1 --seed S` first run at that index (time exactly; the errors to
+//   `pads simulate --runs 1 --seed S` first run at that index (time to 1e-14 relative, the
+//   last bit of the pass geometry's trigonometry; the errors to
 //   1e-9 relative of the sample's σ — the wasm build's libm (sin, cos, ln of the normal draws)
 //   may differ from glibc's in the last bit, and the stable filter carries such a difference
 //   along without growth; the run's whole history is compared, and the largest difference
-//   found is printed);
+//   found is printed: 2.5e-10 on the default scenario);
 // - "New sample" shows a new seed and a different trace, equal to the engine's one-run
 //   simulation with that seed; the toggle hides the panel;
 // - the Monte-Carlo card's truth + EKF: N runs with seed S and rate R give, in the JSON
@@ -100,17 +101,29 @@ async function hover(x, y) {
   }
 }
 
+/** Waits until the attitude chart the worker drew satisfies `ok(svg)`. */
+async function drawnWith(ok) {
+  for (let i = 0; i < 600; i++) {
+    const svg = await page.evaluate(() => window.padsEngine.call('chartSvg', 'attitude'));
+    if (svg && ok(svg)) return svg;
+    await new Promise((r) => setTimeout(r, 100));
+  }
+  throw new Error('the attitude chart was not redrawn');
+}
+
 /** Largest |a − b| / σ over a run's history (σ: the covariance σ of the sample). */
 function largestDifference(a, b) {
   assert.equal(a.t_s.length, b.t_s.length);
   let worst = 0;
   for (let k = 0; k < a.t_s.length; k++) {
-    assert.equal(a.t_s[k], b.t_s[k], `time of sample ${k}`);
+    assert.ok(Math.abs(a.t_s[k] - b.t_s[k]) <= T_TOL * b.t_s[k], `time of sample ${k}: ${a.t_s[k]} vs ${b.t_s[k]}`);
     for (let i = 0; i < 3; i++) worst = Math.max(worst, Math.abs(a.error_arcsec[k][i] - b.error_arcsec[k][i]) / b.covariance_sigma_arcsec[k][i]);
   }
   return worst;
 }
 const TOL = 1e-9;
+// Update times come from the pass geometry (trigonometry): the last bit may differ.
+const T_TOL = 1e-14;
 
 test('the attitude chart draws the simulated error trace, equal to pads simulate', async () => {
   await settled();
@@ -140,7 +153,7 @@ test('the attitude chart draws the simulated error trace, equal to pads simulate
   const s = shown.r.simulated.sample;
   assert.ok(Math.abs(s.t_s / 3600 - 5.5) < 0.5, `nearest sample at ${s.t_s} s`);
   const cli = simulateCli(doc, ['--runs', '1', '--seed', String(seed)]).first_run;
-  assert.equal(s.t_s, cli.t_s[s.index]);
+  assert.ok(Math.abs(s.t_s - cli.t_s[s.index]) <= T_TOL * cli.t_s[s.index], `t ${s.t_s} vs ${cli.t_s[s.index]}`);
   assert.equal(s.post_update, cli.post_update[s.index]);
   for (let i = 0; i < 3; i++) {
     assert.ok(Math.abs(s.error_arcsec[i] - cli.error_arcsec[s.index][i]) <= TOL * cli.covariance_sigma_arcsec[s.index][i],
@@ -155,11 +168,10 @@ test('the attitude chart draws the simulated error trace, equal to pads simulate
   // New sample: a new seed, a different trace, that seed's run.
   await page.click('#sim-trace-new');
   await page.waitForFunction((s) => Number(document.querySelector('[data-testid="sim-trace-seed"]').textContent.replace(/\D+/g, '')) !== s, seed);
-  await settled();
   const seed2 = await seedShown();
   assert.notEqual(seed2, seed);
-  await page.waitForFunction((s) => window.padsInteractive.get('attitude').view.box.isConnected
-    && JSON.parse(document.querySelector('[data-testid="chart-readout"][data-chart="attitude"]').dataset.readout || '{}')?.simulated, seed2);
+  // A redraw keeps the revision: wait for the drawing of the new seed itself.
+  await drawnWith((svg) => svg.includes(`simulated error, seed ${seed2}`));
   const l2 = await layoutOf('attitude');
   const p2 = l2.panels.find((q) => q.id === 'error');
   const [x2, y2] = toPx(p2, 5.5, 0);
@@ -174,10 +186,11 @@ test('the attitude chart draws the simulated error trace, equal to pads simulate
 
   // The toggle hides the traces.
   await page.click('#sim-trace-show');
+  await drawnWith((svg) => !svg.includes('simulated error'));
   await page.waitForFunction(() => !window.padsInteractive.get('attitude').layout.panels.some((q) => q.id === 'error'), null, { timeout: 60000 });
-  assert.ok(!(await page.evaluate(() => window.padsEngine.call('chartSvg', 'attitude'))).includes('simulated error'));
+  assert.equal(await page.textContent('[data-testid="sim-trace-seed"]'), 'hidden');
   await page.click('#sim-trace-show');
-  await page.waitForFunction(() => window.padsInteractive.get('attitude').layout.panels.some((q) => q.id === 'error'), null, { timeout: 60000 });
+  await drawnWith((svg) => svg.includes(`simulated error, seed ${seed2}`));
 });
 
 /** Sets the Monte-Carlo card's inputs. */
@@ -220,6 +233,13 @@ test('the truth + EKF Monte-Carlo equals pads simulate, with progress, cancel an
   const csvText = readFileSync(await csv.path(), 'utf8').trim().split('\n');
   assert.equal(csvText.length, 4);
   assert.match(csvText[0], /^axis,error_rms_arcsec,covariance_sigma_arcsec,ratio/);
+
+  // The speed on the page (reported for BENCHMARKS.md, not asserted): 5 runs at 10 Hz.
+  await mcInputs('ekf', 5, 11, 10);
+  await page.click('#mc-run');
+  await page.waitForFunction(() => /^5 runs × \d+ gyro samples/.test(document.getElementById('mc-status').textContent), null, { timeout: 120000 });
+  const speed = await page.evaluate(() => ({ text: document.getElementById('mc-status').textContent, runsPerS: Number(document.getElementById('mc-status').dataset.runsPerS) }));
+  console.log(`truth + EKF on the page: ${speed.text} — ${speed.runsPerS.toFixed(2)} runs/s; uptime: ${execFileSync('uptime', { encoding: 'utf8' }).trim()}`);
 
   // Progress per run, and a prompt cancel.
   await mcInputs('ekf', 200, 3, 10);
