@@ -375,7 +375,12 @@ impl AttitudeChart {
             x,
             (lo, hi),
             bias_y,
-            data.trace.as_ref().map(|t| (t, t.y_range(x))),
+            // The error axis fits the settled part of the view (the initial transient, far
+            // larger, is clipped; zoom shows it).
+            data.trace.as_ref().map(|t| {
+                let from = data.settle_h.map_or(x.0, |s| s.max(x.0));
+                (t, t.y_range(if from < x.1 { (from, x.1) } else { x }))
+            }),
         );
         Ok(Self {
             data,
