@@ -121,10 +121,8 @@ export class ChartView {
     const iv = this.interactive;
     // An overlay chart's pinned designs (args[1], pins.js) travel in the view.
     const pins = Array.isArray(args[1]) && args[1].length ? { pins: args[1] } : {};
-    // Layers a feature adds to the view (the attitude chart's simulated error, simulation.js).
-    const extra = this.viewExtra ? this.viewExtra() : {};
     const reply = iv
-      ? await engine.post('drawView', [this.name, iv.chartName(), args[0], { ...iv.spec(), ...pins, ...extra }, layout], opts)
+      ? await engine.post('drawView', [this.name, iv.chartName(), args[0], { ...iv.spec(), ...pins }, layout], opts)
       : await engine.post('drawChart', [this.name, method, args, layout], opts);
     this.shown(reply.ok, layout);
     if (iv) iv.drawn(reply.ok.chartLayout, args[0]);

@@ -173,9 +173,11 @@ class Interactive {
     this.wire();
   }
 
-  /** The view sent with a drawing: the x range, if zoomed. */
+  /** The view sent with a drawing: the layers a feature adds (the attitude chart's simulated
+   *  error, simulation.js) and the x range, if zoomed. */
   spec() {
-    return this.xRange ? { x_min: this.xRange[0], x_max: this.xRange[1] } : {};
+    const extra = this.view.viewExtra ? this.view.viewExtra() : {};
+    return this.xRange ? { ...extra, x_min: this.xRange[0], x_max: this.xRange[1] } : extra;
   }
 
   /** A drawing arrived. @param {ChartLayout} layout @param {unknown} doc */
