@@ -495,8 +495,9 @@ fn interactive_charts_equal_the_native_ones() {
     let (_, scenario, _, _, _) = SCENARIOS[0];
     let s = scenario_object(scenario);
     let native: Value = serde_json::from_str(reference!("charts.json")).expect("parses");
-    let view =
-        JsValue::from_str(r#"{"width": 800, "height": 450, "days": 3, "runs": 10, "seed": 3}"#);
+    let view = JsValue::from_str(
+        r#"{"width": 800, "height": 450, "days": 3, "runs": 10, "seed": 3, "gyro_rate_hz": 2, "simulation": {"seed": 5, "gyro_rate_hz": 2}}"#,
+    );
     for name in pads_web::charts::CHART_NAMES {
         let n = &native[name];
         let d = to_json(
