@@ -40,7 +40,7 @@ cargo run -q -p pads-web --example native_chart -- compare crates/pads-web/tests
   > "$ref/compare.svg"
 # The interactive charts (Pads.chart / pickChart): every chart's SVG, layout and picks.
 cargo run -q -p pads-web --example native_pick -- crates/pads-web/tests/scenarios/baseline.json \
-  '{"width": 800, "height": 450, "days": 3, "runs": 10, "seed": 3, "gyro_rate_hz": 2, "simulation": {"seed": 5, "gyro_rate_hz": 2}}' \
+  '{"width": 800, "height": 450, "days": 3, "runs": 10, "seed": 3, "gyro_rate_hz": 2}' \
   > "$ref/charts.json"
 "$pads" compare --scenario crates/pads-web/tests/scenarios/baseline.json > "$ref/compare.json"
 "$pads" availability --scenario crates/pads-web/tests/user-catalog/scenario.json \
