@@ -26,6 +26,7 @@ import { engine, errorText } from './engine.js';
 import { initMonteCarlo, montecarloScenarioDrawn } from './montecarlo.js';
 import { initMount } from './mount-view.js';
 import { calibrationScenarioDrawn, initCalibration } from './calibration.js';
+import { initSimulation } from './simulation.js';
 import { initPins, restorePins } from './pins.js';
 import { initVerdict } from './verdict.js';
 import { initHistory } from './history.js';
@@ -152,6 +153,7 @@ async function main() {
   initMount();
   initCompare();
   initMonteCarlo();
+  initSimulation();
   initTrackers(ruleMap);
   // Last of the views: always in view, it runs after the charts in the viewport (the engine's
   // cached analyses make it cheap then).

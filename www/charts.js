@@ -87,6 +87,8 @@ export class ChartView {
     this.source = null;
     /** called when a source is set (interactive.js) @type {(s: any) => void} */
     this.onSource = () => {};
+    /** extra fields of the chart's view (simulation.js) @type {(() => Record<string, unknown>) | null} */
+    this.viewExtra = null;
     charts.set(name, this);
     resizes.observe(this.box);
   }

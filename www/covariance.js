@@ -8,6 +8,7 @@ import { ChartView, tableDownloads } from './charts.js';
 import { errorText } from './engine.js';
 import { attitudeText } from './interpret.js';
 import { pinOverlay } from './pins.js';
+import { withTrace } from './simulation.js';
 import { state } from './state.js';
 import { $, csvText, fmt } from './tables.js';
 import { registerChart, registerView } from './views.js';
@@ -33,7 +34,8 @@ const COV_DOWNLOADS = ['download-covariance-csv', 'download-covariance-json'];
 
 export function initCovariance() {
   tableDownloads(COV_DOWNLOADS, false);
-  registerChart(new ChartView('attitude', 0.55), 'attitudeHistoryOverlaySvg', pinOverlay());
+  const attitude = new ChartView('attitude', 0.55);
+  registerChart(attitude, 'attitudeHistoryOverlaySvg', withTrace(attitude, pinOverlay()));
   registerView({
     id: 'covariance',
     card: $('card-attitude'),

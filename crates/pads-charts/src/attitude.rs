@@ -8,6 +8,7 @@
 //! [`AttitudeChart`] takes a [`ChartView`] whose x range (hours) zooms the time axis (the σ
 //! axes then fit the values inside it), gives its layout, and picks the values at the cursor.
 
+use crate::error_trace::{ErrorTrace, TraceData, TraceReadout};
 use crate::layout::{
     AxisSpec, Block, ChartLayout, Figure, FigureSpec, LegendEntry, PanelSpec, RowSpec, layout,
 };
@@ -124,6 +125,8 @@ struct Data {
     overlays: Vec<OverlaySeries>,
     /// The report's printed σ values (the page's guide), x in hours.
     markers: Option<PrintedMarkers>,
+    /// A simulated run's error, drawn in the "error" panel.
+    trace: Option<TraceData>,
 }
 
 /// What the attitude chart shows under the cursor: the values at the cursor's time
@@ -142,6 +145,9 @@ pub struct AttitudeReadout {
     pub bias_sigma_deg_per_h: Option<[f64; 3]>,
     /// The update nearest in time.
     pub nearest_update: Option<UpdateReadout>,
+    /// The simulated error at that time (when the chart draws a trace).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub simulated: Option<TraceReadout>,
 }
 
 /// A measurement update.
@@ -174,6 +180,7 @@ fn spec(
     x: (f64, f64),
     y: (f64, f64),
     bias_y: Option<(f64, f64)>,
+    trace: Option<(&TraceData, (f64, f64))>,
 ) -> FigureSpec {
     let mut entries: Vec<LegendEntry> = AXES
         .iter()
@@ -205,16 +212,50 @@ fn spec(
         "attitude 1σ, arcsec",
     );
     let mut blocks = vec![Block::Legend(entries)];
+    let top_weight = if trace.is_some() { 0.4 } else { 0.64 };
+    let trace_row = trace.map(|(t, y)| {
+        let mut p = PanelSpec::new(
+            "error",
+            AxisSpec::linear(x.0, x.1),
+            AxisSpec::linear(y.0, y.1),
+            "time, h",
+            "simulated error, arcsec",
+        );
+        if bias_y.is_some() {
+            p.x_labels = false;
+            p.x_desc.clear();
+        }
+        (
+            Block::Legend(t.legend()),
+            Block::Row(RowSpec {
+                panels: vec![p],
+                weight: 0.3,
+                min_plot_h: 90,
+                plot_aspect: None,
+            }),
+        )
+    });
+    if trace_row.is_some() && bias_y.is_none() {
+        top.x_labels = false;
+        top.x_desc.clear();
+    }
+    let push_trace = |blocks: &mut Vec<Block>| {
+        if let Some((legend, row)) = trace_row {
+            blocks.push(legend);
+            blocks.push(row);
+        }
+    };
     match bias_y {
         Some(b) => {
             top.x_labels = false;
             top.x_desc.clear();
             blocks.push(Block::Row(RowSpec {
                 panels: vec![top],
-                weight: 0.64,
+                weight: top_weight,
                 min_plot_h: 160,
                 plot_aspect: None,
             }));
+            push_trace(&mut blocks);
             blocks.push(Block::Row(RowSpec {
                 panels: vec![PanelSpec::new(
                     "bias",
@@ -223,17 +264,20 @@ fn spec(
                     "time, h",
                     "bias 1σ, deg/h",
                 )],
-                weight: 0.36,
+                weight: if trace.is_some() { 0.3 } else { 0.36 },
                 min_plot_h: 90,
                 plot_aspect: None,
             }));
         }
-        None => blocks.push(Block::Row(RowSpec {
-            panels: vec![top],
-            weight: 1.0,
-            min_plot_h: 160,
-            plot_aspect: None,
-        })),
+        None => {
+            blocks.push(Block::Row(RowSpec {
+                panels: vec![top],
+                weight: if trace.is_some() { 0.6 } else { 1.0 },
+                min_plot_h: 160,
+                plot_aspect: None,
+            }));
+            push_trace(&mut blocks);
+        }
     }
     FigureSpec {
         caption: title.to_string(),
@@ -253,6 +297,7 @@ pub(crate) fn sample_spec() -> FigureSpec {
         (0.0, 24.0),
         (1.0, 40.0),
         Some((1e-3, 0.05)),
+        None,
     )
 }
 
@@ -270,8 +315,23 @@ impl AttitudeChart {
         view: ChartView,
         overlays: &[OverlaySeries],
     ) -> Result<Self, ChartError> {
+        Self::with_layers(h, view, overlays, None)
+    }
+
+    /// [`AttitudeChart::with_overlays`] with, when given, a simulated run's error per axis in
+    /// the ±1σ envelope drawn in a panel "error" below the σ panel; no trace: the chart of
+    /// [`AttitudeChart::with_overlays`] (byte-identical).
+    pub fn with_layers(
+        h: &AttitudeHistory<'_>,
+        view: ChartView,
+        overlays: &[OverlaySeries],
+        trace: Option<&ErrorTrace>,
+    ) -> Result<Self, ChartError> {
         check(h)?;
         check_series(overlays)?;
+        if let Some(t) = trace {
+            t.check()?;
+        }
         let hours = |v: &[f64]| v.iter().map(|t| t / 3600.0).collect::<Vec<f64>>();
         let data = Data {
             t_h: hours(h.t_s),
@@ -291,6 +351,7 @@ impl AttitudeChart {
                 })
                 .collect(),
             markers: None,
+            trace: trace.map(TraceData::new),
         };
         Ok(Self::lay_out(data, h.title, view))
     }
@@ -343,6 +404,12 @@ impl AttitudeChart {
             x,
             (lo, hi),
             bias_y,
+            // The error axis fits the settled part of the view (the initial transient, far
+            // larger, is clipped; zoom shows it).
+            data.trace.as_ref().map(|t| {
+                let from = data.settle_h.map_or(x.0, |s| s.max(x.0));
+                (t, t.y_range(if from < x.1 { (from, x.1) } else { x }))
+            }),
         );
         Self {
             fig: layout(&spec, view.size.width_px, view.size.height_px),
@@ -352,8 +419,8 @@ impl AttitudeChart {
         }
     }
 
-    /// Where the caption, legend and panels ("attitude": h × arcsec, log; "bias": h × deg/h,
-    /// log) are.
+    /// Where the caption, legend and panels ("attitude": h × arcsec, log; "error": h × arcsec,
+    /// when a trace is drawn; "bias": h × deg/h, log) are.
     pub fn layout(&self) -> &ChartLayout {
         &self.fig.layout
     }
@@ -384,6 +451,7 @@ impl AttitudeChart {
                 index,
                 t_h: d.update_t_h[index],
             }),
+            simulated: d.trace.as_ref().and_then(|tr| tr.pick(t_h)),
         })
     }
 
@@ -427,6 +495,9 @@ impl AttitudeChart {
         )?;
         if let Some(m) = &d.markers {
             m.draw(&pen, AXES.map(|(_, c)| c))?;
+        }
+        if let (Some(panel), Some(t)) = (fig.layout.panel("error"), &d.trace) {
+            t.draw(&Pen { area: root, panel }, AXES.map(|(_, c)| c))?;
         }
         if let Some(bottom) = fig.layout.panel("bias") {
             let pen = Pen {
@@ -492,6 +563,19 @@ pub fn covariance_chart_with_overlays(
     view: ChartView,
     overlays: &[OverlaySeries],
 ) -> Result<AttitudeChart, ChartError> {
+    covariance_chart_with_layers(c, goal_arcsec, settle_s, view, overlays, None)
+}
+
+/// [`covariance_chart_with_overlays`] with a simulated run's error trace ([`ErrorTrace`]) in
+/// its ±1σ envelope, when given.
+pub fn covariance_chart_with_layers(
+    c: &CovarianceResult,
+    goal_arcsec: Option<f64>,
+    settle_s: Option<f64>,
+    view: ChartView,
+    overlays: &[OverlaySeries],
+    trace: Option<&ErrorTrace>,
+) -> Result<AttitudeChart, ChartError> {
     let dense = dense_of(c)?;
     let axis = |i: usize| {
         dense
@@ -536,7 +620,7 @@ pub fn covariance_chart_with_overlays(
             4
         ),
     );
-    AttitudeChart::with_overlays(
+    AttitudeChart::with_layers(
         &AttitudeHistory {
             t_s: &dense.t_s,
             sigma_arcsec: [&roll, &pitch, &yaw],
@@ -550,6 +634,7 @@ pub fn covariance_chart_with_overlays(
         },
         view,
         overlays,
+        trace,
     )
 }
 
@@ -769,6 +854,76 @@ mod tests {
             .svg()
             .unwrap();
         assert_eq!(attitude_history_svg(&h, size).unwrap(), full);
+    }
+
+    /// A simulated error trace: an "error" panel (linear, symmetric about 0, covering the
+    /// envelope) between the σ and bias panels, one 1-px polyline per axis colour inside it for
+    /// the error and two lighter ones for ±σ, the legend naming the trace; the readout at a
+    /// sample's time gives that sample exactly (index, time, values) and the linear
+    /// interpolation between samples elsewhere; a trace of unequal lengths is refused naming
+    /// `error_trace`.
+    #[test]
+    fn error_trace_is_drawn_and_picked() {
+        let x = series(100, 864.0, |_| 2.0, |_| 0.01);
+        let h = history(&x, &[], "trace test");
+        let size = ChartSize::new(800.0, 560.0).unwrap();
+        let t_s: Vec<f64> = (0..=40).map(|k| k as f64 * 2000.0).collect();
+        let err: Vec<[f64; 3]> = t_s
+            .iter()
+            .map(|t| [t / 40_000.0, -t / 80_000.0, (t / 9000.0).sin()])
+            .collect();
+        let trace = ErrorTrace {
+            label: "simulated error, seed 9".into(),
+            post_update: vec![false; t_s.len()],
+            error_arcsec: err.clone(),
+            sigma_arcsec: vec![[2.5, 2.5, 2.5]; t_s.len()],
+            t_s: t_s.clone(),
+        };
+        let chart = AttitudeChart::with_layers(&h, size.into(), &[], Some(&trace)).unwrap();
+        let l = chart.layout();
+        let ids: Vec<&str> = l.panels.iter().map(|p| p.id).collect();
+        assert_eq!(ids, ["attitude", "error", "bias"]);
+        let p = l.panel("error").unwrap().clone();
+        assert!(
+            p.y.hi >= 2.5 && (p.y.lo + p.y.hi).abs() < 1e-12,
+            "{:?}",
+            p.y
+        );
+        let svg = chart.svg().unwrap();
+        assert!(svg.contains("simulated error, seed 9 (per axis)"));
+        for colour in ["#0072B2", "#009E73", "#E69F00"] {
+            let inside: Vec<_> = crate::test_util::polylines(&svg, colour)
+                .into_iter()
+                .filter(|l| {
+                    l.len() > 20
+                        && l.iter()
+                            .all(|&(_, y)| y >= p.plot_px.top - 1 && y <= p.plot_px.bottom() + 1)
+                })
+                .collect();
+            assert!(inside.len() >= 3, "{colour}: error and ±σ lines");
+        }
+        let (px, py) = p.to_px(t_s[10] / 3600.0, 0.0);
+        let r = chart.pick(px, py).unwrap();
+        assert_eq!(r.panel, "error");
+        let s = r.simulated.as_ref().unwrap();
+        assert_eq!(s.sample.index, 10);
+        assert_eq!(s.sample.t_s, t_s[10]);
+        assert_eq!(s.sample.error_arcsec, err[10]);
+        let mid = (t_s[10] + t_s[11]) / 2.0;
+        let (px, py) = p.to_px(mid / 3600.0, 0.0);
+        let r = chart.pick(px, py).unwrap();
+        let t = r.t_h * 3600.0;
+        let want = err[10][0] + (err[11][0] - err[10][0]) * (t - t_s[10]) / 2000.0;
+        let got = r.simulated.unwrap().error_arcsec.unwrap()[0];
+        assert!((got - want).abs() < 1e-12, "{got} {want}");
+        let bad = ErrorTrace {
+            sigma_arcsec: vec![[1.0; 3]; 3],
+            ..trace
+        };
+        let e = AttitudeChart::with_layers(&h, size.into(), &[], Some(&bad))
+            .err()
+            .unwrap();
+        assert_eq!(e.field_error().unwrap().field, "error_trace");
     }
 
     /// Overlays (pinned designs): none draws exactly the plain chart; one at a constant 100″

@@ -11,7 +11,7 @@ use pads_core::tracker::{fixed_head, two_axis};
 use serde::{Deserialize, Serialize};
 
 /// The charts [`Pads::chart`] draws, by name.
-pub const CHART_NAMES: [&str; 10] = [
+pub const CHART_NAMES: [&str; 11] = [
     "sky",
     "celestial",
     "gaps",
@@ -22,6 +22,7 @@ pub const CHART_NAMES: [&str; 10] = [
     "montecarlo",
     "heads",
     "two-axis",
+    "simulation",
 ];
 
 /// The charts whose x axis (time or orbit angle) zooms.
@@ -59,6 +60,24 @@ pub struct ViewSpec {
     /// draws as rings (the page's "Reproduce the report" guide); absent: none.
     #[serde(default)]
     pub b2_case: Option<String>,
+    /// Gyro sample rate of a simulation chart, Hz (default 10).
+    #[serde(default)]
+    pub gyro_rate_hz: Option<f64>,
+    /// A simulated run's error drawn on the attitude chart (absent: none).
+    #[serde(default)]
+    pub simulation: Option<TraceSpec>,
+}
+
+/// The simulated run whose error the attitude chart draws: `pads simulate --runs 1 --seed S
+/// --gyro-rate-hz R`'s `first_run`.
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TraceSpec {
+    /// Seed.
+    pub seed: f64,
+    /// Gyro sample rate, Hz (default 10).
+    #[serde(default)]
+    pub gyro_rate_hz: Option<f64>,
 }
 
 /// A chart drawn: its SVG and where its plots are (axis mappings for a crosshair and zoom).
@@ -106,7 +125,7 @@ pub fn parse_view(name: &str, text: &str) -> Result<(ViewSpec, ChartView), ApiEr
         view_error(
             "view",
             text.chars().take(80).collect(),
-            "{width, height, x_min?, x_max?, days?, runs?, seed?, pins?, b2_case?}",
+            "{width, height, x_min?, x_max?, days?, runs?, seed?, pins?, b2_case?, gyro_rate_hz?, simulation?}",
             &e.to_string(),
         )
     })?;
@@ -199,6 +218,8 @@ pub enum Readout {
     Heads(Option<pads_charts::kinds::HeadsReadout>),
     /// The two-axis chart's.
     TwoAxis(Option<pads_charts::kinds::TwoAxisReadout>),
+    /// The simulation (truth + EKF Monte-Carlo) chart's.
+    Simulation(Option<pads_charts::simulation::SimulationReadout>),
 }
 
 /// A chart's result in a mode: its drawing, or its readout.
@@ -322,6 +343,21 @@ impl Pads {
                     pads_charts::montecarlo::MonteCarloChart::new(&r, size)?
                 );
             }
+            "simulation" => {
+                let r = self.simulation(
+                    text,
+                    spec.runs.unwrap_or(20.0),
+                    spec.seed.unwrap_or(1.0),
+                    spec.gyro_rate_hz
+                        .unwrap_or(pads_core::simulation::DEFAULT_GYRO_RATE_HZ),
+                    &mut |_, _| true,
+                )?;
+                return chart_out!(
+                    mode,
+                    Simulation,
+                    pads_charts::simulation::SimulationChart::new(&r, size)?
+                );
+            }
             "compare" => {
                 let r = self.compare_trackers(text)?;
                 return chart_out!(
@@ -372,6 +408,10 @@ impl Pads {
             }
             "attitude" => {
                 let c = a.covariance()?;
+                let trace = match spec.simulation {
+                    Some(t) => Some(self.simulation_trace(text, t.seed, t.gyro_rate_hz)?),
+                    None => None,
+                };
                 let overlays = pinned
                     .iter()
                     .map(|(label, p)| {
@@ -379,12 +419,13 @@ impl Pads {
                         Ok(pads_charts::attitude::covariance_overlay(label, &pc)?)
                     })
                     .collect::<Result<Vec<_>, ApiError>>()?;
-                let chart = pads_charts::attitude::covariance_chart_with_overlays(
+                let chart = pads_charts::attitude::covariance_chart_with_layers(
                     &c,
                     Some(s.budget.goal_arcsec),
                     Some(s.filter.settle_s),
                     view,
                     &overlays,
+                    trace.as_ref(),
                 )?;
                 let chart = match &spec.b2_case {
                     Some(case) => chart.with_printed_markers(&b2_markers(case)?)?,

@@ -22,6 +22,7 @@ pub mod charts;
 pub mod guide;
 pub mod mount;
 pub mod presets;
+pub mod simulation;
 
 use api::ApiError;
 use serde::Serialize;
