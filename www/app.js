@@ -16,28 +16,21 @@ import { initAvailability, initFidelityComparison } from './availability.js';
 import { initBudget } from './budget.js';
 import { attachCatalog, restoreUserCatalog } from './catalog.js';
 import { whenChartsResize, wireChartDownloads } from './charts.js';
-import { compareScenarioDrawn, initCompare } from './compare.js';
 import { attachControls, decorateControls, showErrors, writeControls } from './controls.js';
 import { initControlView, setTyping, showResolved } from './control-view.js';
 import { initCovariance } from './covariance.js';
 import { initDocumentIo } from './document-io.js';
-import { initEncoder } from './encoder.js';
 import { engine, errorText } from './engine.js';
-import { initMonteCarlo, montecarloScenarioDrawn } from './montecarlo.js';
-import { initMount } from './mount-view.js';
-import { calibrationScenarioDrawn, initCalibration } from './calibration.js';
 import { initSimulation } from './simulation.js';
+import { lazySection, loadedSection } from './lazy.js';
 import { initPins, restorePins } from './pins.js';
 import { initVerdict } from './verdict.js';
 import { initHistory } from './history.js';
 import { initHelp } from './help.js';
 import { initSightings } from './sightings.js';
 import { state } from './state.js';
-import { attachStorage, restore, save } from './storage.js';
-import { initSweep } from './sweep.js';
-import { initTrade } from './trade-view.js';
+import { attachStorage, linkPart, registerLinkPart, restore, save } from './storage.js';
 import { initInteractive } from './interactive.js';
-import { initGuide } from './guide.js';
 import { initReportMode } from './report-mode.js';
 import { initTrackers } from './trackers.js';
 import { $, scrollableTables } from './tables.js';
@@ -108,9 +101,9 @@ function setViewHooks() {
       if (valid) {
         $('stale').hidden = true;
         $('status').textContent = 'Up to date.';
-        montecarloScenarioDrawn(doc);
-        calibrationScenarioDrawn(doc);
-        compareScenarioDrawn(doc);
+        loadedSection('montecarlo')?.montecarloScenarioDrawn(doc);
+        loadedSection('calibration')?.calibrationScenarioDrawn(doc);
+        loadedSection('compare')?.compareScenarioDrawn(doc);
       }
       save();
       const b = state.breakdown;
@@ -148,20 +141,32 @@ async function main() {
   initPins(loadDocument);
   initFidelityComparison();
   initSightings();
-  initSweep();
-  initTrade(loadDocument);
-  initMount();
-  initCompare();
-  initMonteCarlo();
+  // The sections below the first screens load with their card (lazy.js); a trade study in the
+  // link loads its section at once (and its part of the link is kept until then).
+  registerLinkPart('t', () => linkPart('t'));
+  const section = (/** @type {string} */ name, /** @type {string} */ card, /** @type {() => Promise<any>} */ load) => {
+    const start = lazySection(name, $(card), load, redraw);
+    return start;
+  };
+  section('sweep', 'card-sweep', async () => { const m = await import('./sweep.js'); m.initSweep(); return m; });
+  const trade = section('trade', 'card-trade', async () => { const m = await import('./trade-view.js'); m.initTrade(loadDocument); return m; });
+  if (linkPart('t') !== null) trade();
+  section('mount', 'card-mount', async () => { const m = await import('./mount-view.js'); m.initMount(); return m; });
+  section('compare', 'card-compare', async () => { const m = await import('./compare.js'); m.initCompare(); return m; });
+  section('montecarlo', 'card-mc', async () => { const m = await import('./montecarlo.js'); m.initMonteCarlo(); return m; });
   initSimulation();
   initTrackers(ruleMap);
   // Last of the views: always in view, it runs after the charts in the viewport (the engine's
   // cached analyses make it cheap then).
   initVerdict();
-  initCalibration(ruleMap);
+  section('calibration', 'calibration', async () => { const m = await import('./calibration.js'); m.initCalibration(ruleMap); return m; });
   initInteractive();
   initReportMode(loadDocument);
-  initGuide(await engine.call('guideSteps', []), loadDocument);
+  section('guide', 'card-guide', async () => {
+    const [m, steps] = await Promise.all([import('./guide.js'), engine.call('guideSteps', [])]);
+    m.initGuide(steps, loadDocument);
+    return m;
+  });
   wireChartDownloads();
   scrollableTables();
   setViewHooks();
@@ -175,7 +180,7 @@ async function main() {
   attachStorage();
   attachDrawer();
   whenChartsResize(redraw);
-  initEncoder(encoderRules);
+  section('encoder', 'encoder', async () => { const m = await import('./encoder.js'); m.initEncoder(encoderRules); return m; });
   // Since navigation start: this module running, the engine's first answer (wasm loaded in the
   // worker), every view of the first revision drawn.
   const done = performance.now();

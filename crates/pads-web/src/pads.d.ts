@@ -1024,6 +1024,7 @@ export interface ReportInputs {
   inputs: ReportInput[];
   /** The document with the report's catalog, orbit and season. */
   document: Scenario;
+}
 
 // ---------- simulation on the page (issue 15): Pads.simulate, the attitude chart's error
 // trace (ChartViewSpec.simulation), the "simulation" chart ----------

@@ -49,7 +49,13 @@ use super::{Catalog, MagnitudeSystem, Star};
 use crate::astro::time::J2000_JD;
 
 /// The shipped catalog file, embedded in the library.
+#[cfg(not(feature = "stored-catalog"))]
 pub const EMBEDDED_HIPPARCOS_BIN: &[u8] = include_bytes!("../../data/hipparcos8.bin");
+/// The shipped catalog file, embedded in the library: with the `stored-catalog` feature, its
+/// payload in zlib stored blocks (the same stars; see `build.rs`).
+#[cfg(feature = "stored-catalog")]
+pub const EMBEDDED_HIPPARCOS_BIN: &[u8] =
+    include_bytes!(concat!(env!("OUT_DIR"), "/hipparcos8-stored.bin"));
 
 /// File magic of the format.
 pub const MAGIC: &[u8; 8] = b"PADSCAT\0";
