@@ -144,10 +144,15 @@ async function main() {
   // The sections below the first screens load with their card (lazy.js); a trade study in the
   // link loads its section at once (and its part of the link is kept until then).
   registerLinkPart('t', () => linkPart('t'));
-  const section = (/** @type {string} */ name, /** @type {string} */ card, /** @type {() => Promise<any>} */ load) => {
-    const start = lazySection(name, $(card), load, redraw);
-    return start;
+  // A section loaded during start-up joins the first passes' end (a redraw then would supersede
+  // the pass that shows the last valid result); later, it draws at once.
+  let started = false;
+  let pending = false;
+  const joined = () => {
+    if (started) redraw();
+    else pending = true;
   };
+  const section = (/** @type {string} */ name, /** @type {string} */ card, /** @type {() => Promise<any>} */ load) => lazySection(name, $(card), load, joined);
   section('sweep', 'card-sweep', async () => { const m = await import('./sweep.js'); m.initSweep(); return m; });
   const trade = section('trade', 'card-trade', async () => { const m = await import('./trade-view.js'); m.initTrade(loadDocument); return m; });
   if (linkPart('t') !== null) trade();
@@ -190,6 +195,8 @@ async function main() {
     engineReadyMs, initToFirstChartMs: done - t0, navigationToFirstChartMs: done,
     navigationToChartsInViewMs: state.breakdown ? state.breakdown.startMs + state.breakdown.viewportChartsMs : done,
   };
+  started = true;
+  if (pending) redraw();
   document.body.dataset.ready = 'true';
 }
 

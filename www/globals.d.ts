@@ -9,6 +9,7 @@ interface Window {
   padsLongTasks: { start: number; duration: number }[];
   padsPins: typeof import('./pins.js').pins;
   padsHistory: typeof import('./history.js').history;
+  padsSections: { loadAll(): Promise<unknown>; loaded(name: string): boolean };
   padsTrade: Record<string, any>;
   padsMount: Record<string, any>;
   padsInteractive: Map<string, any>;

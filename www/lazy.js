@@ -9,6 +9,8 @@
 const started = new Map();
 /** @type {Map<string, any>} */
 const loaded = new Map();
+/** @type {Map<string, () => Promise<any>>} */
+const starts = new Map();
 
 /**
  * @param {string} name the section's name (for `loadedSection`)
@@ -30,6 +32,7 @@ export function lazySection(name, card, load, after = () => {}) {
     }
     return p;
   };
+  starts.set(name, start);
   card.setAttribute('data-lazy', 'pending');
   const io = new IntersectionObserver((entries) => {
     if (entries.some((e) => e.isIntersecting)) {
@@ -55,7 +58,9 @@ export function loadedSection(name) {
   return loaded.get(name) ?? null;
 }
 
-/** Loads every section now (for a caller that needs them all). */
+/** Loads every section now (scripts and tests that drive them all: `window.padsSections`). */
 export function loadAllSections() {
-  return Promise.all([...started.values()]);
+  return Promise.all([...starts.values()].map((f) => f()));
 }
+
+window.padsSections = { loadAll: loadAllSections, loaded: (/** @type {string} */ n) => loaded.has(n) };

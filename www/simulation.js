@@ -8,7 +8,7 @@
 // table (CSV/JSON) and chart (SVG/PNG).
 
 import { download } from './charts-io.js';
-import { ChartView } from './charts.js';
+import { ChartView, tableDownloads } from './charts.js';
 import { Cancelled, errorText, WorkerRunner } from './engine.js';
 import { state } from './state.js';
 import { $, csvText, fillTable, fmt } from './tables.js';
@@ -112,6 +112,7 @@ export async function runSimulation() {
     const spec = { runs, seed, gyro_rate_hz: rate };
     const d = await runner.call('chart', ['simulation', doc, { ...spec, width: layout.width, height: layout.height }]);
     last = { result, doc: docText };
+    tableDownloads(['download-sim-csv', 'download-sim-json'], true);
     render(result);
     await chart.drawSvg(d.svg, layout);
     chart.setSource({ runner, chart: 'simulation', doc, spec, layout: d.layout });
@@ -177,6 +178,7 @@ export function initSimulation() {
     finish();
     $('mc-status').textContent = 'Cancelled.';
   });
+  tableDownloads(['download-sim-csv', 'download-sim-json'], false);
   $('download-sim-csv').addEventListener('click', () => {
     if (last) download('pads-simulation.csv', 'text/csv', csvText(AXIS_HEAD, axisRows(last.result)));
   });

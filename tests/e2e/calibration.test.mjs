@@ -79,7 +79,10 @@ async function until(f, arg, what, timeoutMs = 90_000) {
   }
 }
 
-const ready = () => page.waitForSelector('body[data-ready="true"]', { timeout: 90_000 });
+const ready = async () => {
+  await page.waitForSelector('body[data-ready="true"]', { timeout: 90_000 });
+  await page.evaluate(() => window.padsSections.loadAll()); // every section (www/lazy.js)
+};
 
 /** The CLI's calibration JSON of a document. */
 const cli = (doc) => JSON.parse(execFileSync(PADS, ['calibration', '--format', 'json'], {
@@ -227,7 +230,9 @@ test('bad input is refused in words at its control; a negative rate is accepted'
   const msg = await until(() => document.getElementById('cal-m0-rate-deg-per-s-error')?.textContent || null, null, 'the rate error');
   assert.ok(msg.startsWith('Manoeuvre 1 rate must be '), msg);
   assert.ok(msg.includes('you entered 20'), msg);
-  assert.ok(msg.includes(`must be ${rules.get('calibration.maneuvers[].rate_deg_per_s').allowed};`), msg);
+  // The range in words (controls.js allowedInWords) from the rule: e.g. −10 ≤ x ≤ 10 deg/s.
+  const rr = rules.get('calibration.maneuvers[].rate_deg_per_s');
+  assert.ok(msg.includes(`must be between ${String(rr.min).replace('-', '−')} and ${rr.max} ${rr.unit}; you entered 20.0.`), msg);
   assert.equal(await page.getAttribute('#cal-m0-rate-deg-per-s', 'aria-invalid'), 'true');
   await page.fill('#cal-m0-rate-deg-per-s', '-2');
   await until(() => document.getElementById('cal-m0-rate-deg-per-s-error')?.textContent === '', null, 'the error cleared');
@@ -237,7 +242,7 @@ test('bad input is refused in words at its control; a negative rate is accepted'
   await page.fill('#cal-sf-sigma', '-1');
   const prior = await until(() => document.getElementById('cal-sf-sigma-error')?.textContent || null, null, 'the prior error');
   const rule = rules.get('calibration.gyro_scale_factor_sigma_ppm');
-  assert.ok(prior.startsWith(`Gyro scale-factor prior must be ${rule.allowed}; you entered -1`), prior);
+  assert.ok(prior.startsWith('Gyro scale-factor prior must be ') && prior.includes(`${rule.max} ${rule.unit}; you entered -1`), prior);
   // The result on screen stays the last valid one.
   const c = await page.evaluate(() => window.padsCalibration.shown());
   assert.equal(c.result.config.maneuvers[0].rate_deg_per_s, -2);

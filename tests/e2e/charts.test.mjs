@@ -43,6 +43,8 @@ before(async () => {
   page = await browser.newPage({ viewport: { width: 1440, height: 900 } });
   await page.goto(url);
   await page.waitForSelector('body[data-ready="true"]', { timeout: 120000 });
+  // Every section loaded (they load with their card otherwise: www/lazy.js).
+  await page.evaluate(() => window.padsSections.loadAll());
 });
 
 after(async () => {

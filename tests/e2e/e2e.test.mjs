@@ -192,6 +192,8 @@ test('the page loads, matches the CLI, keeps its state and reports invalid input
 
   await page.goto(baseUrl);
   await page.waitForSelector('body[data-ready="true"]', { timeout: 60_000 });
+  // Every section loaded (they load with their card otherwise: www/lazy.js).
+  await page.evaluate(() => window.padsSections.loadAll());
   const load = await page.evaluate(() => window.padsLoad);
   assert.deepEqual(await page.evaluate(() => window.padsState.scenario), defaultDoc,
     'the page starts from the default document');
@@ -231,6 +233,8 @@ test('the page loads, matches the CLI, keeps its state and reports invalid input
   // Reload: the same document, the same message, the same (last valid) result.
   await page.reload();
   await page.waitForSelector('body[data-ready="true"]', { timeout: 60_000 });
+  // Every section loaded (they load with their card otherwise: www/lazy.js).
+  await page.evaluate(() => window.padsSections.loadAll());
   assert.equal(await page.inputValue('#gimbal-freedom'), '30');
   assert.equal(await page.inputValue('#mag-limit'), '99');
   assert.equal((await page.textContent('#mag-limit-error')).trim(), message);
@@ -317,6 +321,8 @@ async function open(suffix = '') {
   await page.goto('about:blank'); // a real load even when only the fragment differs
   await page.goto(`${baseUrl}${suffix}`);
   await page.waitForSelector('body[data-ready="true"]', { timeout: 60_000 });
+  // Every section loaded (they load with their card otherwise: www/lazy.js).
+  await page.evaluate(() => window.padsSections.loadAll());
 }
 
 /** Imports a scenario file through the page's file input; waits for the recompute. */

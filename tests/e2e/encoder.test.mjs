@@ -160,6 +160,8 @@ test('the Encoder section shows the CLI numbers, follows a change and reports in
   const nativeDefault = encoderCli({});
   await page.goto(baseUrl);
   await page.waitForSelector('body[data-ready="true"]', { timeout: 60_000 });
+  // Every section loaded (they load with their card otherwise: www/lazy.js).
+  await page.evaluate(() => window.padsSections.loadAll());
   await page.waitForSelector('#encoder[data-ready="true"]');
   // The simulation starts when the section is shown.
   await page.locator('#encoder').scrollIntoViewIfNeeded();

@@ -94,6 +94,8 @@ before(async () => {
   page.on('pageerror', (e) => consoleErrors.push(String(e)));
   await page.goto(baseUrl);
   await page.waitForSelector('body[data-ready="true"]', { timeout: 90_000 });
+  // Every section loaded (they load with their card otherwise: www/lazy.js).
+  await page.evaluate(() => window.padsSections.loadAll());
 });
 
 after(async () => {
@@ -107,6 +109,8 @@ test('1974 mode: the report\'s inputs listed, the one-click reproduces Table 3-1
   await page.evaluate((d) => { location.hash = `#s=${encodeURIComponent(JSON.stringify(d))}`; }, doc);
   await page.reload();
   await page.waitForSelector('body[data-ready="true"]', { timeout: 90_000 });
+  // Every section loaded (they load with their card otherwise: www/lazy.js).
+  await page.evaluate(() => window.padsSections.loadAll());
   await settled();
   await page.waitForSelector('[data-testid="report-mode"]:not([hidden])');
   const differs = await page.$$eval('#report-inputs li[data-same="false"]', (xs) => xs.map((x) => x.dataset.input));

@@ -60,6 +60,8 @@ export async function open(page, url) {
   await page.goto('about:blank');
   await page.goto(url);
   await page.waitForSelector('body[data-ready="true"]', { timeout: 90_000 });
+  // Every section loaded (they load with their card otherwise: www/lazy.js).
+  await page.evaluate(() => window.padsSections.loadAll());
   await drawn(page);
 }
 

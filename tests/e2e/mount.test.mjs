@@ -98,6 +98,8 @@ const settled = (p) => p.waitForFunction(() => window.padsState.renderedRevision
 async function open(p, url) {
   await p.goto(url);
   await p.waitForSelector('body[data-ready="true"]', { timeout: 120_000 });
+  // Every section loaded (they load with their card otherwise: www/lazy.js).
+  await p.evaluate(() => window.padsSections.loadAll());
   await p.locator('#card-mount').scrollIntoViewIfNeeded();
 }
 

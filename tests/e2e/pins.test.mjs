@@ -66,6 +66,8 @@ async function until(f, arg, what, timeoutMs = 60_000) {
 
 async function ready(p = page) {
   await p.waitForSelector('body[data-ready="true"]', { timeout: 90_000 });
+  // Every section loaded (they load with their card otherwise: www/lazy.js).
+  await p.evaluate(() => window.padsSections.loadAll());
 }
 
 /** Fills an input and waits until the page has recomputed. */

@@ -80,6 +80,8 @@ async function browserContext() {
 async function open(p, url) {
   await p.goto(url);
   await p.waitForSelector('body[data-ready="true"]', { timeout: 120_000 });
+  // Every section loaded (they load with their card otherwise: www/lazy.js).
+  await p.evaluate(() => window.padsSections.loadAll());
   await p.locator('#card-trade').scrollIntoViewIfNeeded();
   await p.waitForFunction(() => document.querySelectorAll('#trade-field-0 option').length > 5, null, { timeout: 60_000 });
 }
