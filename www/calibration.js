@@ -18,7 +18,7 @@ import { state } from './state.js';
 import { $, fillTable, fmt } from './tables.js';
 import { submit } from './views.js';
 
-/** @typedef {import('./pkg/pads_web.js').FieldRule} FieldRule */
+/** @typedef {import('./pkg/pads_web.js').RuleDoc} RuleDoc */
 /** @typedef {import('./pkg/pads_web.js').Scenario} Scenario */
 /** @typedef {import('./pkg/pads_web.js').CalibrationResult} CalibrationResult */
 /** @typedef {import('./pkg/pads_web.js').CalibrationBudget} CalibrationBudget */
@@ -46,7 +46,7 @@ const SOURCES = /** @type {[string, string, boolean][]} */ ([
 ]);
 
 const runner = new WorkerRunner('calibration');
-/** @type {Map<string, FieldRule>} */
+/** @type {Map<string, RuleDoc>} */
 let rules = new Map();
 /** @type {ChartView} */
 let chart;
@@ -287,7 +287,7 @@ function tableJson(r, b, which) {
   return JSON.stringify(v, null, 2);
 }
 
-/** Wires the section. @param {Map<string, FieldRule>} fieldRules */
+/** Wires the section. @param {Map<string, RuleDoc>} fieldRules */
 export function initCalibration(fieldRules) {
   rules = fieldRules;
   chart = new ChartView('calibration', 0.8);

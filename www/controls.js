@@ -12,7 +12,7 @@ import { $ } from './tables.js';
 import { showCatalogState } from './catalog.js';
 import { customValues, setTyping, showResolved } from './control-view.js';
 
-/** @typedef {import('./pkg/pads_web.js').FieldRule} FieldRule */
+/** @typedef {import('./pkg/pads_web.js').RuleDoc} RuleDoc */
 /** @typedef {import('./pkg/pads_web.js').ScenarioError} ScenarioError */
 
 /** @returns {HTMLInputElement[]} every scenario control (inputs and selects) */
@@ -128,13 +128,13 @@ export function writeControls() {
 }
 
 /** Units, ranges and defaults from the engine's rules next to each control, and a box for
- * its errors. @param {Map<string, FieldRule>} rules */
+ * its errors. @param {Map<string, RuleDoc>} rules */
 export function decorateControls(rules) {
   for (const el of controls()) decorateControl(el, rules.get(el.dataset.rule || el.dataset.path || ''));
 }
 
 /** One control's unit, range and default (from its rule, if any) and its error box (the
- * control sits in a `.field`). @param {HTMLInputElement} el @param {FieldRule | undefined} rule */
+ * control sits in a `.field`). @param {HTMLInputElement} el @param {RuleDoc | undefined} rule */
 export function decorateControl(el, rule) {
   const field = /** @type {HTMLElement} */ (el.closest('.field'));
   if (el.tagName === 'INPUT' && el.dataset.kind !== 'text') {

@@ -19,8 +19,8 @@ import { errorText, isOvertaken, WorkerRunner } from './engine.js';
 import { $, fmt } from './tables.js';
 
 /** @typedef {import('./pkg/pads_web.js').EncoderResult} EncoderResult */
-/** @typedef {import('./pkg/pads_web.js').EncoderDocument} EncoderDocument */
-/** @typedef {import('./pkg/pads_web.js').FieldRule} FieldRule */
+/** @typedef {import('./pkg/pads_web.js').EncoderInput} EncoderInput */
+/** @typedef {import('./pkg/pads_web.js').RuleDoc} RuleDoc */
 /** @typedef {import('./pkg/pads_web.js').ScenarioError} ScenarioError */
 
 const STORAGE_KEY = 'pads.encoder.v1';
@@ -48,10 +48,10 @@ const LABELS = /** @type {Record<string, string>} */ ({
 
 export const encoderState = {
   /** the encoder document being edited (may be invalid) */
-  doc: /** @type {EncoderDocument} */ ({}),
+  doc: /** @type {EncoderInput} */ ({}),
   /** the last valid result on screen, and its document */
   result: /** @type {EncoderResult | null} */ (null),
-  resultDoc: /** @type {EncoderDocument | null} */ (null),
+  resultDoc: /** @type {EncoderInput | null} */ (null),
   /** updates done (valid or not): the browser tests wait on it */
   runs: 0,
   /** engine time of each valid update, ms */
@@ -266,7 +266,7 @@ async function update() {
 /**
  * Both charts of `doc` (from the worker's cached result), drawn on their canvases; the
  * engine time, or null when superseded.
- * @param {EncoderDocument} doc @param {Record<string, import('./charts.js').Layout>} sizes
+ * @param {EncoderInput} doc @param {Record<string, import('./charts.js').Layout>} sizes
  * @param {{lane?: string, seq?: number}} lane
  */
 async function drawCharts(doc, sizes, lane) {
@@ -317,7 +317,7 @@ function start() {
   update();
 }
 
-/** Sets up the section with the engine's encoder rules. @param {FieldRule[]} rules */
+/** Sets up the section with the engine's encoder rules. @param {RuleDoc[]} rules */
 export function initEncoder(rules) {
   const section = $('encoder');
   if (!section) return;

@@ -7,7 +7,7 @@
 
 import { $ } from './tables.js';
 
-/** @typedef {import('./pkg/pads_web.js').FieldRule} FieldRule */
+/** @typedef {import('./pkg/pads_web.js').RuleDoc} RuleDoc */
 
 /**
  * What the rules do not say: the report's section, typical values, the effect of raising it.
@@ -73,7 +73,7 @@ function close(button) {
 
 /**
  * Adds the help buttons and their panels to every scenario control.
- * @param {Map<string, FieldRule>} rules the engine's rules (units, ranges, descriptions)
+ * @param {Map<string, RuleDoc>} rules the engine's rules (units, ranges, descriptions)
  */
 export function initHelp(rules) {
   addHelpButtons(rules);
@@ -92,7 +92,7 @@ export function initHelp(rules) {
 /** The help of a path: a head's field (`tracker.heads.1.fov_deg`) is the heads' `tracker.heads[].fov_deg`. @param {string} path */
 const helpKey = (path) => path.replace(/\.(\d+)\./g, '[].');
 
-/** A help button and its panel for every control that has none yet. @param {Map<string, FieldRule>} rules */
+/** A help button and its panel for every control that has none yet. @param {Map<string, RuleDoc>} rules */
 function addHelpButtons(rules) {
   for (const el of /** @type {HTMLElement[]} */ ([...document.querySelectorAll('#controls [data-path]')])) {
     const path = /** @type {string} */ (el.dataset.path);

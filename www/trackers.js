@@ -14,7 +14,7 @@ import { state } from './state.js';
 import { $ } from './tables.js';
 import { registerView, submit } from './views.js';
 
-/** @typedef {import('./pkg/pads_web.js').FieldRule} FieldRule */
+/** @typedef {import('./pkg/pads_web.js').RuleDoc} RuleDoc */
 
 /** The head fields the editor shows: field, label, control kind. */
 const HEAD_FIELDS = /** @type {[string, string, string][]} */ ([
@@ -30,7 +30,7 @@ const HEAD_FIELDS = /** @type {[string, string, string][]} */ ([
   ['moon_exclusion_deg', 'Moon exclusion', 'number'],
 ]);
 
-/** @type {Map<string, FieldRule>} */
+/** @type {Map<string, RuleDoc>} */
 let rules = new Map();
 let shownHeads = -1;
 
@@ -153,7 +153,7 @@ function showKind() {
   renderHeads();
 }
 
-/** Registers the kind views and wires the editor. @param {Map<string, FieldRule>} fieldRules */
+/** Registers the kind views and wires the editor. @param {Map<string, RuleDoc>} fieldRules */
 export function initTrackers(fieldRules) {
   rules = fieldRules;
   const heads = new ChartView('heads', 0.55);

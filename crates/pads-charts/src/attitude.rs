@@ -132,6 +132,7 @@ struct Data {
 /// What the attitude chart shows under the cursor: the values at the cursor's time
 /// (interpolated as drawn: in log σ between samples) and the nearest update.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct AttitudeReadout {
     /// The panel under the cursor: "attitude" or "bias".
     pub panel: &'static str,
@@ -147,11 +148,13 @@ pub struct AttitudeReadout {
     pub nearest_update: Option<UpdateReadout>,
     /// The simulated error at that time (when the chart draws a trace).
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub simulated: Option<TraceReadout>,
 }
 
 /// A measurement update.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct UpdateReadout {
     /// Index in the update list (the covariance result's `history`).
     pub index: usize,

@@ -81,6 +81,7 @@ pub fn unproject(x: f64, y: f64) -> Option<(f64, f64)> {
 
 /// What the celestial map shows under the cursor.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct CelestialReadout {
     /// Right ascension at the cursor, deg.
     pub ra_deg: f64,

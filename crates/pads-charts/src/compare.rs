@@ -35,6 +35,7 @@ pub fn kind_label(kind: TrackerKind) -> &'static str {
 /// What the comparison chart shows under the cursor: the kind of the group under it (and the
 /// axis of the bar, if over one) with its figures.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct CompareReadout {
     /// σ at the cursor's height, arcsec.
     pub cursor_sigma_arcsec: f64,

@@ -174,6 +174,7 @@ impl TraceData {
 
 /// The simulated error under the cursor.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct TraceReadout {
     /// Error per axis at the cursor's time (interpolated as drawn), arcsec (`None` outside the
     /// run).
@@ -186,6 +187,7 @@ pub struct TraceReadout {
 
 /// One sample of the simulated run (`first_run` of `pads simulate`, at `index`).
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct TraceSample {
     /// Index in the run's history.
     pub index: usize,

@@ -27,6 +27,7 @@ pub const TIE_DEG: f64 = 1e-6;
 
 /// A sighting under the cursor.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct SightedStarReadout {
     /// Star name.
     pub name: String,
@@ -42,6 +43,7 @@ pub struct SightedStarReadout {
 
 /// A histogram bin under the cursor.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct GapBin {
     /// Lower edge, deg.
     pub lower_deg: f64,
@@ -53,6 +55,7 @@ pub struct GapBin {
 
 /// What the gap chart shows under the cursor.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(tag = "panel", rename_all = "snake_case")]
 pub enum GapReadout {
     /// The sightings panel: the cursor's orbit and gimbal angles and the nearest sighting.

@@ -72,6 +72,7 @@ pub const MODEL_CURVE_POINTS: usize = 121;
 
 /// A curve's value under the cursor.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct CurveValue {
     /// The curve's label.
     pub label: String,
@@ -82,6 +83,7 @@ pub struct CurveValue {
 
 /// What the gyro chart shows under the cursor.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct GyroReadout {
     /// "sigma_theta" (σ_θ, arcsec, against t) or "allan" (Allan deviation, deg/h, against τ).
     pub panel: &'static str,

@@ -66,6 +66,7 @@ pub fn stars_in_field(
 
 /// What the heads chart shows under the cursor.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct HeadsReadout {
     /// "outages" or "stars".
     pub panel: &'static str,
@@ -296,6 +297,7 @@ impl<'a> HeadsChart<'a> {
 
 /// One update of the two-axis gimbal: the star its policy chose.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct TwoAxisUpdate {
     /// Time from the ascending node, s.
     pub t_s: f64,
@@ -352,6 +354,7 @@ pub fn two_axis_updates(
 
 /// What the two-axis chart shows under the cursor: the update nearest in orbit angle.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct TwoAxisReadout {
     /// "outer" or "inner".
     pub panel: &'static str,

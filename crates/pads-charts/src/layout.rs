@@ -50,6 +50,7 @@ const MAX_Y_DESC_LINES: usize = 3;
 
 /// A rectangle in SVG pixels (origin at the top left, y down).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct RectPx {
     /// Left edge.
     pub left: i32,
@@ -106,6 +107,7 @@ impl RectPx {
 
 /// How an axis maps data to pixels.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum Scale {
     /// px = px_at_lo + (v − lo)/(hi − lo)·(px_at_hi − px_at_lo).
@@ -117,6 +119,7 @@ pub enum Scale {
 /// The mapping of one axis: data values `lo`…`hi` to pixels `px_at_lo`…`px_at_hi` (x: left to
 /// right; y: bottom to top, so `px_at_lo` > `px_at_hi`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct AxisMap {
     /// Data value at `px_at_lo`.
     pub lo: f64,
@@ -174,6 +177,7 @@ impl AxisMap {
 
 /// One panel: its plot rectangle and axis mappings.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct PanelLayout {
     /// Which panel of the chart ("sightings", "histogram", "attitude", "bias", …).
     pub id: &'static str,
@@ -194,6 +198,7 @@ impl PanelLayout {
 
 /// The layout of a chart: where its caption, legends and panels are.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct ChartLayout {
     /// Chart width, pixels.
     pub width_px: u32,

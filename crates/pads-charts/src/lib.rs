@@ -244,6 +244,7 @@ fn json_number(v: f64) -> String {
 
 /// The charts, by name (for [`size_for_width`] and the page's and CLI's chart selectors).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "kebab-case")]
 pub enum ChartKind {
     /// [`sky`].

@@ -41,6 +41,7 @@ pub(crate) fn log_range(values: impl Iterator<Item = f64>) -> (f64, f64) {
 
 /// What the Monte-Carlo chart shows under the cursor: the update nearest in time.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct MonteCarloReadout {
     /// "sigma" or "nees".
     pub panel: &'static str,

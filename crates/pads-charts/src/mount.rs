@@ -64,6 +64,7 @@ pub fn project(azimuth_deg: f64, elevation_deg: f64) -> (f64, f64) {
 
 /// What the map shows under the cursor.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct MountReadout {
     /// Azimuth at the cursor, degrees (0–360).
     pub azimuth_deg: f64,

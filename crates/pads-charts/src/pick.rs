@@ -16,6 +16,7 @@ pub const FAINTER_THAN_LIMIT_MAG: f64 = 1.0;
 
 /// One sighting of a star.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct SightingReadout {
     /// Time from the ascending-node crossing, s.
     pub t_s: f64,
@@ -46,6 +47,7 @@ impl From<&Sighting> for SightingReadout {
 
 /// A star under the cursor.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct StarReadout {
     /// Display name (proper name, or the catalog number).
     pub name: String,

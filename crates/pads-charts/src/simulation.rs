@@ -25,6 +25,7 @@ const BARS: f64 = 0.7;
 
 /// What the chart shows under the cursor: the category (an axis, or "nees") and its figures.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct SimulationReadout {
     /// "rms" or "consistency".
     pub panel: &'static str,

@@ -172,6 +172,7 @@ pub(crate) fn distinct_stars(result: &AvailabilityResult) -> usize {
 
 /// What the sky map shows under the cursor.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct SkyReadout {
     /// Orbit-frame longitude at the cursor, deg.
     pub orbit_lon_deg: f64,

@@ -14,6 +14,8 @@ use serde::Serialize;
 
 /// One day of a sweep.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+#[cfg_attr(feature = "ts", ts(rename = "SweepDayReadout"))]
 pub struct SweepDay {
     /// Day number (0 = the sweep's start).
     pub day: f64,
@@ -25,6 +27,7 @@ pub struct SweepDay {
 
 /// What the sweep chart shows under the cursor: the day nearest to the cursor's.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct SweepReadout {
     /// "count" or "gap".
     pub panel: &'static str,

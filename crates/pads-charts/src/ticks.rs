@@ -17,6 +17,7 @@ use serde::Serialize;
 
 /// One tick of an axis.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Tick {
     /// Position, data units.
     pub value: f64,

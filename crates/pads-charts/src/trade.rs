@@ -28,6 +28,7 @@ use serde::{Deserialize, Serialize};
 
 /// Which value of a per-axis metric a heat map shows.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum Component {
     /// The largest of the three axes (the one that decides pass or fail).
@@ -54,6 +55,7 @@ impl Component {
 
 /// What to draw.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct TradeChartOptions {
     /// The metric (one the study computed).
@@ -67,6 +69,7 @@ pub struct TradeChartOptions {
 /// Why a point has no metrics, as the chart keeps it: the first field error of the point's
 /// (what `trade()` returns flattened under `"error"`).
 #[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct PointFailure {
     /// "validation", "no_user_catalog", "catalog" or "cancelled".
     #[serde(default)]
@@ -87,6 +90,7 @@ pub struct PointFailure {
 
 /// One point as the chart reads it: its index and metrics, or its error.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct ChartPoint {
     /// Index in grid order.
     pub index: usize,
@@ -123,6 +127,7 @@ impl From<&TradePoint> for ChartPoint {
 
 /// One varied input of the point under the cursor.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct ReadoutInput {
     /// Document path.
     pub path: String,
@@ -136,6 +141,7 @@ pub struct ReadoutInput {
 
 /// What the trade chart shows under the cursor: the design point there.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct TradeReadout {
     /// The panel ("trade" for one input, "map-0"… for heat maps).
     pub panel: &'static str,

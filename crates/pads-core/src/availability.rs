@@ -33,6 +33,7 @@ pub const GAP_HISTOGRAM_BIN_DEG: f64 = 2.0;
 
 /// Which scan-plane crossing of a star a sighting is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum Crossing {
     /// Zenith along the star's orbit-plane projection: γ = atan2(s·n, +|s_⊥|), |γ| ≤ 90°.
@@ -43,6 +44,7 @@ pub enum Crossing {
 
 /// The star of a sighting.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct SightedStar {
     /// Catalog number.
     pub id: u32,
@@ -56,6 +58,7 @@ pub struct SightedStar {
 
 /// Signed margins of a sighting to each constraint, degrees (> 0: satisfied).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Margins {
     /// To the nearer gimbal limit.
     pub gimbal_deg: f64,
@@ -69,6 +72,7 @@ pub struct Margins {
 
 /// One star sighting: a scan-plane crossing inside every constraint.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Sighting {
     /// Time from the ascending-node crossing, s.
     pub t_s: f64,
@@ -92,6 +96,7 @@ pub struct Sighting {
 
 /// Counts of rejected stars and crossings, by the first test that failed (spec §3 order).
 #[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Rejections {
     /// Stars fainter than the magnitude limit.
     pub magnitude: usize,
@@ -109,6 +114,7 @@ pub struct Rejections {
 
 /// One bin of the gap histogram.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct HistogramBin {
     /// Lower edge, degrees (inclusive).
     pub lower_deg: f64,
@@ -120,6 +126,7 @@ pub struct HistogramBin {
 
 /// Gap statistics over one orbit.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct GapStats {
     /// Number of gaps: one after each sighting, wrapping (0 without sightings).
     pub count: usize,
@@ -140,6 +147,7 @@ pub struct GapStats {
 
 /// Result of one availability analysis.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct AvailabilityResult {
     /// Orbit period, s.
     pub orbit_period_s: f64,

@@ -35,6 +35,7 @@ use serde::{Deserialize, Serialize};
 
 /// A group of error sources.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum BudgetGroup {
     /// Star tracker and its electronics.
@@ -61,6 +62,7 @@ impl BudgetGroup {
 
 /// A contribution taken from the covariance analysis.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum CovarianceTerm {
     /// Estimation error due to the tracker's measurement noise.
@@ -92,6 +94,7 @@ impl CovarianceTerm {
 
 /// One value for every axis, or one per axis.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(untagged)]
 pub enum AxisValues {
     /// The same on every axis.
@@ -112,6 +115,7 @@ impl AxisValues {
 
 /// One row of the budget section.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct BudgetRowInput {
     /// Its group.
@@ -120,20 +124,25 @@ pub struct BudgetRowInput {
     pub name: String,
     /// Its 1σ contribution, arcsec (or `from_covariance`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub sigma_arcsec: Option<AxisValues>,
     /// Take the contribution from the covariance analysis.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub from_covariance: Option<CovarianceTerm>,
     /// The report's printed value, arcsec, for reference.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub report_arcsec: Option<f64>,
     /// A remark.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub note: Option<String>,
 }
 
 /// A validated budget.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct BudgetConfig {
     /// Goal, arcsec.
     pub goal_arcsec: f64,
@@ -271,6 +280,7 @@ pub fn default_rows_calibrated() -> Vec<BudgetRowInput> {
 
 /// One row of a computed budget.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct BudgetRow {
     /// Group.
     pub group: BudgetGroup,
@@ -288,6 +298,7 @@ pub struct BudgetRow {
 
 /// A group's subtotal.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct GroupTotal {
     /// Group.
     pub group: BudgetGroup,
@@ -297,6 +308,7 @@ pub struct GroupTotal {
 
 /// The covariance contributions (RMS over the window, per axis, arcsec).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct CovarianceContributions {
     /// Tracker noise.
     pub tracker_noise_arcsec: [f64; 3],
@@ -311,12 +323,15 @@ pub struct CovarianceContributions {
     pub total_rms_arcsec: [f64; 3],
     /// Gyro scale factors (with a calibration section).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub gyro_scale_factor_arcsec: Option<[f64; 3]>,
     /// Gyro misalignments (with a calibration section).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub gyro_misalignment_arcsec: Option<[f64; 3]>,
     /// Tracker misalignment (with a calibration section).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub tracker_misalignment_arcsec: Option<[f64; 3]>,
 }
 
@@ -338,6 +353,7 @@ impl CovarianceContributions {
 
 /// A computed budget.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct BudgetResult {
     /// Rows.
     pub rows: Vec<BudgetRow>,

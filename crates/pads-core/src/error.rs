@@ -14,6 +14,7 @@ use serde::Serialize;
 /// offending value as the user wrote it (JSON text), `allowed` a human-readable description of the
 /// allowed values or range (`"-180 ≤ x ≤ 180 deg, > tracker.gimbal_min_deg"`).
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, thiserror::Error)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[error("{field} = {value}: {reason} (allowed: {allowed})")]
 #[non_exhaustive]
 pub struct ScenarioError {
@@ -46,6 +47,7 @@ impl ScenarioError {
 
 /// All invalid fields of one scenario, in document order. Never empty when returned as an error.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, thiserror::Error)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(transparent)]
 pub struct ValidationErrors(pub Vec<ScenarioError>);
 
@@ -79,6 +81,7 @@ impl ValidationErrors {
 /// `line` is 1-based (the header is line 1), `column` the header name of the offending column
 /// (or its 1-based index when the header is missing), `value` the text found.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, thiserror::Error)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[error("catalog line {line}, column {column}: {reason} (value {value:?}; expected {expected})")]
 #[non_exhaustive]
 pub struct CatalogError {
@@ -115,6 +118,7 @@ impl CatalogError {
 
 /// Any error an analysis can return.
 #[derive(Debug, Clone, PartialEq, Serialize, thiserror::Error)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(tag = "kind", content = "details", rename_all = "snake_case")]
 #[non_exhaustive]
 pub enum PadsError {

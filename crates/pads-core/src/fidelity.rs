@@ -5,6 +5,7 @@ use serde::{Deserialize, Serialize};
 
 /// Which arithmetic the covariance analysis (and LOOK1's obliquity) follows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum Fidelity {
     /// The corrected analysis (default; spec §5).

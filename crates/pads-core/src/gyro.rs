@@ -55,6 +55,7 @@ pub fn sigma_u_from_bias_stability(bias_stability_deg_per_h: f64) -> f64 {
 
 /// Named gyro models: the report's fits and modern units.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum GyroPreset {
     /// Report App. B.2 case 1 / Table 3-5: σ_v = 0.115, σ_u = 3.33e-5 ("2 sec in 5 minutes",
@@ -82,6 +83,7 @@ pub enum GyroPreset {
 
 /// A preset's figures and where they come from.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct GyroPresetInfo {
     /// The preset.
     pub preset: GyroPreset,
@@ -196,6 +198,7 @@ impl GyroPreset {
 
 /// A fully specified gyro model (per axis; the three axes are alike and independent).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct GyroModel {
     /// Angle random walk σ_v, arcsec/s^½.
     pub sigma_v_arcsec_per_sqrt_s: f64,
@@ -211,6 +214,7 @@ pub struct GyroModel {
 
 /// σ_θ(t) and Allan-deviation curves of a gyro model, sampled for plotting.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct GyroCurves {
     /// Sampling (integration) times, s, log-spaced.
     pub t_s: Vec<f64>,

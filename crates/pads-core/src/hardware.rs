@@ -33,6 +33,7 @@ use serde::{Deserialize, Serialize};
 
 /// One hardware assembly.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Assembly {
     /// Its name.
     pub name: String,
@@ -42,6 +43,7 @@ pub struct Assembly {
     pub power_w: f64,
     /// Envelope (length, width, height), mm, when known.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub envelope_mm: Option<[f64; 3]>,
     /// Whether the assembly counts once per fixed head.
     #[serde(default)]
@@ -52,6 +54,7 @@ pub struct Assembly {
 
 /// The hardware of each tracker kind.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct HardwareConfig {
     /// The single-axis gimbal (the report's PADS).
     pub single_gimbal: Vec<Assembly>,
@@ -63,6 +66,7 @@ pub struct HardwareConfig {
 
 /// A configuration's totals.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct HardwareTotals {
     /// Total mass, kg.
     pub mass_kg: f64,

@@ -61,6 +61,7 @@ pub const MAX_UPDATES: usize = 50_000;
 
 /// Monte-Carlo settings.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct MonteCarloConfig {
     /// Number of runs.
     pub runs: usize,
@@ -79,6 +80,7 @@ impl Default for MonteCarloConfig {
 
 /// Statistics at one update.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct McUpdate {
     /// Time, s.
     pub t_s: f64,
@@ -102,6 +104,7 @@ pub struct McUpdate {
 
 /// Result of a Monte-Carlo.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct MonteCarloResult {
     /// The arithmetic of the filter and truth.
     pub fidelity: Fidelity,

@@ -29,6 +29,7 @@ pub const J2_EARTH: f64 = 1.082_626_68e-3;
 
 /// A circular orbit about the earth.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Orbit {
     /// Orbit radius a, km.
     pub radius_km: f64,

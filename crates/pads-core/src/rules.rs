@@ -9,6 +9,7 @@ use serde::Serialize;
 
 /// How a bound applies.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum Bound {
     /// x ≥ bound (or ≤ for the upper bound).
@@ -19,6 +20,7 @@ pub enum Bound {
 
 /// The rule for one numeric field.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct FieldRule {
     /// Dotted path in the scenario document; `[]` marks array elements.
     pub field: &'static str,
@@ -40,6 +42,7 @@ pub struct FieldRule {
     pub description: &'static str,
     /// Whether the field is a JSON boolean (`true`/`false`; the numeric bounds then unused).
     #[serde(skip_serializing_if = "is_false")]
+    #[cfg_attr(feature = "ts", ts(optional = nullable))]
     pub boolean: bool,
 }
 

@@ -33,6 +33,7 @@ pub const SWEEP_DAYS: FieldRule = FieldRule::range(
 
 /// One day of a season sweep.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct SweepDay {
     /// Day number from the start (0-based).
     pub day: u32,
@@ -48,6 +49,7 @@ pub struct SweepDay {
 
 /// Result of a season sweep.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct SweepResult {
     /// Every day, in order.
     pub days: Vec<SweepDay>,

@@ -118,6 +118,7 @@ pub const MAX_JSON_DEPTH: usize = 32;
 
 /// The input limits, as the page shows and applies them before reading a file.
 #[derive(Debug, Clone, Copy, Serialize)]
+#[cfg_attr(test, derive(ts_rs::TS))]
 pub struct InputLimits {
     /// [`MAX_SCENARIO_FILE_BYTES`].
     pub scenario_bytes: usize,
@@ -192,6 +193,7 @@ pub fn check_scenario_text(text: &str) -> Result<(), ApiError> {
 
 /// The outcome of `validate`: never an error, the errors are the data.
 #[derive(Debug, Clone, Serialize)]
+#[cfg_attr(test, derive(ts_rs::TS))]
 pub struct Validation {
     /// Whether the scenario is valid.
     pub valid: bool,
@@ -203,6 +205,7 @@ pub struct Validation {
 
 /// One field rule, as the page shows it next to its control.
 #[derive(Debug, Clone, Serialize)]
+#[cfg_attr(test, derive(ts_rs::TS))]
 pub struct RuleDoc {
     /// The rule (field, unit, bounds, default, description).
     #[serde(flatten)]
@@ -636,11 +639,14 @@ pub const MAX_PIN_LABEL_CHARS: usize = 80;
 
 /// A pinned design: its label (legend text) and its scenario document.
 #[derive(Debug, Clone, serde::Deserialize)]
+#[cfg_attr(test, derive(ts_rs::TS))]
+#[cfg_attr(test, ts(optional_fields))]
 #[serde(deny_unknown_fields)]
 pub struct PinnedDesign {
     /// The label drawn in the chart's legend.
     pub label: String,
     /// The design's scenario document.
+    #[cfg_attr(test, ts(type = "Scenario"))]
     pub scenario: serde_json::Value,
 }
 

@@ -14,7 +14,8 @@
 //! Exported names are camelCase for JavaScript (`js_name`); the Rust functions keep snake_case.
 //! The work is done in [`api`] (plain Rust, tested natively); every export here is one call
 //! through `call`, the one conversion path (panic hook, result to JS, error to a JS `Error`).
-//! TypeScript declarations of the shapes: `src/pads.d.ts`, emitted into `pads_web.d.ts`.
+//! TypeScript declarations of the shapes: `src/pads.d.ts`, generated from the Rust types (ts-rs,
+//! `src/dts.rs`), and of the thrown error, `src/pads-error.d.ts`; both are emitted into `pads_web.d.ts`.
 
 pub mod api;
 pub mod calibration;
@@ -24,13 +25,20 @@ pub mod mount;
 pub mod presets;
 pub mod simulation;
 
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod dts;
+
 use api::ApiError;
 use serde::Serialize;
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 
+// The declarations of the shapes, generated from the Rust types (src/dts.rs), and of the thrown
+// error (hand-written: it is not a Rust type).
 #[wasm_bindgen(typescript_custom_section)]
 const TS_TYPES: &str = include_str!("pads.d.ts");
+#[wasm_bindgen(typescript_custom_section)]
+const TS_ERROR: &str = include_str!("pads-error.d.ts");
 
 /// Converts a result to JS: plain objects, `null` for `None`.
 fn to_js<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, JsValue> {
@@ -159,7 +167,7 @@ pub fn validate(
 }
 
 /// The validation rule of every numeric field (unit, bounds, default, allowed text).
-#[wasm_bindgen(unchecked_return_type = "FieldRule[]")]
+#[wasm_bindgen(unchecked_return_type = "RuleDoc[]")]
 pub fn rules() -> Result<JsValue, JsValue> {
     call(|| Ok(Box::new(api::rules())))
 }
@@ -191,7 +199,7 @@ pub fn check_scenario_text(text: &str) -> Result<(), JsValue> {
 }
 
 /// The rule of every field of the encoder document.
-#[wasm_bindgen(js_name = encoderRules, unchecked_return_type = "FieldRule[]")]
+#[wasm_bindgen(js_name = encoderRules, unchecked_return_type = "RuleDoc[]")]
 pub fn encoder_rules() -> Result<JsValue, JsValue> {
     call(|| Ok(Box::new(api::encoder_rules())))
 }
@@ -362,7 +370,7 @@ impl Pads {
     #[wasm_bindgen(unchecked_return_type = "EncoderResult")]
     pub fn encoder(
         &self,
-        #[wasm_bindgen(unchecked_param_type = "EncoderDocument | string")] config: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "EncoderInput | string")] config: JsValue,
     ) -> Result<JsValue, JsValue> {
         call(|| Ok(self.inner.encoder(&scenario_text(&config)?)?))
     }
@@ -631,7 +639,7 @@ impl Pads {
     #[wasm_bindgen(js_name = encoderHistogramSvg)]
     pub fn encoder_histogram_svg(
         &self,
-        #[wasm_bindgen(unchecked_param_type = "EncoderDocument | string")] config: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "EncoderInput | string")] config: JsValue,
         width: f64,
         height: f64,
     ) -> Result<String, JsValue> {
@@ -643,7 +651,7 @@ impl Pads {
     #[wasm_bindgen(js_name = encoderErrorCurveSvg)]
     pub fn encoder_error_curve_svg(
         &self,
-        #[wasm_bindgen(unchecked_param_type = "EncoderDocument | string")] config: JsValue,
+        #[wasm_bindgen(unchecked_param_type = "EncoderInput | string")] config: JsValue,
         width: f64,
         height: f64,
     ) -> Result<String, JsValue> {

@@ -1,4 +1,5 @@
-//! The hand-written TypeScript declarations (`src/pads.d.ts`) name every field the API returns.
+//! The TypeScript declarations (`src/pads.d.ts`, generated from the Rust types by `src/dts.rs`)
+//! name every field the API returns: a check from the outputs' side.
 //!
 //! Compared: every object key of the JSON the API produces for a full scenario document, a
 //! validation, an availability result (with sightings and pass durations), the
@@ -297,12 +298,14 @@ fn typescript_declarations_name_every_field() {
 fn pinned_design_declaration_matches_the_api() {
     let dts = include_str!("../src/pads.d.ts");
     let start = dts
-        .find("export interface PinnedDesign {")
+        .find("export type PinnedDesign = {")
         .expect("PinnedDesign declared");
-    let body = &dts[start..start + dts[start..].find('}').unwrap()];
+    let body = &dts[start..start + dts[start..].find("\n}").unwrap()];
+    // Its fields: the lines at the first level of nesting, outside the doc comments.
     let fields: Vec<&str> = body
         .lines()
         .skip(1)
+        .filter(|l| l.starts_with("  ") && !l.trim_start().starts_with(['/', '*']))
         .filter_map(|l| l.trim().split_once(':').map(|(k, _)| k))
         .collect();
     assert_eq!(fields, ["label", "scenario"]);

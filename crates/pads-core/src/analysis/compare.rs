@@ -19,6 +19,7 @@ use std::sync::Arc;
 
 /// One tracker kind's figures.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct KindSummary {
     /// The tracker kind.
     pub kind: TrackerKind,
@@ -42,6 +43,7 @@ pub struct KindSummary {
     pub meets_goal: [bool; 3],
     /// σ(t) samples for plotting: times, s, and σ per axis, arcsec.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub dense: Option<covariance::DenseHistory>,
     /// √(Σ mean σ²) over the three axes, arcsec.
     pub rss_mean_sigma_arcsec: f64,
@@ -58,6 +60,7 @@ pub struct KindSummary {
 
 /// The comparison.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct CompareResult {
     /// One entry per kind: single_gimbal, two_axis, fixed_head.
     pub kinds: Vec<KindSummary>,

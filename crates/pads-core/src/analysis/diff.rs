@@ -7,6 +7,7 @@ use serde::Serialize;
 
 /// One figure of the comparison.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct DiffRow {
     /// The figure ("mean_sigma_arcsec.pitch", "sightings_per_orbit", …).
     pub figure: String,
@@ -24,6 +25,7 @@ pub struct DiffRow {
 
 /// The comparison of two designs.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct DiffResult {
     /// Every summary figure, in the order of [`figures`].
     pub rows: Vec<DiffRow>,

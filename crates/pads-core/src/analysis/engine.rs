@@ -223,6 +223,7 @@ impl Analysis {
 
 /// Availability figures of one fidelity, for the 1974-vs-corrected comparison.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct FidelitySummary {
     /// "seed1974" or "corrected".
     pub fidelity: Fidelity,
@@ -246,6 +247,7 @@ pub struct FidelitySummary {
 
 /// The size of a Monte-Carlo of a scenario.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct MonteCarloSize {
     /// Updates (sightings processed) per run.
     pub updates: usize,

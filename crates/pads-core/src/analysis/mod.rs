@@ -99,6 +99,7 @@ pub fn fidelity_variant(base: &Scenario, fidelity: Fidelity) -> Scenario {
 /// prints it: the single gimbal's sightings and gaps, each fixed head's availability and
 /// outages, or the two-axis tracker's candidate stars at each update time.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(untagged)]
 pub enum KindAvailability {
     /// `"tracker": {"kind": "single_gimbal"}` (the default).

@@ -17,6 +17,7 @@ pub const MAX_TRADE_CASES: usize = 10_000;
 
 /// The axes of a trade table.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct TradeSpec {
     /// Boresights β, degrees.
     pub boresights_deg: Vec<f64>,
@@ -30,6 +31,7 @@ pub struct TradeSpec {
 
 /// One row of a trade table.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct TradeRow {
     /// Boresight β, degrees.
     pub boresight_deg: f64,

@@ -39,42 +39,55 @@ pub use crate::scenario::trade::{MAX_TRADE_AXES, MAX_TRADE_POINTS};
 
 /// The metrics of one design point (those the study asked for).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct PointMetrics {
     /// Sightings per orbit.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub sightings_per_orbit: Option<usize>,
     /// Largest gap, degrees of orbit angle.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub max_gap_deg: Option<f64>,
     /// Mean gap, degrees.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub mean_gap_deg: Option<f64>,
     /// Time-averaged σ per axis over the performance window, arcsec.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub mean_sigma_arcsec: Option<[f64; 3]>,
     /// √(Σ mean σ²), arcsec.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub rss_mean_sigma_arcsec: Option<f64>,
     /// Largest pre-update σ per axis after settling, arcsec.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub worst_sigma_arcsec: Option<[f64; 3]>,
     /// Gyro-bias σ per axis at the end of the run, °/h.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub final_bias_sigma_deg_per_h: Option<[f64; 3]>,
     /// Budget total per axis, arcsec.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub budget_total_arcsec: Option<[f64; 3]>,
     /// Whether every axis meets the goal.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub pass: Option<bool>,
     /// Goal − total per axis, arcsec.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub margin_arcsec: Option<[f64; 3]>,
     /// Hardware mass of the point's tracker kind, kg.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub mass_kg: Option<f64>,
     /// Hardware power of the point's tracker kind, W.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub power_w: Option<f64>,
 }
 
@@ -121,6 +134,7 @@ impl PointMetrics {
 /// Why a point (or a batch line) has no result: the first field error (field, value, allowed,
 /// reason) flattened, and all.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct PointError {
     /// "validation", "no_user_catalog" or "catalog".
     pub kind: String,
@@ -188,6 +202,7 @@ impl From<ValidationErrors> for PointError {
 
 /// The availability of a point: its figures of merit and the orbit's.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct AvailabilitySummary {
     /// Sightings (measurements) per orbit.
     pub sightings_per_orbit: usize,
@@ -203,6 +218,7 @@ pub struct AvailabilitySummary {
 
 /// The covariance run of a point, without its histories.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct CovarianceSummary {
     /// The arithmetic used.
     pub fidelity: Fidelity,
@@ -239,6 +255,7 @@ impl CovarianceSummary {
 
 /// The budget of a point: its total against the goal.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct BudgetSummary {
     /// Total per axis, arcsec.
     pub total_arcsec: [f64; 3],
@@ -252,6 +269,7 @@ pub struct BudgetSummary {
 
 /// Everything computed for one point.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct PointAnalysis {
     /// The requested metrics.
     pub metrics: PointMetrics,
@@ -259,9 +277,11 @@ pub struct PointAnalysis {
     pub availability: AvailabilitySummary,
     /// The covariance run, when a metric needed it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub covariance: Option<CovarianceSummary>,
     /// The budget, when a metric needed it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub budget: Option<BudgetSummary>,
 }
 
@@ -270,6 +290,7 @@ pub struct PointAnalysis {
 // space only on the (rare) error points.
 #[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum PointOutcome {
     /// The point's metrics.
@@ -280,6 +301,7 @@ pub enum PointOutcome {
 
 /// One design point of a study.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct TradePoint {
     /// Its index in grid order.
     pub index: usize,
@@ -292,6 +314,8 @@ pub struct TradePoint {
 
 /// One varied input of a plan.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+#[cfg_attr(feature = "ts", ts(rename = "TradePlanAxis"))]
 pub struct PlanAxis {
     /// Document path.
     pub path: String,
@@ -311,6 +335,7 @@ pub struct PlanAxis {
 
 /// What a study will compute: its axes, its size and how its points share work.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct TradePlan {
     /// The varied inputs.
     pub axes: Vec<PlanAxis>,
@@ -331,6 +356,7 @@ pub struct TradePlan {
 
 /// An input a study may vary, as a control shows it (`tradeFields()`).
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct TradeFieldInfo {
     /// Document path.
     pub path: String,
@@ -414,6 +440,7 @@ fn hardware_infos(r: &ResolvedScenario) -> Vec<TradeFieldInfo> {
 /// Which points of a study to evaluate: `{start, count}` in grid order, or a list of indices
 /// (a group of the plan).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(untagged, deny_unknown_fields)]
 pub enum TradeRange {
     /// Points start, start + 1, …, start + count − 1.
@@ -473,6 +500,7 @@ impl TradeRange {
 
 /// Evaluated points of a study (`trade()`).
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct TradeChunk {
     /// The points asked for, in that order.
     pub points: Vec<TradePoint>,

@@ -19,6 +19,7 @@ use crate::units::SECONDS_PER_DAY;
 
 /// A UTC instant, stored as a Julian date (UTC).
 #[derive(Debug, Clone, Copy, PartialEq, PartialOrd, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Epoch {
     /// Julian date in the UTC scale.
     pub jd_utc: f64,

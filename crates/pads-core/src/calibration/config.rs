@@ -32,6 +32,7 @@ pub const DEFAULT_HISTORY_POINTS: usize = 1000;
 
 /// A body axis.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum Axis {
     /// x (roll).
@@ -55,6 +56,7 @@ impl Axis {
 
 /// A validated manoeuvre.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Maneuver {
     /// Start, s.
     pub start_s: f64,
@@ -70,6 +72,7 @@ pub struct Maneuver {
 
 /// A validated calibration section.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct CalibrationConfig {
     /// Prior 1σ scale factor, ppm.
     pub gyro_scale_factor_sigma_ppm: f64,

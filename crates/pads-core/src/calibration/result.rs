@@ -8,6 +8,7 @@ use serde::{Deserialize, Serialize};
 
 /// The calibration groups.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum CalibrationGroup {
     /// δS₁..δS₃.
@@ -20,6 +21,7 @@ pub enum CalibrationGroup {
 
 /// Observability of one calibration state.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct StateObservability {
     /// State index (0–17, module doc).
     pub index: usize,
@@ -49,6 +51,7 @@ pub struct StateObservability {
 
 /// An analytic null direction of the constant-rate model and its residual in the information.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct NullDirectionCheck {
     /// What it is.
     pub direction: String,
@@ -58,6 +61,7 @@ pub struct NullDirectionCheck {
 
 /// The information the sightings carry, without process noise.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct InformationAnalysis {
     /// Eigenvalues of D·J·D (J = Σ Φᵀhhᵀ/r Φ from t = 0, D = diag of the prior σ, 1 where
     /// zero), largest first: information relative to the prior per direction.
@@ -72,6 +76,7 @@ pub struct InformationAnalysis {
 
 /// RMS attitude σ over the window by source, arcsec per axis.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct CalibrationContributions {
     /// Initial attitude and bias uncertainty.
     pub initial_uncertainty_arcsec: [f64; 3],
@@ -93,6 +98,7 @@ pub struct CalibrationContributions {
 
 /// One sample of the σ(t) history (post-update).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct CalibrationSample {
     /// Time, s.
     pub t_s: f64,
@@ -110,6 +116,7 @@ pub struct CalibrationSample {
 
 /// A sighting skipped because it fell inside a manoeuvre.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct SkippedSighting {
     /// Time, s.
     pub t_s: f64,
@@ -119,6 +126,7 @@ pub struct SkippedSighting {
 
 /// Result of a calibration run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct CalibrationResult {
     /// The configuration used.
     pub config: CalibrationConfig,

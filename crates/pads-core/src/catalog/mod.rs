@@ -29,6 +29,7 @@ use std::sync::{Arc, OnceLock};
 
 /// A catalog by name: the shipped ones, or the one a user loaded.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum CatalogName {
     /// The shipped Hipparcos extract (V magnitudes, every star to V = 8.0).
@@ -41,6 +42,7 @@ pub enum CatalogName {
 
 /// The photometric system a catalog's magnitudes are in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum MagnitudeSystem {
     /// Johnson V.
@@ -67,6 +69,7 @@ impl MagnitudeSystem {
 
 /// One catalog star as published.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Star {
     /// Catalog number (HIP for Hipparcos, HR for the 1974 Yale list, the user's id otherwise).
     pub id: u32,
@@ -90,6 +93,7 @@ pub struct Star {
 
 /// A star catalog.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Catalog {
     /// Short name ("hipparcos", "seed1974", or a user's name).
     pub name: String,
@@ -116,6 +120,7 @@ const SEED1974_CSV: &str = include_str!("../../data/seed1974.csv");
 
 /// Summary of a catalog for result documents.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct CatalogInfo {
     /// Catalog name.
     pub name: String,

@@ -11,6 +11,7 @@ use serde::{Deserialize, Serialize};
 
 /// Steady-state 1σ values of the single-axis filter.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct SteadyState {
     /// Attitude σ just before an update, arcsec.
     pub pre_attitude_sigma_arcsec: f64,

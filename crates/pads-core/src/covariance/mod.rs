@@ -39,6 +39,7 @@ use serde::{Deserialize, Serialize};
 
 /// The filter of a covariance run: its prior and its time window.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct FilterConfig {
     /// Initial 1σ attitude uncertainty per axis, arcsec.
     pub initial_attitude_sigma_arcsec: [f64; 3],
@@ -115,6 +116,7 @@ impl Default for RunOptions {
 
 /// One processed sighting.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct UpdateRecord {
     /// Time of the update from the start of the run, s.
     pub t_s: f64,
@@ -173,6 +175,7 @@ impl UpdateRecord {
 
 /// The report's performance measures (B.1) over the window.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct PerformanceMeasures {
     /// Start of the window, s.
     pub window_start_s: f64,
@@ -222,6 +225,7 @@ impl PerformanceMeasures {
 /// σ(t) sampled on a uniform grid over the run, for plotting, with the envelope of the exact
 /// curve around each sample (so that sawtooth peaks between samples are not lost).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct DenseHistory {
     /// Sample times, s (uniform over [0, duration]).
     pub t_s: Vec<f64>,
@@ -316,6 +320,7 @@ impl DenseSampler {
 
 /// Result of a covariance run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct CovarianceResult {
     /// The arithmetic used.
     pub fidelity: Fidelity,
@@ -343,6 +348,7 @@ pub struct CovarianceResult {
     pub schedule_source: ScheduleSource,
     /// σ(t) for plotting (see [`RunOptions::dense_points`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub dense: Option<DenseHistory>,
     /// Remarks on how the numbers were computed.
     pub notes: Vec<String>,

@@ -20,6 +20,7 @@ use serde::{Deserialize, Serialize};
 
 /// One sighting of the period.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct ScheduledSighting {
     /// Time from the start of the period (the ascending node for availability), s.
     pub t_s: f64,
@@ -27,17 +28,21 @@ pub struct ScheduledSighting {
     pub gimbal_deg: f64,
     /// Orbit angle from the ascending node, degrees (availability schedules).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub orbit_angle_deg: Option<f64>,
     /// The star, for display ("δ Cen (2nd crossing)").
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub star: Option<String>,
     /// Angle ε of the LOS out of the scan plane toward +x_r, degrees: a two-axis tracker's inner
     /// gimbal, or a star off-centre in a single gimbal's cross-scan field (absent: 0).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub inner_deg: Option<f64>,
     /// The fixed head whose attitude output this is (index into the scenario's heads); the
     /// gimbal angles are then unused.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub head: Option<u32>,
 }
 
@@ -57,6 +62,7 @@ impl ScheduledSighting {
 
 /// One sighting of a user's star schedule.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct UserSighting {
     /// Time from the start of the repeat period, s.
@@ -68,6 +74,7 @@ pub struct UserSighting {
 /// A user's star schedule (bypassing availability): sightings in time order within one
 /// period, repeated.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct UserSchedule {
     /// Sightings in time order within one period.
     pub sightings: Vec<UserSighting>,
@@ -77,6 +84,7 @@ pub struct UserSchedule {
 
 /// Where a schedule came from.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum ScheduleSource {
     /// Star availability over one orbit (LOOK1).
@@ -99,6 +107,7 @@ pub fn pass_angles_deg(crossing_gimbal_deg: f64, w0_tau_rad: f64) -> (f64, f64) 
 
 /// One period of sightings, repeated.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Schedule {
     /// Repeat period, s (the orbit period for availability).
     pub period_s: f64,

@@ -389,141 +389,183 @@ pub const RULES: &[&FieldRule] = &[
 
 /// The `counter` section.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct CounterInput {
     /// Clock frequency, Hz.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub clock_hz: Option<f64>,
     /// Count pulses per clock period.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub counts_per_clock_period: Option<f64>,
     /// Excitation-to-clock ratio numerator.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub excitation_numerator: Option<f64>,
     /// Excitation-to-clock ratio denominator.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub excitation_denominator: Option<f64>,
     /// Excitation cycles per reading.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub cycles_per_reading: Option<f64>,
     /// Word length, bits.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub bits: Option<f64>,
     /// Lead of the first count pulse, LSB.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub clock_lead_lsb: Option<f64>,
     /// Count pulses (`true`, default) or sum exact gate widths (`false`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub quantized: Option<bool>,
 }
 
 /// The `noise` section.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct NoiseInput {
     /// Front-end (AM→PM) lag-edge jitter, ns rms.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub front_end_jitter_rms_ns: Option<f64>,
     /// VCO period jitter, ns rms.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub vco_period_jitter_rms_ns: Option<f64>,
     /// Correlation of successive VCO period deviations.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub vco_period_correlation: Option<f64>,
     /// Phase-lock loop correction per cycle.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub pll_correction_per_cycle: Option<f64>,
     /// Front-end jitter divisor of the quiet-amplifier fix.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub quiet_amplifier_factor: Option<f64>,
     /// VCO period jitter with a crystal VCO, ns rms.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub crystal_vco_period_jitter_rms_ns: Option<f64>,
 }
 
 /// The `static_errors` section.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct StaticInput {
     /// Fine-channel speed.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub multi_speed: Option<f64>,
     /// As-found coarse quadrature error, deg.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub as_found_quadrature_error_deg: Option<f64>,
     /// Residual quadrature error, deg.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub quadrature_error_deg: Option<f64>,
     /// Residual gain unbalance, percent.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub gain_unbalance_percent: Option<f64>,
     /// Coupling ripple peak-to-peak, deg.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub coupling_ripple_p_p_deg: Option<f64>,
     /// Coupling phase, deg.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub coupling_phase_deg: Option<f64>,
     /// Coarse Inductosyn error amplitude, deg.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub inductosyn_coarse_error_deg: Option<f64>,
     /// Coarse Inductosyn error phase, deg.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub inductosyn_coarse_error_phase_deg: Option<f64>,
     /// Fine Inductosyn error amplitude, arcsec.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub inductosyn_fine_error_arcsec: Option<f64>,
     /// Coarse electrical zero, deg.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub electrical_zero_deg: Option<f64>,
     /// Travel lower end, deg.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub travel_min_deg: Option<f64>,
     /// Travel upper end, deg.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub travel_max_deg: Option<f64>,
     /// Curve samples.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub curve_points: Option<f64>,
 }
 
 /// The encoder document as written (all optional).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct EncoderInput {
     /// Seed of the random streams.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub seed: Option<f64>,
     /// Readings per configuration.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub readings: Option<f64>,
     /// Readings per histogram batch.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub histogram_samples: Option<f64>,
     /// Gimbal angle of the readings, deg.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub angle_deg: Option<f64>,
     /// Channel speed.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub channel_speed: Option<f64>,
     /// Phases of the noise-vs-phase sweep.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub phase_sweep_points: Option<f64>,
     /// Readings per phase of the sweep.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub readings_per_phase: Option<f64>,
     /// The phase counter.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub counter: Option<CounterInput>,
     /// The noise sources.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub noise: Option<NoiseInput>,
     /// The static errors.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub static_errors: Option<StaticInput>,
 }
 
 /// The as-built noise sources and the parameters of the fixes.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct NoiseSettings {
     /// The as-built noise.
     pub as_built: NoiseModel,
@@ -535,6 +577,7 @@ pub struct NoiseSettings {
 
 /// A validated encoder configuration with every default applied.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct EncoderConfig {
     /// Seed of the random streams.
     pub seed: u64,

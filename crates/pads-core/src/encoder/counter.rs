@@ -48,6 +48,7 @@ use serde::{Deserialize, Serialize};
 
 /// Timing of the phase counter (all resolved; see the module documentation for the symbols).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct CounterTiming {
     /// Clock frequency `f_clk`, Hz.
     pub clock_hz: f64,
@@ -145,6 +146,8 @@ fn gcd(mut a: u64, mut b: u64) -> u64 {
 
 /// The noise sources of one configuration.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+#[cfg_attr(feature = "ts", ts(rename = "EncoderNoiseModel"))]
 pub struct NoiseModel {
     /// rms jitter of the lag (signal) zero crossing against the lead (reference) one, per
     /// cycle, from AM noise in the analog chain, ns.
@@ -169,6 +172,7 @@ impl NoiseModel {
 
 /// The two edges of one cycle's counting gate, in count-pulse periods from the reading's start.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct GateEdges {
     /// Opening (reference zero crossing) time.
     pub open: f64,

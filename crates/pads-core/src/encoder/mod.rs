@@ -139,6 +139,8 @@ use crate::units::ARCSEC_PER_REV;
 
 /// The hardware configurations the report compares (report §2.2, pp. 2-8 and 2-13).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+#[cfg_attr(feature = "ts", ts(rename = "EncoderConfigurationName"))]
 #[serde(rename_all = "snake_case")]
 pub enum Variant {
     /// The breadboard as built: front-end (AM→PM) jitter and VCO jitter.
@@ -208,6 +210,7 @@ impl Variant {
 
 /// Derived timing figures of the counter.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct TimingSummary {
     /// Excitation frequency, Hz.
     pub excitation_hz: f64,
@@ -235,6 +238,7 @@ pub struct TimingSummary {
 
 /// Where the repeated readings are taken.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct FixedAngle {
     /// Gimbal angle, deg.
     pub angle_deg: f64,
@@ -254,6 +258,7 @@ pub struct FixedAngle {
 
 /// Noise at one gate phase of the noise-vs-phase sweep.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct PhasePoint {
     /// Fractional gate width, pulses, in [0, 1].
     pub gate_fraction_of_pulse: f64,
@@ -269,6 +274,8 @@ pub struct PhasePoint {
 
 /// The noise of one configuration.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+#[cfg_attr(feature = "ts", ts(rename = "EncoderConfigurationResult"))]
 pub struct ConfigurationResult {
     /// `as_built`, `passive_phase_shifter`, `quiet_amplifiers`, `crystal_vco`, `both_fixes`.
     pub name: String,
@@ -306,6 +313,8 @@ pub struct ConfigurationResult {
 
 /// How one of the report's figures compares with the simulation.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+#[cfg_attr(feature = "ts", ts(rename = "EncoderReportCheck"))]
 pub struct ReportCheck {
     /// What is compared.
     pub quantity: String,
@@ -325,6 +334,7 @@ pub struct ReportCheck {
 
 /// Everything the simulator computes for one configuration document.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct EncoderResult {
     /// The resolved inputs.
     pub config: EncoderConfig,

@@ -34,6 +34,7 @@ use std::f64::consts::{PI, TAU};
 
 /// The static-error parameters (resolved).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct StaticErrorModel {
     /// Speed `S` of the fine channel (electrical cycles per revolution).
     pub multi_speed: u32,
@@ -65,6 +66,7 @@ pub struct StaticErrorModel {
 
 /// The three states of the hardware the report went through.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum StaticState {
     /// As tested: miswired capacitor and stray coupling (report Fig. 2-2).
@@ -114,6 +116,7 @@ pub fn wrap_pi(a: f64) -> f64 {
 
 /// One sample of the error-vs-angle curves.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct StaticSample {
     /// Gimbal angle, deg.
     pub gimbal_deg: f64,
@@ -131,6 +134,8 @@ pub struct StaticSample {
 
 /// The error-vs-angle curve of one hardware state, and its summary.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+#[cfg_attr(feature = "ts", ts(rename = "EncoderStaticCurve"))]
 pub struct StaticCurve {
     /// State name (`as_found`, `capacitor_fixed`, `shielded`).
     pub name: String,

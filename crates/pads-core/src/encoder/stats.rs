@@ -8,6 +8,8 @@ use serde::{Deserialize, Serialize};
 
 /// One histogram bin: one reading value (one LSB wide).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+#[cfg_attr(feature = "ts", ts(rename = "EncoderHistogramBin"))]
 pub struct HistogramBin {
     /// The reading, counts (wrapped into one revolution).
     pub reading_counts: i64,
@@ -23,6 +25,8 @@ pub struct HistogramBin {
 
 /// Summary statistics of a set of readings.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+#[cfg_attr(feature = "ts", ts(rename = "EncoderNoiseSummary"))]
 pub struct NoiseSummary {
     /// Readings.
     pub readings: usize,

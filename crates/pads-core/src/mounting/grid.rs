@@ -123,6 +123,7 @@ pub fn angle_between_deg(a: [f64; 3], b: [f64; 3]) -> f64 {
 
 /// A direction with its two angles, for results.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct BodyDirection {
     /// Unit vector in the body frame (x against the velocity, y orbit normal, z nadir).
     pub boresight_body: [f64; 3],

@@ -16,6 +16,7 @@ use serde::{Deserialize, Serialize};
 
 /// The head settings a map is computed for (every field of a head but its boresight).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct HeadSettings {
     /// Full cone angle of the field of view, degrees.
     pub fov_deg: f64,
@@ -48,6 +49,7 @@ impl From<&HeadConfig> for HeadSettings {
 /// (`HeadAvailability`) for a head with this boresight; over several, the mean / worst over
 /// the dates as named.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct MountDirection {
     /// Unit vector in the body frame (x against the velocity, y orbit normal, z nadir).
     pub boresight_body: [f64; 3],
@@ -71,6 +73,7 @@ pub struct MountDirection {
 
 /// The map.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct MountMap {
     /// The head settings.
     pub head: HeadSettings,
@@ -87,6 +90,7 @@ pub struct MountMap {
 /// Statistics over a map's directions. On the full grid (equal areas) counts are sphere
 /// fractions.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct MapSummary {
     /// Number of directions.
     pub directions: usize,

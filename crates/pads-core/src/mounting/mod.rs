@@ -74,6 +74,7 @@ pub const RULES: &[&FieldRule] = &[
 
 /// How the orbit plane moves between dates.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum NodeMotion {
     /// The node drifts at the J₂ secular rate ([`Orbit::j2_node_rate_rad_s`]).
@@ -86,6 +87,7 @@ pub enum NodeMotion {
 /// One date of a map: the orbit (node where it is on that date), the sun, and the epoch of
 /// orbit angle 0 (when the run has one: moon, dates).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct MountDate {
     /// Days from the start.
     pub day: f64,
@@ -104,6 +106,7 @@ pub struct MountDate {
 /// The plain inputs of a map or placement: the head's settings (its boresight is ignored) and
 /// the dates. The catalog, prepared once for the first date's epoch, is passed beside them.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct MountInputs {
     /// The head's field, magnitude limit, minimum stars and exclusions.
     pub head: HeadConfig,
@@ -165,6 +168,7 @@ pub fn span_dates(
 
 /// The arguments of a map (or of the candidates of a placement): grid resolution and dates.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct MapArgs {
     /// Spacing of the directions, degrees ([`grid::RESOLUTION`]).
     pub resolution_deg: f64,

@@ -79,6 +79,7 @@ pub const START_SPREAD_DEG: f64 = 25.0;
 
 /// What the search maximises first.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum Objective {
     /// At least one head available (then at least two, then the shorter no-head interval).
@@ -90,6 +91,7 @@ pub enum Objective {
 
 /// A cone of body directions no free head may point into (structure, radiators, …).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct ExclusionCone {
     /// The cone's axis in the body frame (need not be unit).
     pub axis_body: [f64; 3],
@@ -99,6 +101,7 @@ pub struct ExclusionCone {
 
 /// One head of a placement.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct PlacementHead {
     /// Its settings; for a fixed head also its boresight.
     pub config: HeadConfig,
@@ -108,6 +111,7 @@ pub struct PlacementHead {
 
 /// What to place and where it may go.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct PlacementSpec {
     /// The heads (2–4, at least one free).
     pub heads: Vec<PlacementHead>,
@@ -283,6 +287,7 @@ fn distinct_settings(heads: &[PlacementHead]) -> Vec<HeadConfig> {
 
 /// Joint figures of a set of heads.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct JointFigures {
     /// Fraction of the time with at least one head available (mean over the dates).
     pub at_least_one_fraction: f64,
@@ -329,6 +334,7 @@ pub fn joint_figures(sets: &[&[ArcSet]], rate_rad_s: f64) -> JointFigures {
 
 /// One head of a reported placement.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct PlacedHead {
     /// Whether it was fixed.
     pub fixed: bool,
@@ -338,6 +344,7 @@ pub struct PlacedHead {
 
 /// A placement and its figures.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Placement {
     /// Every head, in the order given.
     pub heads: Vec<PlacedHead>,
@@ -347,6 +354,7 @@ pub struct Placement {
 
 /// The result of a search.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct PlacementResult {
     /// What was maximised first.
     pub objective: Objective,

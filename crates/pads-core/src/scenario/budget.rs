@@ -38,13 +38,16 @@ pub const MAX_TEXT_CHARS: usize = 200;
 
 /// The budget section of a scenario.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct BudgetInput {
     /// 1σ per-axis goal, arcsec.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub goal_arcsec: Option<f64>,
     /// The rows; replaces the default (report Table 3-2) list.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub rows: Option<Vec<BudgetRowInput>>,
 }
 

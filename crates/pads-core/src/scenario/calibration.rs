@@ -106,6 +106,7 @@ pub const RULES: &[&FieldRule] = &[
 
 /// One calibration manoeuvre as written.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct ManeuverInput {
     /// Start, s from the start of the run.
@@ -116,33 +117,42 @@ pub struct ManeuverInput {
     pub rate_deg_per_s: f64,
     /// Full turns (default 1).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub turns: Option<f64>,
 }
 
 /// The calibration section of a scenario.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct CalibrationInput {
     /// Prior 1σ scale factor, ppm.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub gyro_scale_factor_sigma_ppm: Option<f64>,
     /// Prior 1σ misalignment, arcsec.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub gyro_misalignment_sigma_arcsec: Option<f64>,
     /// Prior 1σ tracker misalignment, arcsec.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub tracker_misalignment_sigma_arcsec: Option<f64>,
     /// Scale-factor random walk, ppm/√h.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub gyro_scale_factor_stability_ppm_per_sqrt_h: Option<f64>,
     /// Misalignment random walk, arcsec/√h.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub gyro_misalignment_stability_arcsec_per_sqrt_h: Option<f64>,
     /// Tracker misalignment random walk, arcsec/√h.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub tracker_misalignment_stability_arcsec_per_sqrt_h: Option<f64>,
     /// Calibration manoeuvres.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub maneuvers: Option<Vec<ManeuverInput>>,
 }
 

@@ -55,19 +55,24 @@ pub const RULES: &[&FieldRule] = &[
 
 /// The filter section of a scenario.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct FilterInput {
     /// Initial 1σ attitude uncertainty (roll, pitch, yaw), arcsec.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub initial_attitude_sigma_arcsec: Option<[f64; 3]>,
     /// Initial 1σ bias uncertainty, deg/h.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub initial_bias_sigma_deg_per_h: Option<f64>,
     /// Run length, s.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub duration_s: Option<f64>,
     /// Start of the performance-measure window, s.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub settle_s: Option<f64>,
 }
 

@@ -90,32 +90,41 @@ pub const RULES: &[&FieldRule] = &[
 /// walk is `sigma_u_arcsec_per_s3_2`, `rrw_deg_per_h3_2` or `bias_stability_deg_per_h` (at
 /// most one of each group).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct GyroInput {
     /// A named gyro (report fit or modern unit).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub preset: Option<GyroPreset>,
     /// Angle random walk σ_v, arcsec/s^½.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub sigma_v_arcsec_per_sqrt_s: Option<f64>,
     /// Rate random walk σ_u, arcsec/s^{3/2}.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub sigma_u_arcsec_per_s3_2: Option<f64>,
     /// Angle random walk, °/√h (alternative to `sigma_v_arcsec_per_sqrt_s`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub arw_deg_per_sqrt_h: Option<f64>,
     /// Rate random walk, °/h^{3/2} (alternative to `sigma_u_arcsec_per_s3_2`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub rrw_deg_per_h3_2: Option<f64>,
     /// Datasheet bias stability, °/h (alternative to `sigma_u_arcsec_per_s3_2`; see the module
     /// documentation for the mapping).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub bias_stability_deg_per_h: Option<f64>,
     /// 1σ angle white noise of the integrated gyro angle, arcsec.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub angle_white_noise_arcsec: Option<f64>,
     /// Output angle quantum, arcsec.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub quantization_arcsec: Option<f64>,
 }
 

@@ -46,6 +46,7 @@ pub const RULES: &[&FieldRule] = &[&MASS_KG, &POWER_W, &ENVELOPE_MM];
 
 /// One assembly as written.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct AssemblyInput {
     /// Its name.
@@ -54,30 +55,38 @@ pub struct AssemblyInput {
     pub mass_kg: f64,
     /// Power, W (default 0).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub power_w: Option<f64>,
     /// Envelope (length, width, height), mm.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub envelope_mm: Option<[f64; 3]>,
     /// Counts once per fixed head (default false).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub per_head: Option<bool>,
     /// Where the figures come from (default "user input").
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub source: Option<String>,
 }
 
 /// The hardware section.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct HardwareInput {
     /// The single-axis gimbal's assemblies (replaces report Table 2-1).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub single_gimbal: Option<Vec<AssemblyInput>>,
     /// The two-axis gimbal's assemblies.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub two_axis: Option<Vec<AssemblyInput>>,
     /// The fixed-head system's assemblies.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub fixed_head: Option<Vec<AssemblyInput>>,
 }
 

@@ -180,55 +180,71 @@ pub const RULES: &[&FieldRule] = &[
 
 /// `tracker.two_axis`.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct TwoAxisInput {
     /// Inner gimbal lower limit, degrees.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub inner_min_deg: Option<f64>,
     /// Inner gimbal upper limit, degrees.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub inner_max_deg: Option<f64>,
     /// Time between star acquisitions, s.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub update_period_s: Option<f64>,
     /// How the star is chosen.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub selection: Option<SelectionPolicy>,
 }
 
 /// One entry of `tracker.heads`.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct HeadInput {
     /// Boresight in the body frame.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub boresight_body: Option<[f64; 3]>,
     /// Full field of view, degrees.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub fov_deg: Option<f64>,
     /// Faintest magnitude detected.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub mag_limit: Option<f64>,
     /// Fewest stars for an attitude.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub min_stars: Option<f64>,
     /// NEA across the boresight, arcsec.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub nea_cross_arcsec: Option<f64>,
     /// NEA about the boresight, arcsec.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub nea_roll_arcsec: Option<f64>,
     /// Time between outputs, s.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub update_period_s: Option<f64>,
     /// Sun exclusion, degrees.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub sun_exclusion_deg: Option<f64>,
     /// Earth margin, degrees.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub earth_margin_deg: Option<f64>,
     /// Moon exclusion, degrees (needs `epoch_utc`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub moon_exclusion_deg: Option<f64>,
 }
 

@@ -57,65 +57,83 @@ pub const J2000_OBLIQUITY_DEG: f64 = 23.439_291_111;
 
 /// A scenario document (all fields optional; see the module documentation).
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct Scenario {
     /// A label for the scenario (shown, never interpreted).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub name: Option<String>,
     /// The orbit.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub orbit: Option<OrbitInput>,
     /// UTC epoch of orbit angle 0 (ISO 8601); sun and moon from the date, catalog precessed.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub epoch_utc: Option<String>,
     /// Sun ecliptic longitude, degrees (the report's input; frame J2000, no precession).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub sun_longitude_deg: Option<f64>,
     /// With `epoch_utc`: orbits between rebuilds of the star schedule from the date (default 1;
     /// 0: the first orbit's schedule repeats).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub sky_update_orbits: Option<f64>,
     /// With `epoch_utc`: apparent places — the catalog directions moved by the annual
     /// aberration of the date, and in the simulation's truth by the spacecraft's orbital
     /// velocity too (spec §3).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub apparent_places: Option<bool>,
     /// The star catalog.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub catalog: Option<CatalogName>,
     /// The tracker.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub tracker: Option<TrackerInput>,
     /// The gyros.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub gyro: Option<GyroInput>,
     /// The covariance run.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub filter: Option<FilterInput>,
     /// Corrected analysis or the 1974 program's arithmetic.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub fidelity: Option<Fidelity>,
     /// A user star schedule, replacing availability in the covariance analysis.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub sightings: Option<Vec<UserSighting>>,
     /// Period after which `sightings` repeat, s (default: the orbit period).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub repeat_period_s: Option<f64>,
     /// The error budget (default: report Table 3-2 with covariance random terms).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub budget: Option<budget::BudgetInput>,
     /// In-flight calibration states (extended filter) and manoeuvres; also switches the
     /// budget's alignment and scale-factor rows to the calibration filter.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub calibration: Option<calibration::CalibrationInput>,
     /// Mass, power and envelope of each tracker kind's assemblies (default: report Table 2-1
     /// for the single gimbal, estimates and datasheets for the others).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub hardware: Option<hardware::HardwareInput>,
 }
 
 /// A scenario with every default applied and every field validated.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct ResolvedScenario {
     /// The scenario's label.
     pub name: Option<String>,
@@ -155,6 +173,7 @@ pub struct ResolvedScenario {
     pub budget: crate::budget::BudgetConfig,
     /// The calibration section, when given.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub calibration: Option<crate::calibration::CalibrationConfig>,
     /// The hardware of each tracker kind.
     pub hardware: crate::hardware::HardwareConfig,
@@ -219,6 +238,7 @@ pub fn all_rules() -> Vec<&'static FieldRule> {
 
 /// One section of the reference of every validated field.
 #[derive(Debug, Clone, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct RuleSection {
     /// Section title.
     pub title: &'static str,

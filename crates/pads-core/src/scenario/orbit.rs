@@ -50,6 +50,7 @@ pub const RULES: &[&FieldRule] = &[&ALTITUDE_KM, &RADIUS_KM, &INCLINATION_DEG, &
 
 /// Orbit presets.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum OrbitPreset {
     /// Geostationary, corrected constants (a = 42 164.17 km, WGS 84 μ), equatorial.
@@ -62,22 +63,28 @@ pub enum OrbitPreset {
 
 /// The orbit section.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct OrbitInput {
     /// A named orbit; `inclination_deg` and `raan_deg` may still be given to tilt it.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub preset: Option<OrbitPreset>,
     /// Altitude above the earth's equatorial radius, km.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub altitude_km: Option<f64>,
     /// Orbit radius, km (alternative to `altitude_km`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub radius_km: Option<f64>,
     /// Inclination, degrees.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub inclination_deg: Option<f64>,
     /// Right ascension of the ascending node, degrees.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub raan_deg: Option<f64>,
 }
 

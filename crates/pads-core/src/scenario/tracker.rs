@@ -132,62 +132,81 @@ pub const RULES: &[&FieldRule] = &[
 
 /// The tracker section.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct TrackerInput {
     /// A named mounting (report Table 3-1); alternative to `boresight_deg`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub boresight: Option<BoresightPreset>,
     /// Boresight as a gimbal-plane angle from zenith toward the orbit normal, degrees.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub boresight_deg: Option<f64>,
     /// Lower gimbal limit relative to the boresight, degrees.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub gimbal_min_deg: Option<f64>,
     /// Upper gimbal limit relative to the boresight, degrees.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub gimbal_max_deg: Option<f64>,
     /// Faintest magnitude tracked, in the catalog's magnitude system.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub mag_limit: Option<f64>,
     /// Sun exclusion half-angle, degrees.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub sun_exclusion_deg: Option<f64>,
     /// Margin above the earth limb, degrees.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub earth_margin_deg: Option<f64>,
     /// Moon exclusion half-angle, degrees (needs `epoch_utc`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub moon_exclusion_deg: Option<f64>,
     /// Cross-scan field of view, degrees.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub cross_scan_fov_deg: Option<f64>,
     /// 1σ noise of both measured angles, arcsec.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub noise_arcsec: Option<f64>,
     /// 1σ cross-scan noise, arcsec (overrides `noise_arcsec` for that angle).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub noise_cross_scan_arcsec: Option<f64>,
     /// 1σ along-scan (gimbal angle) noise, arcsec (overrides `noise_arcsec` for that angle).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub noise_along_scan_arcsec: Option<f64>,
     /// The gimbal encoder configuration (report §2.2) whose simulated 1σ readout error is added
     /// in quadrature to the along-scan noise (default: none, the noise figures alone).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub encoder: Option<crate::encoder::Variant>,
     /// Which tracker the analysis uses (default `single_gimbal`; see [`super::kinds`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub kind: Option<TrackerKind>,
     /// Single gimbal: measurements per star pass through the cross-scan field.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub measurements_per_pass: Option<f64>,
     /// Single gimbal: time between the measurements of a pass, s.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub pass_interval_s: Option<f64>,
     /// The two-axis tracker's inner gimbal and policy (outer gimbal: the fields above).
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub two_axis: Option<TwoAxisInput>,
     /// The fixed heads.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub heads: Option<Vec<HeadInput>>,
 }
 

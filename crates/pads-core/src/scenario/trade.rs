@@ -60,6 +60,8 @@ pub const RULES: &[&FieldRule] = &[&GIMBAL_FREEDOM_DEG, &TRADE_POINTS];
 
 /// A figure of merit of a design point. Per-axis metrics are [roll, pitch, yaw].
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+#[cfg_attr(feature = "ts", ts(rename = "TradeMetric"))]
 #[serde(rename_all = "snake_case")]
 pub enum Metric {
     /// Sightings per orbit (`pads availability`'s count; measurements per orbit for the two-axis
@@ -190,6 +192,7 @@ impl Metric {
 
 /// One value of a varied input: a number, or a name of a choice field.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(untagged)]
 pub enum TradeValue {
     /// A number.
@@ -225,6 +228,7 @@ impl TradeValue {
 
 /// The values of a varied input as written: a text spec or a JSON list.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(untagged)]
 pub enum ValuesInput {
     /// `"start:stop:step"`, `"a,b,c"` or a single value.
@@ -235,6 +239,7 @@ pub enum ValuesInput {
 
 /// One varied input of a definition.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct VaryInput {
     /// Document path of the field (see [`trade_fields`]).
@@ -245,6 +250,7 @@ pub struct VaryInput {
 
 /// A trade-study definition: the fixed scenario, the varied inputs and the metrics.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct TradeDefinition {
     /// The fixed inputs (a scenario document; absent: the default scenario).
@@ -255,11 +261,13 @@ pub struct TradeDefinition {
     /// The metrics to compute (absent: every metric). Only what they need is computed: the
     /// availability metrics alone need no covariance run.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub metrics: Option<Vec<Metric>>,
 }
 
 /// Whether a field takes numbers or names.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum FieldKind {
     /// A number with a [`FieldRule`].

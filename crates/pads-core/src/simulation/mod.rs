@@ -91,6 +91,7 @@ pub const DEFAULT_GYRO_RATE_HZ: f64 = 10.0;
 
 /// Settings of a simulation.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct SimulationConfig {
     /// Number of runs.
     pub runs: usize,
@@ -125,6 +126,7 @@ pub struct SimulationInputs {
 
 /// The error history of one run, sampled just before and just after every update.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct ErrorHistory {
     /// Sample times, s (each update time twice: before, then after the update).
     pub t_s: Vec<f64>,
@@ -144,6 +146,7 @@ pub struct ErrorHistory {
 
 /// Result of a simulation.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct SimulationResult {
     /// Number of runs.
     pub runs: usize,

@@ -38,6 +38,7 @@ pub const MOON_STEP_DEG: f64 = 0.5;
 
 /// One body-fixed tracker head (validated).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct HeadConfig {
     /// Boresight unit vector in the body frame (x_r, y_r = orbit normal, z_r = nadir).
     pub boresight_body: [f64; 3],
@@ -89,6 +90,7 @@ impl HeadConfig {
 
 /// Why a head had no attitude over an outage (checked at the outage's middle).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum OutageCause {
     /// The boresight is within the sun exclusion.
@@ -103,6 +105,8 @@ pub enum OutageCause {
 
 /// An interval without attitude from a head.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+#[cfg_attr(feature = "ts", ts(rename = "HeadOutage"))]
 pub struct Outage {
     /// Orbit angle where it starts, degrees.
     pub start_deg: f64,
@@ -118,6 +122,7 @@ pub struct Outage {
 
 /// One head's availability over an orbit.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct HeadAvailability {
     /// Index of the head.
     pub head: usize,
@@ -139,6 +144,7 @@ pub struct HeadAvailability {
 
 /// Availability of all heads.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct FixedHeadAvailability {
     /// Orbit period, s.
     pub orbit_period_s: f64,
@@ -154,6 +160,8 @@ pub struct FixedHeadAvailability {
 /// cause that applies in the order earth, sun, moon, too few stars (the order of
 /// [`Outage::cause`]), so the four add up to the orbit's outage time.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+#[cfg_attr(feature = "ts", ts(rename = "HeadOutageTimes"))]
 pub struct OutageTimes {
     /// Within the sun exclusion, s.
     pub sun_s: f64,

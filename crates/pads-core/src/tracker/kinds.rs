@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 
 /// Which tracker the analysis uses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum TrackerKind {
     /// Single-axis gimbal (the report's instrument).
@@ -41,6 +42,7 @@ pub const MAX_HEADS: usize = 4;
 
 /// Tracking passes of the single gimbal.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct PassConfig {
     /// Measurements per star crossing (1: the report's one sighting at the scan plane).
     pub measurements_per_pass: u32,
@@ -50,6 +52,7 @@ pub struct PassConfig {
 
 /// The resolved tracker kinds of a scenario.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct TrackerKinds {
     /// The kind the analysis uses.
     pub kind: TrackerKind,

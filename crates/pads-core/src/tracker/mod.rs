@@ -23,6 +23,7 @@ pub mod two_axis;
 
 /// Named boresight mountings of report Table 3-1 ("N" = toward the orbit normal).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub enum BoresightPreset {
     /// Zenith, β = 0°.
     #[serde(rename = "zenith")]
@@ -76,6 +77,7 @@ impl BoresightPreset {
 
 /// A fully specified tracker (validated; see `scenario` for the input document).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct TrackerConfig {
     /// Boresight β as a gimbal-plane angle, degrees (−180, 180].
     pub boresight_deg: f64,
@@ -99,12 +101,14 @@ pub struct TrackerConfig {
     pub noise_along_scan_arcsec: f64,
     /// The gimbal angle encoder whose simulated readout error adds to the along-scan noise.
     #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub encoder: Option<EncoderReadout>,
 }
 
 /// The gimbal encoder of a tracker: a configuration of the readout simulator (report §2.2) and
 /// its 1σ noise-and-quantisation error on the 256-speed channel.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct EncoderReadout {
     /// The hardware configuration.
     pub configuration: crate::encoder::Variant,

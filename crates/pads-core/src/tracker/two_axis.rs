@@ -20,6 +20,7 @@ use serde::{Deserialize, Serialize};
 
 /// How a two-axis tracker picks its star.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum SelectionPolicy {
     /// The brightest candidate.
@@ -31,6 +32,7 @@ pub enum SelectionPolicy {
 
 /// A two-axis gimballed tracker (validated).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct TwoAxisConfig {
     /// Outer-gimbal boresight β, degrees (as the single gimbal).
     pub boresight_deg: f64,
@@ -58,6 +60,7 @@ pub struct TwoAxisConfig {
 
 /// A star a two-axis tracker could measure at an update time.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Candidate {
     /// Entry in the prepared catalog.
     pub entry: u32,
@@ -73,6 +76,7 @@ pub struct Candidate {
 
 /// The candidates at one update time.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct UpdateSlot {
     /// Time from the ascending node, s.
     pub t_s: f64,

@@ -25,6 +25,7 @@ const B2_ROWS_JSON: &str = include_str!("../../../data/b2-rows.json");
 
 /// A case's parameters, as printed in the B.2 case table.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[allow(non_snake_case)]
 pub struct B2Params {
     /// Initial roll σ, arcsec.
@@ -45,6 +46,7 @@ pub struct B2Params {
 
 /// One printed row.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[allow(non_snake_case)]
 pub struct B2Row {
     /// Printed time, s.
@@ -86,6 +88,7 @@ impl B2Row {
 
 /// One printed case.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct B2Case {
     /// "C1" .. "C8".
     pub case: String,
@@ -96,6 +99,8 @@ pub struct B2Case {
 }
 
 #[derive(Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+#[cfg_attr(feature = "ts", ts(optional_fields))]
 struct B2File {
     cases: Vec<B2Case>,
 }
@@ -143,6 +148,7 @@ pub fn seed_schedule() -> Result<Schedule, PadsError> {
 
 /// A printed row beside the two recomputations.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct B2RowComparison {
     /// The printed row.
     pub printed: B2Row,
@@ -177,6 +183,7 @@ impl B2RowComparison {
 
 /// Agreement of the 1974 mode with the validated printed values of a case.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct B2Agreement {
     /// Number of validated printed values compared.
     pub values: usize,
@@ -188,6 +195,7 @@ pub struct B2Agreement {
 
 /// One case, printed and recomputed.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct B2Comparison {
     /// The case.
     pub case: String,

@@ -22,6 +22,7 @@ use std::sync::Arc;
 
 /// A season of Table 3-1.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum Season {
     /// Sun at ecliptic longitude 0°.
@@ -45,6 +46,7 @@ impl Season {
 
 /// One printed case of Table 3-1 (a row and season).
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct PrintedCase {
     /// Boresight mounting.
     pub boresight: BoresightPreset,
@@ -256,6 +258,7 @@ pub fn printed_cases() -> Vec<PrintedCase> {
 
 /// One catalog's recomputation of a case.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Recomputed {
     /// Sightings per orbit.
     pub count: usize,
@@ -265,6 +268,7 @@ pub struct Recomputed {
 
 /// A row of the side-by-side comparison.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct ComparisonRow {
     /// The printed case.
     pub case: PrintedCase,

@@ -25,6 +25,7 @@ use serde::Serialize;
 
 /// One printed row of Table 3-5.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Table35Row {
     /// Row number, 1–8.
     pub row: usize,
@@ -185,6 +186,7 @@ impl Table35Row {
 
 /// Performance measures of one run.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Measures {
     /// Mean σ per axis, arcsec.
     pub attitude_mean_arcsec: [f64; 3],
@@ -194,6 +196,7 @@ pub struct Measures {
 
 /// A row printed and recomputed.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Table35Comparison {
     /// The printed row.
     pub printed: Table35Row,
