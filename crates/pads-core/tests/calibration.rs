@@ -569,3 +569,119 @@ fn budget_takes_the_calibration_rows() {
         );
     }
 }
+
+/// The run with progress (one with a manoeuvre, so that some sightings are skipped): its
+/// result is the plain run's exactly (the `Debug` text of a float is its value to the last
+/// bit); `progress(done, planned)` goes from (0, planned) to (planned, planned), planned the
+/// schedule's sightings up to the duration, never backwards, in about 1 % steps (at most
+/// `PROGRESS_REPORTS` + 1 calls besides the first), with a fraction strictly between 0 and 1
+/// on the way; a callback returning false stops the run with `PadsError::Cancelled`, at the
+/// first call, half way and at the last.
+#[test]
+fn progress_is_reported_and_cancels() {
+    // Two days: ~208 sightings, reported every 3.
+    let (s, schedule) = baseline(
+        48.0,
+        r#", "calibration": {"maneuvers": [
+            {"start_s": 7200, "axis": "pitch", "rate_deg_per_s": 0.5, "turns": 1}]}"#,
+    );
+    let cal = s.calibration.clone().unwrap();
+    let cov = s.covariance_config();
+    let options = CalibrationOptions::default();
+    let planned = schedule.updates_until(cov.filter.duration_s) as u32;
+    assert!(
+        planned > 2 * calibration::PROGRESS_REPORTS as u32,
+        "{planned}"
+    );
+    let plain = calibration::run(&cov, &cal, &schedule, &options).unwrap();
+    assert!(!plain.skipped_sightings.is_empty());
+    assert_eq!(
+        plain.updates + plain.skipped_sightings.len(),
+        planned as usize
+    );
+    let mut calls: Vec<(u32, u32)> = Vec::new();
+    let with = calibration::run_with_progress(&cov, &cal, &schedule, &options, &mut |d, t| {
+        calls.push((d, t));
+        true
+    })
+    .unwrap();
+    assert_eq!(format!("{with:?}"), format!("{plain:?}"));
+    assert_eq!(with, plain);
+    assert_eq!(calls.first(), Some(&(0, planned)));
+    assert_eq!(calls.last(), Some(&(planned, planned)));
+    assert!(calls.iter().all(|&(_, t)| t == planned));
+    assert!(
+        calls.windows(2).all(|w| w[0].0 < w[1].0),
+        "strictly increasing: {calls:?}"
+    );
+    assert!(
+        calls.len() <= calibration::PROGRESS_REPORTS + 2 && calls.len() >= 50,
+        "{} calls",
+        calls.len()
+    );
+    let step = planned.div_ceil(calibration::PROGRESS_REPORTS as u32);
+    assert!(calls.windows(2).all(|w| w[1].0 - w[0].0 <= step));
+    // The raw run too (the budget's).
+    let raw = calibration::run::run_raw(&cov, &cal, &schedule, &options).unwrap();
+    let mut n = 0;
+    let raw_with =
+        calibration::run::run_raw_with_progress(&cov, &cal, &schedule, &options, &mut |_, _| {
+            n += 1;
+            true
+        })
+        .unwrap();
+    assert_eq!(format!("{raw_with:?}"), format!("{raw:?}"));
+    assert_eq!(n, calls.len());
+
+    // Cancelled at the first call, half way, at the last.
+    for stop_at in [0, planned / 2, planned] {
+        let mut seen = Vec::new();
+        let err = calibration::run_with_progress(&cov, &cal, &schedule, &options, &mut |d, _| {
+            seen.push(d);
+            d < stop_at
+        })
+        .unwrap_err();
+        assert_eq!(err, pads_core::PadsError::Cancelled, "stop at {stop_at}");
+        assert!(*seen.last().unwrap() >= stop_at, "{stop_at}: {seen:?}");
+        assert_eq!(seen.iter().filter(|&&d| d >= stop_at).count(), 1);
+    }
+    // The analysis' entry point reports and cancels the same way.
+    let mut seen = 0;
+    let err = pads_core::analysis::calibration_with_progress(
+        &s,
+        &cal,
+        &schedule,
+        &options,
+        &mut |_, _| {
+            seen += 1;
+            seen < 3
+        },
+    )
+    .unwrap_err();
+    assert_eq!(err, pads_core::PadsError::Cancelled);
+    assert_eq!(seen, 3);
+}
+
+/// A run without sightings reports (0, 0) once before and once at the end.
+#[test]
+fn progress_of_an_empty_run() {
+    let (s, _) = baseline(1.0, "");
+    let schedule = Schedule {
+        sightings: vec![],
+        ..pads_core::analysis::schedule(&s, &Catalog::seed1974())
+    };
+    let mut calls = Vec::new();
+    let r = calibration::run_with_progress(
+        &s.covariance_config(),
+        &CalibrationConfig::default(),
+        &schedule,
+        &CalibrationOptions::default(),
+        &mut |d, t| {
+            calls.push((d, t));
+            true
+        },
+    )
+    .unwrap();
+    assert_eq!(r.updates, 0);
+    assert_eq!(calls, [(0, 0), (0, 0)]);
+}

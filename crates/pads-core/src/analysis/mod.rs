@@ -474,7 +474,26 @@ pub fn calibration(
     schedule: &Schedule,
     options: &CalibrationOptions,
 ) -> Result<CalibrationResult, PadsError> {
-    calibration::run(&scenario.covariance_config(), config, schedule, options).map_err(in_document)
+    calibration_with_progress(scenario, config, schedule, options, &mut |_, _| true)
+}
+
+/// [`calibration()`] with `progress(done, planned)` over the sightings of the run
+/// ([`calibration::run_with_progress`]); returning false cancels ([`PadsError::Cancelled`]).
+pub fn calibration_with_progress(
+    scenario: &ResolvedScenario,
+    config: &CalibrationConfig,
+    schedule: &Schedule,
+    options: &CalibrationOptions,
+    progress: &mut dyn FnMut(u32, u32) -> bool,
+) -> Result<CalibrationResult, PadsError> {
+    calibration::run_with_progress(
+        &scenario.covariance_config(),
+        config,
+        schedule,
+        options,
+        progress,
+    )
+    .map_err(in_document)
 }
 
 /// A season sweep of `days` days from the scenario's epoch or sun longitude, with `prepared`;

@@ -90,4 +90,4 @@ internal_mod!(run);
 
 pub use config::*;
 pub use result::*;
-pub use run::run;
+pub use run::{PROGRESS_REPORTS, run, run_with_progress};

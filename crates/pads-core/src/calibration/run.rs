@@ -297,12 +297,35 @@ fn sample_of(t_s: f64, p: &Mat18) -> CalibrationSample {
     }
 }
 
+/// Sightings between two progress reports of a run of `planned` sightings: about 1 % of the
+/// run (at most [`PROGRESS_REPORTS`] reports besides the first and the last).
+fn progress_step(planned: usize) -> usize {
+    planned.div_ceil(PROGRESS_REPORTS).max(1)
+}
+
+/// Reports between the first (0 done) and the last (all done) of a run with progress.
+pub const PROGRESS_REPORTS: usize = 100;
+
 /// The extended covariance run behind [`run`].
 pub fn run_raw(
     covariance: &CovarianceConfig,
     config: &CalibrationConfig,
     schedule: &Schedule,
     options: &CalibrationOptions,
+) -> Result<RawCalibrationRun, PadsError> {
+    run_raw_with_progress(covariance, config, schedule, options, &mut |_, _| true)
+}
+
+/// [`run_raw`] with `progress(done, planned)` — sightings reached (updated or skipped inside a
+/// manoeuvre) of the `planned` ones up to the run's duration — called before the first, after
+/// about every 1 % of them and at the end with (planned, planned); returning false cancels
+/// ([`PadsError::Cancelled`]). The result is [`run_raw`]'s, bit for bit.
+pub fn run_raw_with_progress(
+    covariance: &CovarianceConfig,
+    config: &CalibrationConfig,
+    schedule: &Schedule,
+    options: &CalibrationOptions,
+    progress: &mut dyn FnMut(u32, u32) -> bool,
 ) -> Result<RawCalibrationRun, PadsError> {
     validate_schedule(schedule)?;
     let duration = covariance.filter.duration_s;
@@ -320,6 +343,13 @@ pub fn run_raw(
         )
         .into());
     }
+    // ≤ MAX_CALIBRATION_UPDATES: fits in u32.
+    let planned = updates_planned as u32;
+    let step = progress_step(updates_planned);
+    if !progress(0, planned) {
+        return Err(PadsError::Cancelled);
+    }
+    let mut reached = 0usize;
     let d = extended_dynamics(covariance, config, coupling_sign(schedule, options));
     // The tracker model (gimbal angles with the encoder, or the fixed heads).
     let model = &covariance.tracker;
@@ -412,6 +442,15 @@ pub fn run_raw(
             if t > duration {
                 break 'outer;
             }
+            // `reached` sightings are done (the report of all of them comes after the loop).
+            if reached > 0
+                && reached % step == 0
+                && reached < updates_planned
+                && !progress(reached as u32, planned)
+            {
+                return Err(PadsError::Cancelled);
+            }
+            reached += 1;
             if let Some(mi) = segs.iter().position(|m| t >= m.start_s && t <= m.end_s) {
                 skipped.push(SkippedSighting {
                     t_s: t,
@@ -482,6 +521,9 @@ pub fn run_raw(
         t_prev = w0;
     }
     advance(t_prev, duration, &mut p_src, &mut acc, &mut phi_cum);
+    if !progress(planned, planned) {
+        return Err(PadsError::Cancelled);
+    }
     let p_final = total(&p_src);
     if let Some(tr) = trace.as_mut() {
         tr.p_final = p_final;
@@ -578,7 +620,22 @@ pub fn run(
     schedule: &Schedule,
     options: &CalibrationOptions,
 ) -> Result<CalibrationResult, PadsError> {
-    let raw = run_raw(covariance, config, schedule, options)?;
+    run_with_progress(covariance, config, schedule, options, &mut |_, _| true)
+}
+
+/// [`run`] with `progress(done, planned)` as the filter goes through the sightings: `done`
+/// the sightings reached (updated, or skipped inside a manoeuvre) of the `planned` ones up to
+/// the run's duration, reported before the first, after about every 1 % of them (at most
+/// [`PROGRESS_REPORTS`] times) and with (planned, planned) at the end; returning false cancels
+/// ([`PadsError::Cancelled`]). The result is [`run`]'s, bit for bit.
+pub fn run_with_progress(
+    covariance: &CovarianceConfig,
+    config: &CalibrationConfig,
+    schedule: &Schedule,
+    options: &CalibrationOptions,
+    progress: &mut dyn FnMut(u32, u32) -> bool,
+) -> Result<CalibrationResult, PadsError> {
+    let raw = run_raw_with_progress(covariance, config, schedule, options, progress)?;
     let d = extended_dynamics(covariance, config, coupling_sign(schedule, options));
     let prior = prior_sigmas(covariance, config);
     let walk = d.noise_densities();
