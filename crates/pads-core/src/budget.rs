@@ -520,7 +520,12 @@ pub fn calibration_contributions(
         ..Default::default()
     };
     let c = calibration::run::run_raw(covariance, config, schedule, &options)?.contributions;
-    Ok(CovarianceContributions {
+    Ok(of_calibration(&c))
+}
+
+/// The covariance rows of the calibration filter's contributions.
+fn of_calibration(c: &calibration::CalibrationContributions) -> CovarianceContributions {
+    CovarianceContributions {
         tracker_noise_arcsec: c.tracker_noise_arcsec,
         gyro_angle_random_walk_arcsec: c.gyro_angle_random_walk_arcsec,
         gyro_rate_random_walk_arcsec: c.gyro_rate_random_walk_arcsec,
@@ -529,7 +534,7 @@ pub fn calibration_contributions(
         gyro_scale_factor_arcsec: Some(c.gyro_scale_factor_arcsec),
         gyro_misalignment_arcsec: Some(c.gyro_misalignment_arcsec),
         tracker_misalignment_arcsec: Some(c.tracker_misalignment_arcsec),
-    })
+    }
 }
 
 /// P ← (I − khᵀ)P(I − khᵀ)ᵀ (+ r kkᵀ when the measurement noise belongs to this source), with
@@ -581,6 +586,19 @@ pub fn compute(
         None => contributions(sources.covariance, schedule)?,
     };
     Ok(assemble(sources, config, cov))
+}
+
+/// [`compute`] of sources with a calibration section, its covariance rows taken from
+/// `calibration`, the contributions of a run of that section's filter over the same schedule
+/// with the default options ([`crate::calibration::CalibrationResult::contributions`]), instead
+/// of running the filter again — the same result, bit for bit (the history kept does not
+/// change the contributions).
+pub fn compute_with_calibration(
+    sources: &BudgetSources<'_>,
+    config: &BudgetConfig,
+    calibration: &calibration::CalibrationContributions,
+) -> BudgetResult {
+    assemble(sources, config, of_calibration(calibration))
 }
 
 /// [`compute`] with the covariance rows split from `run`, the replay trace of the run of

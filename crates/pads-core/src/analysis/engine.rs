@@ -11,6 +11,7 @@
 use super::{compare, fidelity_variant, kind_schedule, schedule_prepared, trade};
 use crate::availability::{self, AvailabilityResult};
 use crate::budget::BudgetResult;
+use crate::calibration::{CalibrationContributions, CalibrationOptions, CalibrationResult};
 use crate::catalog::{Catalog, CatalogInfo, PreparedCatalog};
 use crate::covariance::{CovarianceResult, RunOptions, RunTrace, Schedule};
 use crate::encoder::{EncoderInput, EncoderResult};
@@ -150,6 +151,9 @@ pub struct Analysis {
     covariance: OnceCell<Result<Rc<CovarianceResult>, EngineError>>,
     /// The covariance run's replay trace, until the budget has used it.
     trace: RefCell<Option<RunTrace>>,
+    /// The calibration filter's contributions (of a run of the scenario's calibration section
+    /// by [`Engine::calibration`]), until the budget has used them.
+    calibration: RefCell<Option<CalibrationContributions>>,
     budget: OnceCell<Result<Rc<BudgetResult>, EngineError>>,
 }
 
@@ -164,6 +168,7 @@ impl Analysis {
             schedule: OnceCell::new(),
             covariance: OnceCell::new(),
             trace: RefCell::new(None),
+            calibration: RefCell::new(None),
             budget: OnceCell::new(),
         }
     }
@@ -193,7 +198,8 @@ impl Analysis {
                     &self.schedule(),
                     &RunOptions::default(),
                 )?;
-                if self.budget.get().is_none() {
+                // (A budget with a calibration section never replays the covariance run.)
+                if self.budget.get().is_none() && self.resolved.calibration.is_none() {
                     *self.trace.borrow_mut() = Some(trace);
                 }
                 Ok(Rc::new(c))
@@ -203,14 +209,23 @@ impl Analysis {
 
     /// The error budget (report Table 3-2) with its covariance contributions, split from the
     /// covariance run's trace (the run is not repeated; the result is [`super::budget()`]'s).
+    /// With a calibration section the covariance rows come from the calibration filter: from
+    /// the run [`Engine::calibration`] did, if it did one, else from a run of its own.
     pub fn budget(&self) -> Result<Rc<BudgetResult>, EngineError> {
         self.budget
             .get_or_init(|| {
+                let schedule = self.schedule();
+                if self.resolved.calibration.is_some() {
+                    let b = match self.calibration.borrow_mut().take() {
+                        Some(c) => Ok(super::budget_from_calibration(&self.resolved, &c)),
+                        None => super::budget(&self.resolved, &schedule),
+                    };
+                    return b.map(Rc::new).map_err(EngineError::from);
+                }
                 // A failed covariance run leaves no trace: the budget then runs its own filter
                 // (and reports its own error, as `pads budget` would).
                 let _ = self.covariance();
                 let trace = self.trace.borrow_mut().take();
-                let schedule = self.schedule();
                 let b = match trace {
                     Some(t) => super::budget_from_trace(&self.resolved, &schedule, &t),
                     None => super::budget(&self.resolved, &schedule),
@@ -416,6 +431,52 @@ impl Engine {
             let a = self.analysis(scenario)?;
             Ok(super::montecarlo(&a.resolved, &a.schedule(), &config)?)
         })
+    }
+
+    /// The calibration analysis of the scenario (its `calibration` section, or the default one)
+    /// over its schedule, with a σ(t) history of at most `history_points` samples and the
+    /// default options (cached). `progress(done, planned)` as the filter goes through the
+    /// sightings ([`super::calibration_with_progress`]); returning `false` cancels. The
+    /// scenario's budget ([`Analysis::budget`]) then takes its calibration rows from this run.
+    pub fn calibration(
+        &self,
+        scenario: &Scenario,
+        history_points: usize,
+        progress: &mut dyn FnMut(u32, u32) -> bool,
+    ) -> Result<Rc<CalibrationResult>, EngineError> {
+        let a = self.analysis(scenario)?;
+        let key = format!("calibration\0{}\0{history_points}", normalised(scenario));
+        let r = self.cache.get_or_try(key, || {
+            let config = a.resolved.calibration.clone().unwrap_or_default();
+            let options = CalibrationOptions {
+                history_points,
+                ..Default::default()
+            };
+            let mut last = (0, 0);
+            super::calibration_with_progress(
+                &a.resolved,
+                &config,
+                &a.schedule(),
+                &options,
+                &mut |done, total| {
+                    last = (done, total);
+                    progress(done, total)
+                },
+            )
+            .map_err(|e| match e {
+                PadsError::Cancelled => EngineError::Cancelled {
+                    done: last.0,
+                    total: last.1,
+                },
+                e => EngineError::Pads(e),
+            })
+        })?;
+        // The budget of the scenario runs the same filter (the default options; the history
+        // does not change the contributions): it uses this run's instead.
+        if a.resolved.calibration.is_some() && a.budget.get().is_none() {
+            *a.calibration.borrow_mut() = Some(r.contributions);
+        }
+        Ok(r)
     }
 
     /// The updates per run of the scenario's Monte-Carlo and the core's bounds on its size.
@@ -715,6 +776,59 @@ mod tests {
         assert!(b.user_catalog_info().is_none());
         assert!(b.analysis(&doc(r#"{"catalog": "user"}"#)).is_err());
         assert!(a.analysis(&doc(r#"{"catalog": "user"}"#)).is_ok());
+    }
+
+    /// The engine's calibration: progress over the sightings, cached, a cancelled run is an
+    /// [`EngineError::Cancelled`] and is not cached; the budget of the scenario then takes its
+    /// calibration rows from that run (no second run of the filter), equal to the budget's own.
+    #[test]
+    fn calibration_progress_cache_and_budget_reuse() {
+        use crate::calibration::run::run_counter;
+        let text = r#"{"catalog": "seed1974", "filter": {"duration_s": 20000},
+            "calibration": {"maneuvers": [{"start_s": 3000, "axis": "roll", "rate_deg_per_s": 0.5}]}}"#;
+        let e = Engine::new();
+        let s = doc(text);
+        let a = e.analysis(&s).unwrap();
+        let planned = a.schedule().updates_until(20000.0) as u32;
+        let err = e
+            .calibration(&s, 10, &mut |done, _| done < planned / 2)
+            .unwrap_err();
+        assert!(
+            matches!(err, EngineError::Cancelled { done, total } if done >= planned / 2 && total == planned),
+            "{err:?}"
+        );
+        let runs = run_counter::get();
+        let mut calls = Vec::new();
+        let r = e
+            .calibration(&s, 10, &mut |d, t| {
+                calls.push((d, t));
+                true
+            })
+            .unwrap();
+        assert_eq!(
+            run_counter::get(),
+            runs + 1,
+            "the cancelled run was not cached"
+        );
+        assert_eq!(calls.first(), Some(&(0, planned)));
+        assert_eq!(calls.last(), Some(&(planned, planned)));
+        let again = e.calibration(&s, 10, &mut |_, _| panic!("cached")).unwrap();
+        assert!(Rc::ptr_eq(&r, &again));
+        // The budget uses that run's contributions: no run of the filter, the same budget.
+        let b = a.budget().unwrap();
+        assert_eq!(
+            run_counter::get(),
+            runs + 1,
+            "the budget ran the filter again"
+        );
+        let own = super::super::budget(&a.resolved, &a.schedule()).unwrap();
+        assert_eq!(run_counter::get(), runs + 2);
+        assert_eq!(format!("{:?}", *b), format!("{own:?}"));
+        // Without a calibration run first, the budget runs the filter itself.
+        let other = Engine::new();
+        let b2 = other.analysis(&s).unwrap().budget().unwrap();
+        assert_eq!(run_counter::get(), runs + 3);
+        assert_eq!(*b2, *b);
     }
 
     #[test]

@@ -496,6 +496,22 @@ pub fn calibration_with_progress(
     .map_err(in_document)
 }
 
+/// The error budget of `scenario`, which has a `calibration` section, with `contributions`:
+/// those of a run of that section's filter over the budget's schedule with the default options
+/// (the contributions of a [`calibration()`] result). The same as [`budget()`] over that
+/// schedule, bit for bit, without running the filter again.
+pub fn budget_from_calibration(
+    scenario: &ResolvedScenario,
+    contributions: &calibration::CalibrationContributions,
+) -> BudgetResult {
+    let config = scenario.covariance_config();
+    budget::compute_with_calibration(
+        &budget_sources(scenario, &config),
+        &scenario.budget,
+        contributions,
+    )
+}
+
 /// A season sweep of `days` days from the scenario's epoch or sun longitude, with `prepared`;
 /// `progress(done, total)` after each day, `false` cancels.
 pub fn season_sweep(

@@ -327,6 +327,8 @@ pub fn run_raw_with_progress(
     options: &CalibrationOptions,
     progress: &mut dyn FnMut(u32, u32) -> bool,
 ) -> Result<RawCalibrationRun, PadsError> {
+    #[cfg(test)]
+    run_counter::bump();
     validate_schedule(schedule)?;
     let duration = covariance.filter.duration_s;
     let updates_planned = schedule.updates_until(duration);
@@ -744,4 +746,21 @@ pub fn run_with_progress(
         skipped_sightings: raw.skipped,
         notes,
     })
+}
+
+/// Counts the calibration filter runs of the calling thread (the engine's tests check that a
+/// result is reused rather than computed again).
+#[cfg(test)]
+pub(crate) mod run_counter {
+    use std::cell::Cell;
+    thread_local!(static RUNS: Cell<usize> = const { Cell::new(0) });
+
+    pub(crate) fn bump() {
+        RUNS.with(|r| r.set(r.get() + 1));
+    }
+
+    /// Runs of the 18-state filter on this thread so far.
+    pub(crate) fn get() -> usize {
+        RUNS.with(|r| r.get())
+    }
 }
