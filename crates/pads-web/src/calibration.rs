@@ -10,11 +10,12 @@ use crate::api::{self, ApiError};
 use crate::{Pads, call, call_plain, progress_of, scenario_text};
 use pads_charts::ChartSize;
 use pads_core::budget::BudgetRow;
-use pads_core::calibration::{CalibrationOptions, CalibrationResult, DEFAULT_HISTORY_POINTS};
+use pads_core::calibration::{CalibrationResult, DEFAULT_HISTORY_POINTS};
 use pads_core::error::ScenarioError;
 use pads_core::rules::FieldRule;
 use pads_core::scenario::calibration::CalibrationInput;
 use serde::Serialize;
+use std::rc::Rc;
 use wasm_bindgen::prelude::*;
 
 /// The `historyPoints` argument: samples of the σ(t) history (0: none).
@@ -66,25 +67,30 @@ impl api::Pads {
         text: &str,
         history_points: f64,
     ) -> Result<CalibrationResult, ApiError> {
+        let r = self.calibration_with_progress(text, history_points, &mut |_, _| true)?;
+        Ok(Rc::unwrap_or_clone(r))
+    }
+
+    /// [`Self::calibration`], cached by the engine, with `progress(done, planned)` as the
+    /// filter goes through the run's sightings (before the first, about every 1 % and at the
+    /// end); returning false cancels. The scenario's [`Self::calibration_budget`] then reuses
+    /// this run.
+    pub fn calibration_with_progress(
+        &self,
+        text: &str,
+        history_points: f64,
+        progress: &mut dyn FnMut(u32, u32) -> bool,
+    ) -> Result<Rc<CalibrationResult>, ApiError> {
         let history_points = HISTORY_POINTS
             .check(history_points)
             .map_err(ApiError::Argument)? as usize;
-        let a = self.analysis(&with_calibration(text)?)?;
-        let config = a.resolved.calibration.clone().unwrap_or_default();
-        let options = CalibrationOptions {
-            history_points,
-            ..Default::default()
-        };
-        Ok(pads_core::analysis::calibration(
-            &a.resolved,
-            &config,
-            &a.schedule(),
-            &options,
-        )?)
+        let doc = api::parse(&with_calibration(text)?)?;
+        Ok(self.engine().calibration(&doc, history_points, progress)?)
     }
 
     /// The budget of the scenario with its calibration section (the default when missing):
-    /// the rows fed by the calibration filter, the total and the goal.
+    /// the rows fed by the calibration filter (from the run of [`Self::calibration`] when it
+    /// did one), the total and the goal.
     pub fn calibration_budget(&self, text: &str) -> Result<CalibrationBudget, ApiError> {
         let a = self.analysis(&with_calibration(text)?)?;
         let b = a.budget()?;
@@ -133,8 +139,11 @@ impl Pads {
     /// default one): the observability of the 12 calibration states, the information rank and
     /// null directions, the attitude error by source and the σ(t) history of at most
     /// `historyPoints` samples (default 1000) — the JSON of `pads calibration --format json`.
-    /// `onProgress(done, total)`, if given, is called with 0 before and 1 after the run;
-    /// returning `false` cancels.
+    /// `onProgress(done, total)`, if given, is called as the filter goes through the run's
+    /// sightings: (0, total) before the first, after about every 1 % of them and (total,
+    /// total) at the end; returning `false` cancels (the call then throws an Error of kind
+    /// "cancelled"). The result is cached, and `calibrationBudget` of the same scenario reuses
+    /// its run of the filter.
     #[wasm_bindgen(unchecked_return_type = "CalibrationResult")]
     pub fn calibration(
         &self,
@@ -150,14 +159,9 @@ impl Pads {
             let points = history_points
                 .as_f64()
                 .unwrap_or(DEFAULT_HISTORY_POINTS as f64);
-            if !progress(0, 1) {
-                return Err(ApiError::Cancelled { done: 0, total: 1 }.into());
-            }
-            let r = self.inner.calibration(&text, points)?;
-            if !progress(1, 1) {
-                return Err(ApiError::Cancelled { done: 1, total: 1 }.into());
-            }
-            Ok(Box::new(r))
+            Ok(self
+                .inner
+                .calibration_with_progress(&text, points, &mut progress)?)
         })
     }
 
@@ -193,6 +197,7 @@ impl Pads {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use pads_core::calibration::CalibrationOptions;
 
     /// The API's result is the core's, run as `pads calibration` runs it (default section
     /// added, the scenario's schedule), field for field; the budget rows are the budget's
@@ -262,5 +267,37 @@ mod tests {
             assert!(svg.contains(text), "{text}");
         }
         assert!(calibration_chart_svg("{}", 800.0, 600.0).is_err());
+    }
+
+    /// Progress over the run's sightings, cancel, the cache, and the budget after the run:
+    /// the budget's own (the rows from that run's contributions).
+    #[test]
+    fn calibration_progress_cancel_and_budget() {
+        let e = api::Pads::new();
+        let text = r#"{"catalog": "seed1974", "filter": {"duration_s": 20000},
+            "calibration": {"maneuvers": [{"start_s": 3000, "axis": "roll", "rate_deg_per_s": 0.5}]}}"#;
+        let err = e
+            .calibration_with_progress(text, 50.0, &mut |d, t| d < t / 3)
+            .unwrap_err();
+        assert!(
+            matches!(err, ApiError::Cancelled { done, total } if done >= total / 3 && done < total),
+            "{err:?}"
+        );
+        assert_eq!(err.kind(), "cancelled");
+        let mut calls = Vec::new();
+        let r = e
+            .calibration_with_progress(text, 50.0, &mut |d, t| {
+                calls.push((d, t));
+                true
+            })
+            .unwrap();
+        let total = (r.updates + r.skipped_sightings.len()) as u32;
+        assert_eq!(calls.first(), Some(&(0, total)));
+        assert_eq!(calls.last(), Some(&(total, total)));
+        assert!(calls.iter().any(|&(d, _)| d > 0 && d < total));
+        assert_eq!(*r, e.calibration(text, 50.0).unwrap());
+        let b = e.calibration_budget(text).unwrap();
+        let fresh = api::Pads::new().calibration_budget(text).unwrap();
+        assert_eq!(b, fresh);
     }
 }

@@ -307,10 +307,40 @@ fn calibration_equals_the_native_cli() {
     let scenario = scenario_object(include_str!("calibration/scenario.json"));
     let mut native: Value =
         serde_json::from_str(reference!("calibration.json")).expect("native reference parses");
+    let calls = std::rc::Rc::new(std::cell::RefCell::new(Vec::new()));
+    let seen = calls.clone();
+    let progress = wasm_bindgen::closure::Closure::<dyn FnMut(f64, f64)>::new(move |d, t| {
+        seen.borrow_mut().push((d, t));
+    });
     let r = pads
-        .calibration(scenario, JsValue::UNDEFINED, JsValue::UNDEFINED)
+        .calibration(
+            scenario.clone(),
+            JsValue::UNDEFINED,
+            progress.as_ref().clone(),
+        )
         .unwrap_or_else(|e| panic!("{e:?}"));
     let mut wasm = to_json(&r);
+    // Progress over the run's sightings (updated or skipped inside a manoeuvre): from 0 to
+    // all of them, never backwards, with fractions on the way.
+    {
+        let calls = calls.borrow();
+        let planned = wasm["updates"].as_f64().unwrap()
+            + wasm["skipped_sightings"].as_array().unwrap().len() as f64;
+        assert_eq!(calls.first(), Some(&(0.0, planned)), "{calls:?}");
+        assert_eq!(calls.last(), Some(&(planned, planned)), "{calls:?}");
+        assert!(calls.windows(2).all(|w| w[0].0 < w[1].0), "{calls:?}");
+        assert!(
+            calls.len() > 2 && calls.len() <= 102,
+            "{} calls",
+            calls.len()
+        );
+    }
+    // A progress callback returning false cancels (another history size: not the cached one).
+    let stop = wasm_bindgen::closure::Closure::<dyn FnMut(f64, f64) -> bool>::new(|d, _| d == 0.0);
+    let e = pads
+        .calibration(scenario, JsValue::from_f64(10.0), stop.as_ref().clone())
+        .unwrap_err();
+    assert_eq!(error_property(&e, "kind").as_deref(), Some("cancelled"));
     assert_eq!(native["config"]["maneuvers"].as_array().unwrap().len(), 2);
     let eig = |v: &mut Value| -> Vec<f64> {
         let e = v["information"]["scaled_eigenvalues"].take();
