@@ -24,7 +24,11 @@
 //   rules, the value entered) and the result on screen stays the last valid one;
 // - the downloads (CSV of the observability table, SVG of the chart) hold the figures shown;
 // - at 390 × 844 px: the section computes and draws its chart without an error, its tables fit
-//   or scroll inside their box, and the page does not scroll sideways.
+//   or scroll inside their box, and the page does not scroll sideways;
+// - a long run (10 days of LEO sightings, ~11 500 updates, seconds in the worker): its progress
+//   bar takes values strictly between 0 and 1, never going back, and ends at 1; Cancel during
+//   such a run stops it (the worker is terminated: no more progress, the status stays
+//   "Cancelled." and the result shown stays the last one).
 // Screenshots: target/e2e/calibration-*.png.
 
 import { test, before, after } from 'node:test';
@@ -271,5 +275,72 @@ test('phone width 390 px: computed, chart drawn, tables not cut', async () => {
   });
   assert.deepEqual(problems, []);
   await page.locator('[data-testid="calibration"]').screenshot({ path: path.join(OUT, 'calibration-phone.png') });
+  assert.deepEqual(consoleErrors, []);
+});
+
+test('a long run shows its progress; Cancel stops it', async () => {
+  await page.setViewportSize({ width: 1440, height: 900 });
+  const base = await page.evaluate(() => window.padsEngine.call('defaultScenario'));
+  // 10 days in a 500 km orbit: ~11 500 updates of the 18-state filter (the core reports every
+  // ~1 %; the worker forwards a report at most every 50 ms).
+  const doc = { ...base, orbit: { preset: 'leo500' }, filter: { ...base.filter, duration_s: 10 * 86400 }, calibration: {} };
+  await page.goto(`${baseUrl}#s=${encodeURIComponent(JSON.stringify(doc))}`);
+  await page.reload();
+  await ready();
+  const first = await shownResult();
+  assert.ok(first.result.updates > 10_000, `${first.result.updates} updates`);
+  /** Records every value the progress bar takes (null: indeterminate); with `cancelAtFraction`
+   *  clicks Cancel at the first value strictly between 0 and 1. */
+  const watch = (cancelAtFraction) => page.evaluate((cancel) => {
+    const el = /** @type {HTMLProgressElement} */ (document.getElementById('cal-progress'));
+    const w = { values: [], cancelledAt: -1 };
+    window.calProgressWatch?.observer.disconnect();
+    w.observer = new MutationObserver(() => {
+      const v = el.hasAttribute('value') ? el.value : null;
+      w.values.push(v);
+      if (cancel && w.cancelledAt < 0 && v !== null && v > 0 && v < 1) {
+        w.cancelledAt = w.values.length;
+        document.getElementById('cal-cancel').click();
+      }
+    });
+    w.observer.observe(el, { attributes: true, attributeFilter: ['value'] });
+    window.calProgressWatch = w;
+  }, cancelAtFraction);
+  const watched = () => page.evaluate(() => ({ values: window.calProgressWatch.values, cancelledAt: window.calProgressWatch.cancelledAt }));
+
+  // An edit recomputes: the bar shows fractions of the run, in order, then 1.
+  await watch(false);
+  const t0 = Date.now();
+  await page.fill('#cal-sf-sigma', '150');
+  const second = await shownResult();
+  const ms = Date.now() - t0;
+  assert.equal(second.doc.calibration.gyro_scale_factor_sigma_ppm, 150);
+  const { values } = await watched();
+  const fractions = values.filter((v) => v !== null && v > 0 && v < 1);
+  console.log(`calibration of ${second.result.updates} updates in ${ms} ms: progress ${JSON.stringify(values.map((v) => (v === null ? v : Number(v.toFixed(3)))))}`);
+  assert.ok(fractions.length >= 1, `a value strictly between 0 and 1: ${JSON.stringify(values)}`);
+  const shownValues = values.filter((v) => v !== null);
+  assert.ok(shownValues.every((v, i) => i === 0 || v >= shownValues[i - 1]), `never backwards: ${JSON.stringify(values)}`);
+  assert.equal(values.at(-1), 1, 'done');
+  assert.equal(await page.isDisabled('#cal-cancel'), true);
+
+  // Another edit, cancelled at its first fraction: the worker stops (no more progress), the
+  // status stays "Cancelled." and the result shown stays the last one.
+  await watch(true);
+  await page.fill('#cal-sf-sigma', '160');
+  await until(() => window.calProgressWatch.cancelledAt > 0, null, 'a fraction, then Cancel');
+  assert.equal((await page.textContent('[data-testid="cal-status"]')).trim(), 'Cancelled.');
+  assert.equal(await page.evaluate(() => window.padsCalibration.busy()), false);
+  assert.equal(await page.isDisabled('#cal-cancel'), true);
+  const atCancel = (await watched()).values.length;
+  await page.waitForTimeout(3000);
+  const after = await watched();
+  // Only the bar's reset by Cancel itself (to the result shown) after the click.
+  assert.ok(after.values.length <= atCancel + 1, `no progress after Cancel: ${JSON.stringify(after.values.slice(after.cancelledAt))}`);
+  assert.ok(after.values.slice(after.cancelledAt).every((v) => v === 1), JSON.stringify(after.values));
+  assert.equal((await page.textContent('[data-testid="cal-status"]')).trim(), 'Cancelled.');
+  const still = await page.evaluate(() => window.padsCalibration.shown());
+  assert.equal(still.doc, JSON.stringify(second.doc), 'the last result stays');
+  assert.equal(await page.evaluate(() => window.padsCalibration.busy()), false);
   assert.deepEqual(consoleErrors, []);
 });
