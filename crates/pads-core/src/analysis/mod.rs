@@ -475,7 +475,42 @@ pub fn calibration(
     schedule: &Schedule,
     options: &CalibrationOptions,
 ) -> Result<CalibrationResult, PadsError> {
-    calibration::run(&scenario.covariance_config(), config, schedule, options).map_err(in_document)
+    calibration_with_progress(scenario, config, schedule, options, &mut |_, _| true)
+}
+
+/// [`calibration()`] with `progress(done, planned)` over the sightings of the run
+/// ([`calibration::run_with_progress`]); returning false cancels ([`PadsError::Cancelled`]).
+pub fn calibration_with_progress(
+    scenario: &ResolvedScenario,
+    config: &CalibrationConfig,
+    schedule: &Schedule,
+    options: &CalibrationOptions,
+    progress: &mut dyn FnMut(u32, u32) -> bool,
+) -> Result<CalibrationResult, PadsError> {
+    calibration::run_with_progress(
+        &scenario.covariance_config(),
+        config,
+        schedule,
+        options,
+        progress,
+    )
+    .map_err(in_document)
+}
+
+/// The error budget of `scenario`, which has a `calibration` section, with `contributions`:
+/// those of a run of that section's filter over the budget's schedule with the default options
+/// (the contributions of a [`calibration()`] result). The same as [`budget()`] over that
+/// schedule, bit for bit, without running the filter again.
+pub fn budget_from_calibration(
+    scenario: &ResolvedScenario,
+    contributions: &calibration::CalibrationContributions,
+) -> BudgetResult {
+    let config = scenario.covariance_config();
+    budget::compute_with_calibration(
+        &budget_sources(scenario, &config),
+        &scenario.budget,
+        contributions,
+    )
 }
 
 /// A season sweep of `days` days from the scenario's epoch or sun longitude, with `prepared`;
