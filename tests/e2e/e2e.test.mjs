@@ -690,12 +690,16 @@ test('a Monte-Carlo runs in the worker, matches the CLI, shows progress and can 
   assert.ok(svg.startsWith('<svg') && svg.includes('Monte-Carlo, 200 runs (seed 5)'));
   await page.screenshot({ path: path.join(OUT, '07-montecarlo.png'), fullPage: true });
 
-  // A long one (100 000 runs × the updates, several seconds): progress shows, Cancel stops it
+  // A long one (100 000 runs × the updates, several seconds): progress moves, Cancel stops it
   // and the terminated worker never reports.
   await page.fill('#mc-runs', '100000');
   await page.click('#mc-run');
   await page.waitForFunction(() => /^Running 100000 runs × \d+ updates \(\d+ steps\): [\d.]+ s…$/.test(document.getElementById('mc-status').textContent));
-  assert.equal(await page.getAttribute('#mc-progress', 'value'), null, 'an indeterminate progress bar');
+  // The bar moves with the runs (the core reports each; the worker thins them to 50 ms).
+  await page.waitForFunction(() => {
+    const bar = /** @type {HTMLProgressElement} */ (document.getElementById('mc-progress'));
+    return bar.hasAttribute('value') && bar.value > 0 && bar.value < 1;
+  }, null, { timeout: 60_000 });
   const t1 = await page.textContent('#mc-status');
   await page.waitForFunction((t) => document.getElementById('mc-status').textContent !== t, t1);
   assert.equal(await page.isDisabled('#mc-run'), true);

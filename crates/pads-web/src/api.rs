@@ -362,7 +362,21 @@ impl Pads {
         runs: f64,
         seed: f64,
     ) -> Result<Rc<MonteCarloResult>, ApiError> {
-        Ok(self.engine.montecarlo(&parse(text)?, runs, seed)?)
+        self.montecarlo_with_progress(text, runs, seed, &mut |_, _| true)
+    }
+
+    /// [`Pads::montecarlo`] with `progress(runs done, runs)` before the first run and after
+    /// each; returning `false` cancels.
+    pub fn montecarlo_with_progress(
+        &self,
+        text: &str,
+        runs: f64,
+        seed: f64,
+        progress: &mut dyn FnMut(u32, u32) -> bool,
+    ) -> Result<Rc<MonteCarloResult>, ApiError> {
+        Ok(self
+            .engine
+            .montecarlo_with_progress(&parse(text)?, runs, seed, progress)?)
     }
 
     /// Updates per run of the scenario's Monte-Carlo and the core's bounds on its size.

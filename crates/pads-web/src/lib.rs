@@ -301,20 +301,9 @@ impl Pads {
         let mut progress = progress_of(&on_progress);
         call(|| {
             let text = scenario_text(&scenario)?;
-            // Validate first, so that a wrong argument is reported before any progress.
-            self.inner.montecarlo_size(&text)?;
-            let cancelled = |done: f64| ApiError::Cancelled {
-                done: done as u32,
-                total: runs as u32,
-            };
-            if !progress(0, runs as u32) {
-                return Err(cancelled(0.0).into());
-            }
-            let r = self.inner.montecarlo(&text, runs, seed)?;
-            if !progress(runs as u32, runs as u32) {
-                return Err(cancelled(runs).into());
-            }
-            Ok(r)
+            Ok(self
+                .inner
+                .montecarlo_with_progress(&text, runs, seed, &mut progress)?)
         })
     }
 

@@ -398,7 +398,9 @@ fn montecarlo_equals_the_native_core() {
         .montecarlo(scenario.clone(), 50.0, 3.0, progress.as_ref().clone())
         .unwrap_or_else(|e| panic!("{e:?}"));
     assert_same("montecarlo", &to_json(&wasm), &native);
-    assert_eq!(*calls.borrow(), vec![(0.0, 50.0), (50.0, 50.0)]);
+    // Every run is reported (the worker thins them to one message per 50 ms).
+    let every_run: Vec<(f64, f64)> = (0..=50).map(|k| (k as f64, 50.0)).collect();
+    assert_eq!(*calls.borrow(), every_run);
     let svg = pads
         .montecarlo_chart_svg(scenario.clone(), 50.0, 3.0, WIDTH, HEIGHT)
         .unwrap();

@@ -292,6 +292,26 @@ fn normalised(scenario: &Scenario) -> String {
     serde_json::to_string(scenario).unwrap_or_default()
 }
 
+/// Runs a long analysis `run` with `progress`, recording the last report: the core's
+/// [`PadsError::Cancelled`] becomes [`EngineError::Cancelled`] with how far it got.
+fn reporting<T>(
+    progress: &mut dyn FnMut(u32, u32) -> bool,
+    run: impl FnOnce(&mut dyn FnMut(u32, u32) -> bool) -> Result<T, PadsError>,
+) -> Result<T, EngineError> {
+    let mut last = (0, 0);
+    run(&mut |done, total| {
+        last = (done, total);
+        progress(done, total)
+    })
+    .map_err(|e| match e {
+        PadsError::Cancelled => EngineError::Cancelled {
+            done: last.0,
+            total: last.1,
+        },
+        e => EngineError::Pads(e),
+    })
+}
+
 impl Engine {
     /// A new engine with an empty cache and no user catalog.
     pub fn new() -> Self {
@@ -421,6 +441,18 @@ impl Engine {
         runs: f64,
         seed: f64,
     ) -> Result<Rc<MonteCarloResult>, EngineError> {
+        self.montecarlo_with_progress(scenario, runs, seed, &mut |_, _| true)
+    }
+
+    /// [`Engine::montecarlo`] with `progress(runs done, runs)` before the first run and after
+    /// each ([`super::montecarlo_with_progress`]); returning `false` cancels (not cached).
+    pub fn montecarlo_with_progress(
+        &self,
+        scenario: &Scenario,
+        runs: f64,
+        seed: f64,
+        progress: &mut dyn FnMut(u32, u32) -> bool,
+    ) -> Result<Rc<MonteCarloResult>, EngineError> {
         let runs = montecarlo::RUNS
             .check(runs)
             .map_err(EngineError::Argument)? as usize;
@@ -431,7 +463,9 @@ impl Engine {
         let key = format!("montecarlo\0{}\0{runs}\0{seed}", normalised(scenario));
         self.cache.get_or_try(key, || {
             let a = self.analysis(scenario)?;
-            Ok(super::montecarlo(&a.resolved, &a.schedule(), &config)?)
+            reporting(progress, |p| {
+                super::montecarlo_with_progress(&a.resolved, &a.schedule(), &config, p)
+            })
         })
     }
 
@@ -454,23 +488,8 @@ impl Engine {
                 history_points,
                 ..Default::default()
             };
-            let mut last = (0, 0);
-            super::calibration_with_progress(
-                &a.resolved,
-                &config,
-                &a.schedule(),
-                &options,
-                &mut |done, total| {
-                    last = (done, total);
-                    progress(done, total)
-                },
-            )
-            .map_err(|e| match e {
-                PadsError::Cancelled => EngineError::Cancelled {
-                    done: last.0,
-                    total: last.1,
-                },
-                e => EngineError::Pads(e),
+            reporting(progress, |p| {
+                super::calibration_with_progress(&a.resolved, &config, &a.schedule(), &options, p)
             })
         })?;
         // The budget of the scenario runs the same filter (the default options; the history
@@ -844,5 +863,29 @@ mod tests {
         let r = e.sweep(&s, 3.0, &mut |_, _| true).unwrap();
         let again = e.sweep(&s, 3.0, &mut |_, _| panic!("cached")).unwrap();
         assert!(Rc::ptr_eq(&r, &again));
+    }
+
+    /// The Monte-Carlo reports every run (0, 1, …, runs of runs), a false return cancels with how
+    /// far it got (not cached), and the result is the plain run's.
+    #[test]
+    fn montecarlo_progress_per_run_and_cancel() {
+        let e = Engine::new();
+        let s = doc(r#"{"fidelity": "seed1974", "filter": {"duration_s": 3000}}"#);
+        let err = e
+            .montecarlo_with_progress(&s, 12.0, 4.0, &mut |done, _| done < 5)
+            .unwrap_err();
+        assert_eq!(err, EngineError::Cancelled { done: 5, total: 12 });
+        let mut calls = Vec::new();
+        let r = e
+            .montecarlo_with_progress(&s, 12.0, 4.0, &mut |d, t| {
+                calls.push((d, t));
+                true
+            })
+            .unwrap();
+        assert_eq!(calls, (0..=12).map(|k| (k, 12)).collect::<Vec<_>>());
+        let again = e.montecarlo(&s, 12.0, 4.0).unwrap();
+        assert!(Rc::ptr_eq(&r, &again), "the completed run is cached");
+        let plain = Engine::new().montecarlo(&s, 12.0, 4.0).unwrap();
+        assert_eq!(*r, *plain);
     }
 }

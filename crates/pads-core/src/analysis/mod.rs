@@ -464,7 +464,22 @@ pub fn montecarlo(
     schedule: &Schedule,
     config: &MonteCarloConfig,
 ) -> Result<MonteCarloResult, PadsError> {
-    montecarlo::run(&scenario.covariance_config(), schedule, config).map_err(in_document)
+    montecarlo_with_progress(scenario, schedule, config, &mut |_, _| true)
+}
+
+/// [`montecarlo`] with `progress(runs done, runs)` called before the first run and after each;
+/// returning false cancels ([`PadsError::Cancelled`]). The result is [`montecarlo`]'s.
+pub fn montecarlo_with_progress(
+    scenario: &ResolvedScenario,
+    schedule: &Schedule,
+    config: &MonteCarloConfig,
+    progress: &mut dyn FnMut(u32, u32) -> bool,
+) -> Result<MonteCarloResult, PadsError> {
+    // Runs ≤ montecarlo::RUNS' maximum: they fit in u32.
+    montecarlo::run_with_progress(&scenario.covariance_config(), schedule, config, |d, t| {
+        progress(d as u32, t as u32)
+    })
+    .map_err(in_document)
 }
 
 /// The calibration analysis of `scenario` with `config` (its `calibration` section, or the
