@@ -467,8 +467,8 @@ pub fn montecarlo(
     montecarlo_with_progress(scenario, schedule, config, &mut |_, _| true)
 }
 
-/// [`montecarlo`] with `progress(runs done, runs)` called before the first run and after each;
-/// returning false cancels ([`PadsError::Cancelled`]). The result is [`montecarlo`]'s.
+/// [`montecarlo()`] with `progress(runs done, runs)` called before the first run and after each;
+/// returning false cancels ([`PadsError::Cancelled`]). The result is [`montecarlo()`]'s.
 pub fn montecarlo_with_progress(
     scenario: &ResolvedScenario,
     schedule: &Schedule,
