@@ -10,8 +10,8 @@ mod io;
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
-/// PADS: star availability, covariance analysis and error budgets for a single-axis gimballed
-/// star tracker with strapdown gyros.
+/// PADS: star availability, covariance analysis, error budgets and trade studies for gimballed
+/// or fixed star trackers with strapdown gyros.
 #[derive(Parser)]
 #[command(name = "pads", version, about, long_about = None)]
 struct Cli {
