@@ -182,7 +182,7 @@ async function main() {
   initHistory(loadDocument);
   await submit();
   attachControls(submit);
-  attachStorage();
+  attachStorage(loadDocument);
   attachDrawer();
   whenChartsResize(redraw);
   section('encoder', 'encoder', async () => { const m = await import('./encoder.js'); m.initEncoder(encoderRules); return m; });

@@ -2,7 +2,10 @@
 // Keeping the user's work: the scenario document in the URL (#s=…, a shareable link) and in
 // localStorage together with the last valid document (whose results a reload shows first).
 // The URL is updated as soon as a revision is drawn, localStorage when the browser is idle
-// after it (at most 1 s later); both are flushed before the page is hidden or left.
+// after it (at most 1 s later); both are flushed before the page is hidden or left. A link
+// typed or pasted into the address bar (or reached with Back/Forward) is followed: its document
+// loads in place (an edit: undo returns to the one before); a link whose trade study or pins
+// differ from the page's loads the page anew. Leaving the page never overwrites such a link.
 
 import { engine, errorText } from './engine.js';
 import { state } from './state.js';
@@ -13,6 +16,9 @@ import { $ } from './tables.js';
 export const STORAGE_KEY = 'pads.scenario.v1';
 
 let storeHandle = 0;
+/** The link the page's state stands for (read at start-up, written by `save`, or followed); a
+ *  different one in the address bar is the user's, not yet followed. */
+let shownHash = '';
 
 /** Other parts of the link (`&name=text`, e.g. the trade study's `t`): name → its text now. */
 const linkParts = /** @type {Map<string, () => string | null>} */ (new Map());
@@ -37,7 +43,11 @@ export function save() {
     const text = get();
     if (text !== null) hash += `&${name}=${encodeURIComponent(text)}`;
   }
-  if (location.hash !== hash) history.replaceState(null, '', hash);
+  // A link the user put in the address bar, not yet followed, is theirs: not overwritten.
+  if (location.hash === shownHash) {
+    shownHash = hash;
+    if (location.hash !== hash) history.replaceState(null, '', hash);
+  }
   if (!storeHandle) {
     storeHandle = typeof requestIdleCallback === 'function'
       ? requestIdleCallback(store, { timeout: 1000 })
@@ -80,6 +90,7 @@ export async function restore() {
       stored = JSON.parse(text);
     }
   } catch (_) { stored = null; }
+  shownHash = location.hash;
   const m = location.hash.match(/^#s=([^&]*)/);
   if (m) {
     try {
@@ -96,8 +107,36 @@ export async function restore() {
   return { scenario: null, lastValid: null };
 }
 
-/** Flushes on leaving or hiding the page. */
-export function attachStorage() {
+/** Follows a link the user put in the address bar (see the top of this file).
+ * @param {(doc: Scenario) => void} load */
+async function followLink(load) {
+  const hash = location.hash;
+  // A trade study or pins of the link that are not the page's: the page loads anew (start-up
+  // reads every part of a link; parts absent from the link keep the page's).
+  if ([...linkParts].some(([name, get]) => linkPart(name) !== null && linkPart(name) !== get())) {
+    location.reload();
+    return;
+  }
+  const m = hash.match(/^#s=([^&]*)/);
+  try {
+    const doc = m ? await parseDocument(decodeURIComponent(m[1])) : null;
+    if (location.hash !== hash) return; // a newer link is being followed
+    shownHash = hash;
+    $('import-error').textContent = '';
+    if (doc && JSON.stringify(doc) !== JSON.stringify(state.scenario)) load(doc);
+  } catch (e) {
+    if (location.hash !== hash) return;
+    shownHash = hash;
+    $('import-error').textContent = `The scenario in the link cannot be read (${errorText(e)}); keeping the scenario on screen.`;
+  }
+}
+
+/** Follows links put in the address bar; flushes on leaving or hiding the page.
+ * @param {(doc: Scenario) => void} load loads a document (an edit) */
+export function attachStorage(load) {
+  window.addEventListener('hashchange', () => {
+    if (location.hash !== shownHash) followLink(load);
+  });
   window.addEventListener('pagehide', () => { save(); flushStore(); });
   document.addEventListener('visibilitychange', () => {
     if (document.visibilityState === 'hidden') flushStore();

@@ -542,6 +542,47 @@ function randomScenario(rand, rules, gyroPresets) {
   return doc;
 }
 
+test('a link put in the address bar is followed in place; Back, undo, a bad link, leaving at once', async () => {
+  const errors = consoleErrors.length;
+  const a = { name: 'A', tracker: { mag_limit: 3.0 } };
+  const b = { name: 'B', tracker: { mag_limit: 4.0 } };
+  const link = (d) => `#s=${encodeURIComponent(JSON.stringify(d))}`;
+  const now = () => page.evaluate(() => ({
+    scenario: window.padsState.scenario,
+    drawn: window.padsState.renderedRevision === window.padsState.revision,
+    link: decodeURIComponent(location.hash),
+  }));
+  const until = async (want, what) => {
+    await page.waitForFunction((w) => JSON.stringify(window.padsState.scenario) === w
+      && window.padsState.renderedRevision === window.padsState.revision, JSON.stringify(want), { timeout: 60_000 })
+      .catch(async (e) => assert.fail(`${what}: ${e.message}; the page: ${JSON.stringify(await now())}`));
+  };
+  await open(link(a));
+  // Typed or pasted (a same-document navigation: no reload): the page loads the document, draws
+  // it (the CLI's count) and the link is the document's.
+  await page.evaluate((h) => { location.hash = h; }, link(b));
+  await until(b, 'the pasted link');
+  assert.equal(await page.textContent('#sighting-count'), String(cli(['availability'], b).sightings.length));
+  // (the page's trade study joins the link: a link without one keeps the page's)
+  assert.equal((await now()).link.split('&')[0], decodeURIComponent(link(b)));
+  // Back: the document before; undo after that returns to B (following a link is an edit).
+  await page.goBack();
+  await until(a, 'Back');
+  await page.click('#undo');
+  await until(b, 'undo');
+  // An unreadable link: said in words; the scenario on screen stays.
+  await page.evaluate(() => { location.hash = '#s=%7B%22name%22%3A'; });
+  await page.waitForFunction(() => document.getElementById('import-error').textContent !== '');
+  assert.match(await page.textContent('#import-error'), /^The scenario in the link cannot be read \(.+\); keeping the scenario on screen\.$/);
+  assert.deepEqual((await now()).scenario, b);
+  // A link typed and the page reloaded at once (before it is followed): the reload opens the link.
+  await page.evaluate((h) => { location.hash = h; }, link(a));
+  await page.reload();
+  await page.waitForSelector('body[data-ready="true"]', { timeout: 60_000 });
+  await until(a, 'the link after an immediate reload');
+  assert.deepEqual(consoleErrors.slice(errors), [], 'no console errors, no foreign requests');
+});
+
 test('random valid scenarios round-trip exactly through the link, localStorage and export/import', async () => {
   const errors = consoleErrors.length;
   await open();

@@ -106,7 +106,9 @@ after(async () => {
 
 test('1974 mode: the report\'s inputs listed, the one-click reproduces Table 3-1, undo', async () => {
   const doc = { fidelity: 'seed1974', catalog: 'hipparcos', orbit: { preset: 'geo' }, epoch_utc: '2026-06-01T00:00:00Z' };
+  // The link put in the address bar: followed in place, then kept through a reload.
   await page.evaluate((d) => { location.hash = `#s=${encodeURIComponent(JSON.stringify(d))}`; }, doc);
+  await until((d) => JSON.stringify(window.padsState.scenario) === d, JSON.stringify(doc), 'the link followed');
   await page.reload();
   await page.waitForSelector('body[data-ready="true"]', { timeout: 90_000 });
   // Every section loaded (they load with their card otherwise: www/lazy.js).
