@@ -20,7 +20,10 @@ serve: wasm
 wasm:
 	bash scripts/build-wasm.sh
 
-test: fmt-check clippy doc-check test-native catalog-check package-check fuzz-smoke test-wasm typecheck test-e2e test-python test-npm
+# Every step in order, each timed (scripts/test-all.sh prints the seconds per step).
+TEST_STEPS := fmt-check clippy doc-check test-native catalog-check package-check fuzz-smoke test-wasm typecheck test-e2e test-python test-npm
+test:
+	bash scripts/test-all.sh $(TEST_STEPS)
 
 fmt-check:
 	cargo fmt --all -- --check
