@@ -34,7 +34,7 @@ let serverStart = '';
 
 /** Runs the native CLI on a scenario document and returns its JSON output. */
 function cli(args, scenario) {
-  const out = execFileSync('cargo', ['run', '-q', '-p', 'pads-cli', '--', ...args], {
+  const out = execFileSync(path.join(ROOT, 'target', 'debug', 'pads'), args, {
     cwd: ROOT,
     input: scenario === undefined ? '' : JSON.stringify(scenario),
     encoding: 'utf8',

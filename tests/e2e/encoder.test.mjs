@@ -12,18 +12,13 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { spawn, execFileSync, spawnSync } from 'node:child_process';
+import { execFileSync, spawnSync } from 'node:child_process';
 import { mkdtempSync, mkdirSync, readFileSync, writeFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
+import { CHROMIUM, OUT, PADS, ROOT, startServer } from './lib.mjs';
 
-const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
-const OUT = path.join(ROOT, 'target', 'e2e');
-const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
-// The debug CLI scripts/test-e2e.sh has built (same numbers as release, no second build).
-const PADS = path.join(ROOT, 'target', 'debug', 'pads');
 
 let server;
 let baseUrl;
@@ -44,26 +39,6 @@ function encoderCliError(doc) {
   const r = spawnSync(PADS, ['encoder'], { cwd: ROOT, input: JSON.stringify(doc), encoding: 'utf8' });
   assert.equal(r.status, 2, `pads encoder refuses ${JSON.stringify(doc)}`);
   return JSON.parse(r.stderr);
-}
-
-function startServer() {
-  return new Promise((resolve, reject) => {
-    const p = spawn('python3', [path.join(ROOT, 'scripts', 'serve.py'), '--port', '0'], {
-      stdio: ['ignore', 'ignore', 'pipe'],
-    });
-    let buf = '';
-    const onData = (d) => {
-      buf += d.toString();
-      const m = buf.match(/http:\/\/127\.0\.0\.1:(\d+)\//);
-      if (m) {
-        p.stderr.off('data', onData);
-        p.stderr.resume();
-        resolve({ proc: p, url: `http://127.0.0.1:${m[1]}/` });
-      }
-    };
-    p.stderr.on('data', onData);
-    p.on('exit', (code) => reject(new Error(`serve.py exited (${code}): ${buf}`)));
-  });
 }
 
 const runs = async () => Number(await page.getAttribute('#encoder', 'data-runs') || '0');

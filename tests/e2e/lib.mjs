@@ -9,10 +9,12 @@ import { chromium } from 'playwright-core';
 export const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
 export const OUT = path.join(ROOT, 'target', 'e2e');
 export const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+/** The CLI's debug build (scripts/test-e2e.sh builds it): faster than `cargo run` per call. */
+export const PADS = path.join(ROOT, 'target', 'debug', 'pads');
 
 /** `pads ARGS` with `scenario` on standard input; its JSON output. */
 export function cli(args, scenario) {
-  const out = execFileSync('cargo', ['run', '-q', '-p', 'pads-cli', '--', ...args], {
+  const out = execFileSync(PADS, args, {
     cwd: ROOT,
     input: scenario === undefined ? '' : JSON.stringify(scenario),
     encoding: 'utf8',
@@ -68,4 +70,16 @@ export async function open(page, url) {
 /** Waits until every view of the current revision is drawn. */
 export function drawn(page) {
   return page.waitForFunction(() => window.padsState.renderedRevision >= window.padsState.revision, null, { timeout: 90_000 });
+}
+
+/** Polls `f(arg)` in `page` every 100 ms until it returns a truthy value; that value (an error
+ *  naming `what` after `timeoutMs`). */
+export async function pollUntil(page, f, arg, what, timeoutMs = 60_000) {
+  const t0 = Date.now();
+  for (;;) {
+    const v = await page.evaluate(f, arg);
+    if (v) return v;
+    if (Date.now() - t0 > timeoutMs) throw new Error(`timed out waiting for ${what}`);
+    await new Promise((r) => setTimeout(r, 100));
+  }
 }

@@ -13,16 +13,12 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { spawn } from 'node:child_process';
 import { mkdtempSync, mkdirSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
+import { CHROMIUM, OUT, pollUntil, startServer } from './lib.mjs';
 
-const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
-const OUT = path.join(ROOT, 'target', 'e2e');
-const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
 /** The first overlay colour (pads-charts overlay::OVERLAY_COLOURS[0]). */
 const OVERLAY = '#606060';
 
@@ -33,36 +29,8 @@ let context;
 let page;
 const consoleErrors = [];
 
-function startServer() {
-  return new Promise((resolve, reject) => {
-    const p = spawn('python3', [path.join(ROOT, 'scripts', 'serve.py'), '--port', '0'], {
-      stdio: ['ignore', 'ignore', 'pipe'],
-    });
-    let buf = '';
-    const onData = (d) => {
-      buf += d.toString();
-      const m = buf.match(/http:\/\/127\.0\.0\.1:(\d+)\//);
-      if (m) {
-        p.stderr.off('data', onData);
-        p.stderr.resume();
-        resolve({ proc: p, url: `http://127.0.0.1:${m[1]}/` });
-      }
-    };
-    p.stderr.on('data', onData);
-    p.on('exit', (code) => reject(new Error(`serve.py exited (${code}): ${buf}`)));
-  });
-}
-
-/** Polls `f` in the page (async allowed) until it returns a truthy value; that value. */
-async function until(f, arg, what, timeoutMs = 60_000) {
-  const t0 = Date.now();
-  for (;;) {
-    const v = await page.evaluate(f, arg);
-    if (v) return v;
-    if (Date.now() - t0 > timeoutMs) throw new Error(`timed out waiting for ${what}`);
-    await new Promise((r) => setTimeout(r, 100));
-  }
-}
+/** Polls `f` in the page until it returns a truthy value; that value. */
+const until = (f, arg, what, timeoutMs = 60_000) => pollUntil(page, f, arg, what, timeoutMs);
 
 async function ready(p = page) {
   await p.waitForSelector('body[data-ready="true"]', { timeout: 90_000 });

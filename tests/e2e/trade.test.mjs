@@ -24,16 +24,12 @@
 
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { spawn } from 'node:child_process';
 import { mkdtempSync, mkdirSync, readFileSync, writeFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
+import { CHROMIUM, OUT, startServer } from './lib.mjs';
 
-const ROOT = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
-const OUT = path.join(ROOT, 'target', 'e2e');
-const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
 const ARGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
   '--disable-component-update', '--disable-sync', '--no-first-run', '--disable-quic'];
 
@@ -43,26 +39,6 @@ const dirs = [];
 let context;
 let page;
 const consoleErrors = [];
-
-function startServer() {
-  return new Promise((resolve, reject) => {
-    const p = spawn('python3', [path.join(ROOT, 'scripts', 'serve.py'), '--port', '0'], {
-      stdio: ['ignore', 'ignore', 'pipe'],
-    });
-    let buf = '';
-    const onData = (d) => {
-      buf += d.toString();
-      const m = buf.match(/http:\/\/127\.0\.0\.1:(\d+)\//);
-      if (m) {
-        p.stderr.off('data', onData);
-        p.stderr.resume();
-        resolve({ proc: p, url: `http://127.0.0.1:${m[1]}/` });
-      }
-    };
-    p.stderr.on('data', onData);
-    p.on('exit', (code) => reject(new Error(`serve.py exited (${code}): ${buf}`)));
-  });
-}
 
 async function browserContext() {
   const dir = mkdtempSync(path.join(tmpdir(), 'pads-e2e-trade-'));
