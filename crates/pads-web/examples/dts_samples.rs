@@ -1,7 +1,10 @@
 //! Real API results as a TypeScript module whose constants are typed with the generated
 //! declarations (`const x: P.AvailabilityResult = {…};`), for `scripts/typecheck.sh`: tsc
 //! --strict then checks every result against its declared type — a missing field, an extra one,
-//! a `null` where a number is declared, a wrong tuple length or enum name fails the check.
+//! a `null` where a number is declared, a wrong tuple length or enum name fails the check. The
+//! samples reach every optional part (each tracker kind and noise model, readouts of every
+//! chart, a star with sightings, a head outage): a field the API adds and the declarations
+//! lack fails as an excess property.
 //! `cargo run -p pads-web --example dts_samples > samples.ts`.
 
 use pads_web::api::{self, Pads};
@@ -24,13 +27,25 @@ fn main() -> Result<(), api::ApiError> {
     let e = Pads::new();
     // Short runs: every field is there at any size.
     let doc = r#"{"catalog": "seed1974", "epoch_utc": "2026-03-20T00:00:00Z",
-        "filter": {"duration_s": 20000}, "tracker": {"cross_scan_fov_deg": 1}}"#;
+        "filter": {"duration_s": 20000}, "tracker": {"cross_scan_fov_deg": 1, "heads": [{}]}}"#;
     let kinds = r#"{"tracker": {"kind": "two_axis", "encoder": "both_fixes",
         "cross_scan_fov_deg": 1, "measurements_per_pass": 3, "pass_interval_s": 10,
         "two_axis": {"selection": "brightest"}, "heads": [{"boresight_body": [0, 0, -1]}]},
         "epoch_utc": "2026-03-20T00:00:00Z", "calibration": {}, "filter": {"duration_s": 20000}}"#;
     sample(o, "P.Scenario", &api::default_scenario());
     sample(o, "P.Scenario", &api::parse(kinds)?);
+    // Every optional part of a document: budget rows, each gyro noise model, head limits.
+    let full = r#"{"budget": {"goal_arcsec": 3.6, "rows": [{"group": "computation", "name": "x",
+        "sigma_arcsec": 1, "from_covariance": "tracker_noise", "report_arcsec": 1, "note": "n"}]},
+        "gyro": {"preset": "stim300", "angle_white_noise_arcsec": 0.1, "quantization_arcsec": 0.1},
+        "tracker": {"heads": [{"boresight_body": [0, 0, -1], "fov_deg": 10, "mag_limit": 5,
+            "min_stars": 2, "nea_cross_arcsec": 1, "nea_roll_arcsec": 5, "update_period_s": 5,
+            "sun_exclusion_deg": 30, "earth_margin_deg": 5, "moon_exclusion_deg": 10}]}}"#;
+    sample(o, "P.Scenario", &api::parse(full)?);
+    let arw = r#"{"gyro": {"arw_deg_per_sqrt_h": 0.01, "rrw_deg_per_h3_2": 0.001}}"#;
+    sample(o, "P.Scenario", &api::parse(arw)?);
+    let bias = r#"{"gyro": {"bias_stability_deg_per_h": 0.01}}"#;
+    sample(o, "P.Scenario", &api::parse(bias)?);
     sample(o, "P.Validation", &api::validate(kinds));
     sample(
         o,
@@ -44,6 +59,11 @@ fn main() -> Result<(), api::ApiError> {
     sample(o, "P.InputLimits", &api::input_limits());
     let a = e.analysis(doc)?;
     sample(o, "P.AvailabilityResult", &a.availability);
+    sample(o, "P.KindAvailability", &e.kind_availability(doc)?);
+    sample(o, "P.KindAvailability", &e.kind_availability(kinds)?);
+    let fixed_doc =
+        r#"{"tracker": {"kind": "fixed_head", "heads": [{}, {"boresight_body": [0, 1, 0]}]}}"#;
+    sample(o, "P.KindAvailability", &e.kind_availability(fixed_doc)?);
     sample(o, "P.CovarianceResult", &*e.covariance(doc)?);
     sample(o, "P.BudgetResult", &*e.budget(doc)?);
     sample(o, "P.FidelitySummary[]", &e.fidelity_comparison(doc)?);
@@ -54,6 +74,11 @@ fn main() -> Result<(), api::ApiError> {
     sample(o, "P.CompareResult", &*e.compare_trackers(doc)?);
     let enc = r#"{"readings": 200, "phase_sweep_points": 2, "readings_per_phase": 20}"#;
     sample(o, "P.EncoderResult", &*e.encoder(enc)?);
+    let enc_doc = r#"{"counter": {"quantized": true, "clock_hz": 2.8e6},
+        "noise": {"quiet_amplifier_factor": 5}, "static_errors": {"curve_points": 3}}"#;
+    let enc_doc =
+        pads_core::encoder::EncoderInput::from_json(enc_doc).expect("a valid encoder input");
+    sample(o, "P.EncoderInput", &enc_doc);
     sample(o, "P.PointAnalysis", &e.summary(doc)?);
     sample(o, "P.DiffResult", &e.diff("", doc)?);
     // A trade study with a valid and an invalid point, and the chart's readouts of both.
@@ -82,6 +107,30 @@ fn main() -> Result<(), api::ApiError> {
             sample(o, "P.ChartReadout", &e.pick_chart(name, doc, view, x, y)?);
         }
     }
+    // A sighted star's marker on the sky (a star readout with its sightings) and a head's
+    // Earth outage on the heads chart.
+    let sky = e.chart("sky", doc, view)?;
+    let (lon, lat) = {
+        let a = e.analysis(doc)?;
+        let star = &a.availability.sightings[0].star;
+        let k = (0..a.prepared.catalog.stars.len())
+            .find(|&k| a.prepared.star_index[k] == star.catalog_index)
+            .expect("the sighted star is in the catalog");
+        pads_charts::sky::orbit_frame(&a.resolved.orbit).lon_lat(&a.prepared.unit(k))
+    };
+    let (x, y) = sky.layout.panels[0].to_px(lon, lat);
+    let r = e.pick_chart("sky", doc, view, x, y)?;
+    assert!(serde_json::to_value(&r).expect("a readout")["star"]["sightings"].is_array());
+    sample(o, "P.ChartReadout", &r);
+    let down = r#"{"tracker": {"heads": [{"boresight_body": [0, 0, 1]}]}}"#;
+    let heads = e.chart("heads", down, view)?;
+    let (x, y) = heads.layout.panels[0].to_px(180.0, 0.5);
+    let r = e.pick_chart("heads", down, view, x, y)?;
+    assert_eq!(
+        serde_json::to_value(&r).expect("a readout")["outage"]["cause"],
+        "earth"
+    );
+    sample(o, "P.ChartReadout", &r);
     let cal = r#"{"filter": {"duration_s": 20000}, "calibration": {"maneuvers":
         [{"start_s": 3000, "axis": "roll", "rate_deg_per_s": 1, "turns": 1}]}}"#;
     sample(o, "P.CalibrationResult", &e.calibration(cal, 20.0)?);

@@ -1,12 +1,13 @@
 //! The TypeScript declarations of the API's shapes (`src/pads.d.ts`), generated from the Rust
 //! types with ts-rs: every type the API returns or takes, and every type they contain, from its
-//! `#[derive(TS)]` (the `ts` features of pads-core and pads-charts, `cfg(test)` here). Doc
+//! `#[derive(TS)]` (the `ts` features of pads-core and pads-charts; native `cfg(test)` here). Doc
 //! comments become JSDoc; serde's renames, tags and skipped fields are followed.
 //!
 //! `src/pads.d.ts` is checked in (the page's module embeds it without running ts-rs); the test
 //! below fails when it differs from a fresh generation. Regenerate with
 //! `PADS_UPDATE_DTS=1 cargo test -p pads-web --lib dts`. The few shapes that are not Rust types
-//! (the thrown `PadsError`, the page's older names) are in `src/pads-glue.d.ts`, written by hand.
+//! (the thrown `PadsError`) are in `src/pads-error.d.ts`, written by hand. That the declarations
+//! fit real results is checked by tsc (`examples/dts_samples.rs`, `scripts/typecheck.sh`).
 
 use std::any::TypeId;
 use std::collections::{BTreeMap, HashSet};
@@ -104,6 +105,7 @@ fn generate() -> String {
     c.visit::<crate::presets::Preset>();
     c.visit::<pads_core::gyro::GyroPresetInfo>();
     c.visit::<AvailabilityResult>();
+    c.visit::<pads_core::analysis::KindAvailability>();
     c.visit::<pads_core::analysis::FidelitySummary>();
     c.visit::<CovarianceResult>();
     c.visit::<BudgetResult>();
@@ -162,4 +164,28 @@ fn dts_is_generated_from_the_rust_types() {
         "src/pads.d.ts differs from the declarations of the Rust types: regenerate it with \
          PADS_UPDATE_DTS=1 cargo test -p pads-web --lib dts (and review the diff)"
     );
+}
+
+/// The declared input of the chart overlays, `PinnedDesign {label, scenario}`, is exactly what
+/// the API reads (it refuses unknown fields): a pin written with the declared names parses, one
+/// with another field name is refused naming `pins`.
+#[test]
+fn pinned_design_declaration_matches_the_api() {
+    let dts = include_str!("pads.d.ts");
+    let start = dts
+        .find("export type PinnedDesign = {")
+        .expect("PinnedDesign declared");
+    let body = &dts[start..start + dts[start..].find("\n}").unwrap()];
+    // Its fields: the lines at the first level of nesting, outside the doc comments.
+    let fields: Vec<&str> = body
+        .lines()
+        .skip(1)
+        .filter(|l| l.starts_with("  ") && !l.trim_start().starts_with(['/', '*']))
+        .filter_map(|l| l.trim().split_once(':').map(|(k, _)| k))
+        .collect();
+    assert_eq!(fields, ["label", "scenario"]);
+    let pins = crate::api::parse_pins(r#"[{"label": "A", "scenario": {}}]"#).unwrap();
+    assert_eq!(pins[0].label, "A");
+    let e = crate::api::parse_pins(r#"[{"name": "A", "scenario": {}}]"#).unwrap_err();
+    assert_eq!(e.field_errors()[0].field, "pins");
 }
