@@ -47,6 +47,11 @@ cargo run -q -p pads-web --example native_pick -- crates/pads-web/tests/scenario
 "$pads" availability --scenario crates/pads-web/tests/user-catalog/scenario.json \
   --catalog-csv crates/pads-web/tests/user-catalog/stars.csv > "$ref/user-catalog.availability.json"
 
+# The availability of each tracker kind (Pads.kindAvailability).
+for f in crates/pads-web/tests/kinds/*.json; do
+  "$pads" availability --scenario "$f" > "$ref/kind-$(basename "$f" .json).availability.json"
+done
+
 # A trade study (tests/trade/study.json): its points and its chart.
 study=crates/pads-web/tests/trade/study.json
 "$pads" trade --definition "$study" --format json > "$ref/trade.json"
@@ -56,6 +61,7 @@ export PADS_NATIVE_REFERENCE_DIR="$ref"
 export CARGO_TARGET_WASM32_UNKNOWN_UNKNOWN_RUNNER=wasm-bindgen-test-runner
 export CHROMEDRIVER=/usr/bin/chromedriver
 export WASM_BINDGEN_TEST_TIMEOUT=120
-# The wasm profile: shares the build with `make wasm`, and runs at the page's speed.
-"${WASM_CARGO[@]}" test --profile wasm -p pads-web --target "$WASM_TARGET" \
-  --target-dir "$WASM_TARGET_DIR" "${WASM_BUILD_STD[@]}" --tests
+# The page's optimisation without its LTO (profile wasm-test, Cargo.toml); the three browser
+# suites only (the library's unit tests are native).
+"${WASM_CARGO[@]}" test --profile wasm-test -p pads-web --target "$WASM_TARGET" \
+  --target-dir "$WASM_TARGET_DIR" "${WASM_BUILD_STD[@]}" --test web --test worker --test encoder

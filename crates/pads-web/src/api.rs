@@ -10,7 +10,8 @@
 use pads_charts::{ChartError, ChartSize};
 use pads_core::analysis::trade::{TradeChunk, TradeFieldInfo, TradePlan, TradeRange, TradeStudy};
 use pads_core::analysis::{
-    Analysis, Engine, EngineError, FidelitySummary, MAX_USER_CATALOG_BYTES, MonteCarloSize,
+    Analysis, Engine, EngineError, FidelitySummary, KindAvailability, MAX_USER_CATALOG_BYTES,
+    MonteCarloSize,
 };
 use pads_core::budget::BudgetResult;
 use pads_core::catalog::CatalogInfo;
@@ -23,6 +24,7 @@ use pads_core::rules::FieldRule;
 use pads_core::scenario::trade::TradeDefinition;
 use pads_core::scenario::{ResolvedScenario, Scenario};
 use pads_core::sweep::SweepResult;
+use pads_core::tracker::kinds::TrackerKind;
 use serde::Serialize;
 use std::rc::Rc;
 
@@ -118,7 +120,7 @@ pub const MAX_JSON_DEPTH: usize = 32;
 
 /// The input limits, as the page shows and applies them before reading a file.
 #[derive(Debug, Clone, Copy, Serialize)]
-#[cfg_attr(test, derive(ts_rs::TS))]
+#[cfg_attr(all(test, not(target_arch = "wasm32")), derive(ts_rs::TS))]
 pub struct InputLimits {
     /// [`MAX_SCENARIO_FILE_BYTES`].
     pub scenario_bytes: usize,
@@ -193,7 +195,7 @@ pub fn check_scenario_text(text: &str) -> Result<(), ApiError> {
 
 /// The outcome of `validate`: never an error, the errors are the data.
 #[derive(Debug, Clone, Serialize)]
-#[cfg_attr(test, derive(ts_rs::TS))]
+#[cfg_attr(all(test, not(target_arch = "wasm32")), derive(ts_rs::TS))]
 pub struct Validation {
     /// Whether the scenario is valid.
     pub valid: bool,
@@ -205,7 +207,7 @@ pub struct Validation {
 
 /// One field rule, as the page shows it next to its control.
 #[derive(Debug, Clone, Serialize)]
-#[cfg_attr(test, derive(ts_rs::TS))]
+#[cfg_attr(all(test, not(target_arch = "wasm32")), derive(ts_rs::TS))]
 pub struct RuleDoc {
     /// The rule (field, unit, bounds, default, description).
     #[serde(flatten)]
@@ -327,6 +329,20 @@ impl Pads {
     /// The analysis of a scenario (cached: the same normalised scenario is analysed once).
     pub fn analysis(&self, text: &str) -> Result<Rc<Analysis>, ApiError> {
         Ok(self.engine.analysis(&parse(text)?)?)
+    }
+
+    /// The availability of the scenario's tracker kind, as `pads availability` and the Python
+    /// package print it: the single gimbal's sightings and gaps (the cached analysis), each
+    /// fixed head's availability and outages, or the two-axis tracker's candidate stars at each
+    /// update time.
+    pub fn kind_availability(&self, text: &str) -> Result<KindAvailability, ApiError> {
+        let a = self.analysis(text)?;
+        Ok(match a.resolved.tracker_kinds.kind {
+            TrackerKind::SingleGimbal => {
+                KindAvailability::SingleGimbal(Box::new(a.availability.clone()))
+            }
+            _ => pads_core::analysis::kind_availability(&a.resolved, &a.prepared),
+        })
     }
 
     /// The covariance run over the scenario's duration, with the dense σ(t) history.
@@ -653,14 +669,14 @@ pub const MAX_PIN_LABEL_CHARS: usize = 80;
 
 /// A pinned design: its label (legend text) and its scenario document.
 #[derive(Debug, Clone, serde::Deserialize)]
-#[cfg_attr(test, derive(ts_rs::TS))]
-#[cfg_attr(test, ts(optional_fields))]
+#[cfg_attr(all(test, not(target_arch = "wasm32")), derive(ts_rs::TS))]
+#[cfg_attr(all(test, not(target_arch = "wasm32")), ts(optional_fields))]
 #[serde(deny_unknown_fields)]
 pub struct PinnedDesign {
     /// The label drawn in the chart's legend.
     pub label: String,
     /// The design's scenario document.
-    #[cfg_attr(test, ts(type = "Scenario"))]
+    #[cfg_attr(all(test, not(target_arch = "wasm32")), ts(type = "Scenario"))]
     pub scenario: serde_json::Value,
 }
 

@@ -235,6 +235,21 @@ impl Pads {
         })
     }
 
+    /// The availability of the scenario's tracker kind, as `pads availability` prints it: the
+    /// single gimbal's sightings, each fixed head's availability and outages, or the two-axis
+    /// tracker's candidate stars at each update time.
+    #[wasm_bindgen(js_name = kindAvailability, unchecked_return_type = "KindAvailability")]
+    pub fn kind_availability(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Scenario | string")] scenario: JsValue,
+    ) -> Result<JsValue, JsValue> {
+        call(|| {
+            Ok(Box::new(
+                self.inner.kind_availability(&scenario_text(&scenario)?)?,
+            ))
+        })
+    }
+
     /// The scenario's availability in 1974 mode and in the corrected analysis.
     #[wasm_bindgen(js_name = fidelityComparison, unchecked_return_type = "FidelitySummary[]")]
     pub fn fidelity_comparison(

@@ -580,6 +580,32 @@ export type CalibrationSample = {
 };
 
 /**
+ * A star a two-axis tracker could measure at an update time.
+ */
+export type Candidate = {
+  /**
+   * Entry in the prepared catalog.
+   */
+  entry: number,
+  /**
+   * LOS in the orbit frame r.
+   */
+  los_r: [number, number, number],
+  /**
+   * Inner gimbal angle ε, degrees.
+   */
+  inner_deg: number,
+  /**
+   * Outer gimbal angle γ, degrees.
+   */
+  outer_deg: number,
+  /**
+   * Magnitude.
+   */
+  mag: number,
+};
+
+/**
  * Summary of a catalog for result documents.
  */
 export type CatalogInfo = {
@@ -1692,6 +1718,28 @@ export type FixedAngle = {
 };
 
 /**
+ * Availability of all heads.
+ */
+export type FixedHeadAvailability = {
+  /**
+   * Orbit period, s.
+   */
+  orbit_period_s: number,
+  /**
+   * Per head.
+   */
+  heads: Array<HeadAvailability>,
+  /**
+   * Fraction of the orbit with at least one head available.
+   */
+  any_available_fraction: number,
+  /**
+   * Longest interval with no head available, s.
+   */
+  max_combined_outage_s: number,
+};
+
+/**
  * A histogram bin under the cursor.
  */
 export type GapBin = {
@@ -2053,6 +2101,44 @@ export type HardwareTotals = {
 };
 
 /**
+ * One head's availability over an orbit.
+ */
+export type HeadAvailability = {
+  /**
+   * Index of the head.
+   */
+  head: number,
+  /**
+   * Fraction of the orbit with an attitude.
+   */
+  available_fraction: number,
+  /**
+   * Time-averaged number of stars (within the magnitude limit) in the field.
+   */
+  mean_stars_in_fov: number,
+  /**
+   * Fewest stars in the field anywhere on the orbit.
+   */
+  min_stars_in_fov: number,
+  /**
+   * Outages, in orbit order (one through the ascending node is split in two).
+   */
+  outages: Array<HeadOutage>,
+  /**
+   * Outage time by cause over the orbit, s.
+   */
+  outage_by_cause: HeadOutageTimes,
+  /**
+   * Longest outage, s (an outage through the node counts as one).
+   */
+  max_outage_s: number,
+  /**
+   * Update times over one orbit, s from the ascending node.
+   */
+  update_times_s: Array<number>,
+};
+
+/**
  * One body-fixed tracker head (validated).
  */
 export type HeadConfig = {
@@ -2308,6 +2394,13 @@ export type JointFigures = {
    */
   max_combined_outage_s: number,
 };
+
+/**
+ * The availability of a scenario's tracker kind over one orbit, as `pads availability`
+ * prints it: the single gimbal's sightings and gaps, each fixed head's availability and
+ * outages, or the two-axis tracker's candidate stars at each update time.
+ */
+export type KindAvailability = AvailabilityResult | FixedHeadAvailability | Array<UpdateSlot>;
 
 /**
  * One tracker kind's figures.
@@ -4820,6 +4913,20 @@ export type UpdateRecord = {
    * 1σ gyro-bias error just after the update, °/h.
    */
   post_bias_sigma_deg_per_h: [number, number, number],
+};
+
+/**
+ * The candidates at one update time.
+ */
+export type UpdateSlot = {
+  /**
+   * Time from the ascending node, s.
+   */
+  t_s: number,
+  /**
+   * Candidates, brightest first.
+   */
+  candidates: Array<Candidate>,
 };
 
 /**

@@ -153,6 +153,42 @@ fn availability_equals_the_native_core() {
     }
 }
 
+/// `kindAvailability` is `pads availability` for every tracker kind: the single gimbal's result
+/// (as `availability`), each fixed head's availability and outages, the two-axis update slots.
+#[wasm_bindgen_test]
+fn kind_availability_equals_the_cli() {
+    let pads = pads_web::Pads::new();
+    let (name, scenario, native, _, _) = SCENARIOS[0];
+    let mut wasm = to_json(&pads.kind_availability(scenario_object(scenario)).unwrap());
+    let mut native: Value = serde_json::from_str(native).unwrap();
+    check_largest_gap(name, &mut wasm, &mut native);
+    assert_same(name, &wasm, &native);
+    let kinds = [
+        (
+            "fixed-head",
+            include_str!("kinds/fixed-head.json"),
+            reference!("kind-fixed-head.availability.json"),
+        ),
+        (
+            "two-axis",
+            include_str!("kinds/two-axis.json"),
+            reference!("kind-two-axis.availability.json"),
+        ),
+    ];
+    for (name, scenario, native) in kinds {
+        let wasm = pads
+            .kind_availability(JsValue::from_str(scenario))
+            .unwrap_or_else(|e| panic!("{name}: {e:?}"));
+        let native: Value = serde_json::from_str(native).expect("native reference parses");
+        assert!(
+            native.get("sightings").is_none(),
+            "{name}: the kind's own result, not the single gimbal's"
+        );
+        assert_ne!(native.to_string().len(), 2, "{name}: an empty reference");
+        assert_same(name, &to_json(&wasm), &native);
+    }
+}
+
 /// The 24 h covariance run (per-update σ, dense history, performance measures, final bias σ).
 #[wasm_bindgen_test]
 fn covariance_equals_the_native_core() {
