@@ -59,9 +59,9 @@ catalog-check:
 package-check:
 	bash scripts/package-check.sh
 
-# Bounded fuzzing of the scenario and catalog parsers (≤ 2 min); fuzz-long for a local run.
+# Bounded fuzzing of the scenario and catalog parsers (30 s each); fuzz-long for a local run.
 fuzz-smoke:
-	scripts/fuzz.sh 45
+	scripts/fuzz.sh 30
 
 fuzz-long:
 	scripts/fuzz.sh 1800

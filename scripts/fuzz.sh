@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Bounded fuzzing of the input parsers and analyses (cargo-fuzz / libFuzzer, nightly toolchain).
-#   scripts/fuzz.sh [SECONDS_PER_TARGET]   (default 45; `make test` uses the default)
+#   scripts/fuzz.sh [SECONDS_PER_TARGET]   (default 45; `make test` runs 30)
+# Without a sanitizer (`-s none`): the code under test is safe Rust, so AddressSanitizer finds
+# nothing libFuzzer's panic and timeout detection does not; the build is shorter and each
+# second runs about twice the inputs.
 # Installs cargo-fuzz if missing. Prints the executions run per target; a crash fails the run
 # and leaves the input in fuzz/artifacts/<target>/: fix it, add a regression test, and keep the
 # input in fuzz/regressions/<target>/ (replayed by every run).
@@ -16,13 +19,13 @@ if ! cargo fuzz --version 2>/dev/null | grep -q "$CARGO_FUZZ_VERSION"; then
   cargo install cargo-fuzz --version "$CARGO_FUZZ_VERSION"
 fi
 cd fuzz
-cargo +nightly fuzz build -O
+cargo +nightly fuzz build -O -s none
 for target in scenario_json catalog_csv; do
   mkdir -p "corpus/$target"
   log=$(mktemp)
   extra=()
   [ -d "regressions/$target" ] && extra=("regressions/$target")
-  if ! cargo +nightly fuzz run -O "$target" "corpus/$target" "seeds/$target" "${extra[@]}" -- \
+  if ! cargo +nightly fuzz run -O -s none "$target" "corpus/$target" "seeds/$target" "${extra[@]}" -- \
       -max_total_time="$seconds" -print_final_stats=1 >"$log" 2>&1; then
     tail -40 "$log" >&2
     echo "fuzz: $target found a crash (see fuzz/artifacts/$target/)" >&2

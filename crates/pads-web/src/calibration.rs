@@ -31,7 +31,7 @@ pub const HISTORY_POINTS: FieldRule = FieldRule::range(
 
 /// The budget rows the calibration filter feeds, with the budget's total and goal.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-#[cfg_attr(test, derive(ts_rs::TS))]
+#[cfg_attr(all(test, not(target_arch = "wasm32")), derive(ts_rs::TS))]
 pub struct CalibrationBudget {
     /// The rows taken from the calibration filter ("alignment stability", "scale factor
     /// stability", "tracker alignment" by default), in the budget's order.

@@ -31,9 +31,9 @@ pub const ZOOMABLE: [&str; 5] = ["attitude", "gaps", "sweep", "heads", "two-axis
 /// How a chart is drawn: its size, the x range shown (both ends or neither), and the days of a
 /// sweep and the runs and seed of a Monte-Carlo.
 #[derive(Debug, Clone, Deserialize)]
-#[cfg_attr(test, derive(ts_rs::TS))]
-#[cfg_attr(test, ts(rename = "ChartViewSpec"))]
-#[cfg_attr(test, ts(optional_fields))]
+#[cfg_attr(all(test, not(target_arch = "wasm32")), derive(ts_rs::TS))]
+#[cfg_attr(all(test, not(target_arch = "wasm32")), ts(rename = "ChartViewSpec"))]
+#[cfg_attr(all(test, not(target_arch = "wasm32")), ts(optional_fields))]
 #[serde(deny_unknown_fields)]
 pub struct ViewSpec {
     /// Width, px.
@@ -58,7 +58,7 @@ pub struct ViewSpec {
     /// Pinned designs drawn over the attitude, gap and gyro charts (`[{label, scenario}]`, at
     /// most 4: as the `…OverlaySvg` methods take them; absent or empty: the plain chart).
     #[serde(default)]
-    #[cfg_attr(test, ts(type = "PinnedDesign[]"))]
+    #[cfg_attr(all(test, not(target_arch = "wasm32")), ts(type = "PinnedDesign[]"))]
     pub pins: Option<serde_json::Value>,
     /// The App. B.2 case (`"C1"` … `"C8"`) whose printed post-update σ the attitude chart
     /// draws as rings (the page's "Reproduce the report" guide); absent: none.
@@ -75,8 +75,8 @@ pub struct ViewSpec {
 /// The simulated run whose error the attitude chart draws: `pads simulate --runs 1 --seed S
 /// --gyro-rate-hz R`'s `first_run`.
 #[derive(Debug, Clone, Copy, Deserialize)]
-#[cfg_attr(test, derive(ts_rs::TS))]
-#[cfg_attr(test, ts(optional_fields))]
+#[cfg_attr(all(test, not(target_arch = "wasm32")), derive(ts_rs::TS))]
+#[cfg_attr(all(test, not(target_arch = "wasm32")), ts(optional_fields))]
 #[serde(deny_unknown_fields)]
 pub struct TraceSpec {
     /// Seed.
@@ -88,7 +88,7 @@ pub struct TraceSpec {
 
 /// A chart drawn: its SVG and where its plots are (axis mappings for a crosshair and zoom).
 #[derive(Debug, Clone, Serialize)]
-#[cfg_attr(test, derive(ts_rs::TS))]
+#[cfg_attr(all(test, not(target_arch = "wasm32")), derive(ts_rs::TS))]
 pub struct ChartDrawing {
     /// The SVG text.
     pub svg: String,
@@ -203,8 +203,8 @@ enum Mode {
 /// A chart's readout (`null` outside its plots): the chart type's own, serialised as it is
 /// (converted to JS directly, without an intermediate JSON value: a smaller module).
 #[derive(Debug, Clone, PartialEq, Serialize)]
-#[cfg_attr(test, derive(ts_rs::TS))]
-#[cfg_attr(test, ts(rename = "ChartReadout"))]
+#[cfg_attr(all(test, not(target_arch = "wasm32")), derive(ts_rs::TS))]
+#[cfg_attr(all(test, not(target_arch = "wasm32")), ts(rename = "ChartReadout"))]
 #[serde(untagged)]
 pub enum Readout {
     /// The sky map's.

@@ -26,7 +26,7 @@ use wasm_bindgen::prelude::*;
 
 /// A printed value (one number, or one per axis).
 #[derive(Debug, Clone, PartialEq, Serialize)]
-#[cfg_attr(test, derive(ts_rs::TS))]
+#[cfg_attr(all(test, not(target_arch = "wasm32")), derive(ts_rs::TS))]
 pub struct PrintedValue {
     /// What it is ("sightings per orbit", "σ after update at t = 394.3 s (sighting 1)").
     pub quantity: String,
@@ -44,7 +44,7 @@ pub struct PrintedValue {
 
 /// One step of the guide: a report case.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-#[cfg_attr(test, derive(ts_rs::TS))]
+#[cfg_attr(all(test, not(target_arch = "wasm32")), derive(ts_rs::TS))]
 pub struct GuideStep {
     /// Stable identifier (a preset id for Table 3-1 and App. B.2; `t35-r{n}` for Table 3-5).
     pub id: String,
@@ -68,7 +68,7 @@ pub struct GuideStep {
 
 /// A printed value beside the computed one.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-#[cfg_attr(test, derive(ts_rs::TS))]
+#[cfg_attr(all(test, not(target_arch = "wasm32")), derive(ts_rs::TS))]
 pub struct GuideRow {
     /// The printed value.
     pub printed: PrintedValue,
@@ -82,7 +82,7 @@ pub struct GuideRow {
 
 /// A step's comparison for one document.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-#[cfg_attr(test, derive(ts_rs::TS))]
+#[cfg_attr(all(test, not(target_arch = "wasm32")), derive(ts_rs::TS))]
 pub struct GuideComparison {
     /// The step.
     pub step: String,
@@ -396,7 +396,7 @@ impl api::Pads {
 
 /// One input of the report's cases beside the document's.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-#[cfg_attr(test, derive(ts_rs::TS))]
+#[cfg_attr(all(test, not(target_arch = "wasm32")), derive(ts_rs::TS))]
 pub struct ReportInput {
     /// The input ("star catalog", "orbit", …).
     pub input: &'static str,
@@ -415,7 +415,7 @@ pub struct ReportInput {
 /// The report's inputs beside the document's, and the document with the report's catalog,
 /// orbit and season.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-#[cfg_attr(test, derive(ts_rs::TS))]
+#[cfg_attr(all(test, not(target_arch = "wasm32")), derive(ts_rs::TS))]
 pub struct ReportInputs {
     /// Every input the report's App. B.2 / Table 3-5 baseline fixes.
     pub inputs: Vec<ReportInput>,

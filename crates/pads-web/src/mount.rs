@@ -29,8 +29,8 @@ use wasm_bindgen::prelude::*;
 
 /// The map's options as the page sends them (absent fields take the CLI's defaults).
 #[derive(Debug, Clone, Default, Deserialize)]
-#[cfg_attr(test, derive(ts_rs::TS))]
-#[cfg_attr(test, ts(optional_fields))]
+#[cfg_attr(all(test, not(target_arch = "wasm32")), derive(ts_rs::TS))]
+#[cfg_attr(all(test, not(target_arch = "wasm32")), ts(optional_fields))]
 #[serde(deny_unknown_fields)]
 pub struct MountOptions {
     /// Spacing of the directions, degrees.
@@ -48,7 +48,7 @@ pub struct MountOptions {
 /// exactly when the map's figures can (the head's settings other than its boresight, the
 /// dates with their orbits and sun, the catalog and the grid).
 #[derive(Debug, Clone, Serialize)]
-#[cfg_attr(test, derive(ts_rs::TS))]
+#[cfg_attr(all(test, not(target_arch = "wasm32")), derive(ts_rs::TS))]
 pub struct MountPlan {
     /// Number of directions.
     pub directions: usize,
@@ -66,7 +66,7 @@ pub struct MountPlan {
 
 /// The joint availability of the scenario's fixed heads, and each head's own figures.
 #[derive(Debug, Clone, Serialize)]
-#[cfg_attr(test, derive(ts_rs::TS))]
+#[cfg_attr(all(test, not(target_arch = "wasm32")), derive(ts_rs::TS))]
 pub struct MountJoint {
     /// At least one / at least two heads available, the worst date, the longest outage of all.
     pub joint: JointFigures,

@@ -13,7 +13,7 @@ use serde::Serialize;
 
 /// A named scenario with what the report printed for it.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-#[cfg_attr(test, derive(ts_rs::TS))]
+#[cfg_attr(all(test, not(target_arch = "wasm32")), derive(ts_rs::TS))]
 pub struct Preset {
     /// Stable identifier (URL-safe).
     pub id: String,
