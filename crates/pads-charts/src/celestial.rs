@@ -21,9 +21,7 @@
 //!   from the spacecraft (as availability's moon test: parallax is up to 6° at GEO);
 //! - the orbit plane, the sighted stars (a ring per crossing), the sun and moon.
 
-use crate::layout::{
-    AxisSpec, Block, ChartLayout, Figure, FigureSpec, LegendEntry, PanelSpec, RowSpec, layout,
-};
+use crate::layout::{ChartLayout, Figure, FigureSpec, LegendEntry, layout};
 use crate::pick::{DrawnStar, StarReadout, drawn_stars, marker_scale, nearest, star_readout};
 use crate::plot::{
     Area, BLUE, DrawResult, GREY, INK, LABEL_SIZE, Mark, ORANGE, PURPLE, SKY, VERMILLION,
@@ -31,8 +29,8 @@ use crate::plot::{
 };
 use crate::sky::{caption, draw_stars, moon_from_spacecraft, orbit_frame, scanned_bands};
 use crate::sphere::{
-    HAMMER_HALF_HEIGHT, HAMMER_HALF_WIDTH, SphereFrame, cone_boundary, hammer, inverse_hammer,
-    merge_intervals, region_polygons, sector_boundary,
+    HAMMER_HALF_HEIGHT, HAMMER_HALF_WIDTH, SphereFrame, cone_boundary, fit_hammer_ellipse, hammer,
+    hammer_figure_spec, inverse_hammer, merge_intervals, region_polygons, sector_boundary,
 };
 use crate::{ChartError, ChartSize};
 use nalgebra::Vector3;
@@ -122,26 +120,7 @@ fn spec(caption: String, sun_exclusion_deg: f64, moon: bool, at: &str) -> Figure
     entries.push(LegendEntry::new("orbit plane", Mark::Dashed(GREY)));
     entries.push(LegendEntry::new("sighted 1st", Mark::Ring(BLUE)));
     entries.push(LegendEntry::new("sighted 2nd", Mark::Ring(VERMILLION)));
-    let mut panel = PanelSpec::new(
-        "celestial",
-        AxisSpec::bare(-HAMMER_HALF_WIDTH, HAMMER_HALF_WIDTH),
-        AxisSpec::bare(-HAMMER_HALF_HEIGHT, HAMMER_HALF_HEIGHT),
-        "",
-        "",
-    );
-    panel.frame = false;
-    FigureSpec {
-        caption,
-        blocks: vec![
-            Block::Legend(entries),
-            Block::Row(RowSpec {
-                panels: vec![panel],
-                weight: 1.0,
-                min_plot_h: 120,
-                plot_aspect: Some(0.5),
-            }),
-        ],
-    }
+    hammer_figure_spec("celestial", caption, entries)
 }
 
 /// The layout of a typical celestial map, for sizing.
@@ -210,17 +189,12 @@ impl<'a> CelestialChart<'a> {
         let mut ellipse_w = 720.0;
         // The ellipse fills the plot at 2:1, with room for the declination labels.
         if let Some(p) = fig.layout.panels.first_mut() {
-            let r = p.plot_px;
-            let side = if r.width < NARROW_PX { 2.0 } else { SIDE_PX };
-            let scale = ((r.width as f64 - 2.0 * side) / (2.0 * HAMMER_HALF_WIDTH))
-                .min((r.height as f64 - 4.0) / (2.0 * HAMMER_HALF_HEIGHT))
-                .max(1e-3);
-            let (hw, hh) = (r.width as f64 / 2.0 / scale, r.height as f64 / 2.0 / scale);
-            p.x.lo = -hw;
-            p.x.hi = hw;
-            p.y.lo = -hh;
-            p.y.hi = hh;
-            ellipse_w = 2.0 * HAMMER_HALF_WIDTH * scale;
+            let side = if p.plot_px.width < NARROW_PX {
+                2.0
+            } else {
+                SIDE_PX
+            };
+            ellipse_w = fit_hammer_ellipse(p, side);
         }
         let scale = marker_scale(ellipse_w);
         let mut stars = drawn_stars(catalog, t.mag_limit, result, scale);

@@ -11,14 +11,15 @@
 //! [`MountMapChart::pick`] gives the direction nearest the cursor with all its figures.
 
 use crate::backend::{text_height_px, text_width_px};
-use crate::layout::{
-    AxisSpec, Block, ChartLayout, Figure, FigureSpec, LegendEntry, PanelSpec, RowSpec, layout,
-};
+use crate::layout::{ChartLayout, Figure, FigureSpec, LegendEntry, layout};
 use crate::plot::{
     Area, DrawResult, GREY, INK, LABEL_SIZE, Mark, VERMILLION, draw_under, fmt_num, px,
     render_figure, text,
 };
-use crate::sphere::{HAMMER_HALF_HEIGHT, HAMMER_HALF_WIDTH, hammer, inverse_hammer};
+use crate::sphere::{
+    HAMMER_HALF_HEIGHT, HAMMER_HALF_WIDTH, fit_hammer_ellipse, hammer, hammer_figure_spec,
+    inverse_hammer,
+};
 use crate::{ChartError, ChartSize};
 use pads_core::error::ScenarioError;
 use pads_core::mounting::grid::{azimuth_elevation_deg, from_azimuth_elevation_deg};
@@ -91,26 +92,7 @@ fn spec(caption: String) -> FigureSpec {
         .map(|(_, label, colour)| LegendEntry::new(*label, Mark::Dot(*colour)))
         .collect();
     entries.push(LegendEntry::new("current heads", Mark::Ring(VERMILLION)));
-    let mut panel = PanelSpec::new(
-        "mount",
-        AxisSpec::bare(-HAMMER_HALF_WIDTH, HAMMER_HALF_WIDTH),
-        AxisSpec::bare(-HAMMER_HALF_HEIGHT, HAMMER_HALF_HEIGHT),
-        "",
-        "",
-    );
-    panel.frame = false;
-    FigureSpec {
-        caption,
-        blocks: vec![
-            Block::Legend(entries),
-            Block::Row(RowSpec {
-                panels: vec![panel],
-                weight: 1.0,
-                min_plot_h: 120,
-                plot_aspect: Some(0.5),
-            }),
-        ],
-    }
+    hammer_figure_spec("mount", caption, entries)
 }
 
 fn caption(map: &MountMap) -> String {
@@ -162,15 +144,7 @@ impl<'a> MountMapChart<'a> {
         let mut fig = layout(&spec(caption(map)), size.width_px, size.height_px);
         // The ellipse fills the plot at 2:1.
         if let Some(p) = fig.layout.panels.first_mut() {
-            let r = p.plot_px;
-            let scale = ((r.width as f64 - 4.0) / (2.0 * HAMMER_HALF_WIDTH))
-                .min((r.height as f64 - 4.0) / (2.0 * HAMMER_HALF_HEIGHT))
-                .max(1e-3);
-            let (hw, hh) = (r.width as f64 / 2.0 / scale, r.height as f64 / 2.0 / scale);
-            p.x.lo = -hw;
-            p.x.hi = hw;
-            p.y.lo = -hh;
-            p.y.hi = hh;
+            fit_hammer_ellipse(p, 2.0);
         }
         Ok(Self {
             map,

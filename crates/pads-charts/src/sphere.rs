@@ -1,6 +1,7 @@
 //! Directions on the sky as longitude/latitude in a frame, regions of the sky (cones, latitude
 //! bands) as polygons in such a frame, and the Hammer–Aitoff projection.
 
+use crate::layout::{AxisSpec, Block, FigureSpec, LegendEntry, PanelLayout, PanelSpec, RowSpec};
 use nalgebra::Vector3;
 use pads_core::tracker::wrap_deg;
 use std::f64::consts::SQRT_2;
@@ -174,6 +175,51 @@ pub fn merge_intervals(mut v: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
 pub const HAMMER_HALF_WIDTH: f64 = 2.0 * SQRT_2;
 /// Half-height of the Hammer–Aitoff ellipse in projection units.
 pub const HAMMER_HALF_HEIGHT: f64 = SQRT_2;
+
+/// A figure of one Hammer–Aitoff map under its legend: the panel `id`, unframed and without
+/// ticks, its plot at 2:1 (the sky's celestial view, the mounting map).
+pub(crate) fn hammer_figure_spec(
+    id: &'static str,
+    caption: String,
+    legend: Vec<LegendEntry>,
+) -> FigureSpec {
+    let mut panel = PanelSpec::new(
+        id,
+        AxisSpec::bare(-HAMMER_HALF_WIDTH, HAMMER_HALF_WIDTH),
+        AxisSpec::bare(-HAMMER_HALF_HEIGHT, HAMMER_HALF_HEIGHT),
+        "",
+        "",
+    );
+    panel.frame = false;
+    FigureSpec {
+        caption,
+        blocks: vec![
+            Block::Legend(legend),
+            Block::Row(RowSpec {
+                panels: vec![panel],
+                weight: 1.0,
+                min_plot_h: 120,
+                plot_aspect: Some(0.5),
+            }),
+        ],
+    }
+}
+
+/// Fits the ellipse into a laid-out Hammer panel, `side_px` free left and right and 2 px above
+/// and below: the panel's axes become projection units at one scale (x and y alike). Returns
+/// the ellipse's width in pixels.
+pub(crate) fn fit_hammer_ellipse(p: &mut PanelLayout, side_px: f64) -> f64 {
+    let r = p.plot_px;
+    let scale = ((r.width as f64 - 2.0 * side_px) / (2.0 * HAMMER_HALF_WIDTH))
+        .min((r.height as f64 - 4.0) / (2.0 * HAMMER_HALF_HEIGHT))
+        .max(1e-3);
+    let (hw, hh) = (r.width as f64 / 2.0 / scale, r.height as f64 / 2.0 / scale);
+    p.x.lo = -hw;
+    p.x.hi = hw;
+    p.y.lo = -hh;
+    p.y.hi = hh;
+    2.0 * HAMMER_HALF_WIDTH * scale
+}
 
 /// Hammer–Aitoff projection of longitude λ ∈ [−180°, 180°] and latitude φ (degrees):
 /// x = 2√2 cos φ sin(λ/2) / √(1 + cos φ cos(λ/2)), y = √2 sin φ / √(1 + cos φ cos(λ/2)).
