@@ -19,6 +19,7 @@ import { Cancelled, engine, errorText, isOvertaken, WorkerRunner } from './engin
 import { state } from './state.js';
 import { $ } from './tables.js';
 import { registerView, submit } from './views.js';
+import { latestPicks, throttledRedraw } from './progressive.js';
 
 /** @typedef {import('./pkg/pads_web.js').Scenario} Scenario */
 /** @typedef {import('./pkg/pads_web.js').MountPlan} MountPlan */
@@ -222,31 +223,8 @@ function cancelMap() {
 
 /** Partial draws start at least this far apart while the pool runs, ms. */
 const PARTIAL_DRAW_GAP_MS = 250;
-let drawing = /** @type {Promise<void> | null} */ (null);
-let drawAgain = false;
-let lastDrawStart = -Infinity;
-let wake = () => {};
 /** Draws the map (the directions so far and the current heads); one draw at a time. */
-function redraw() {
-  if (drawing) {
-    drawAgain = true;
-    if (!map || map.done) wake();
-    return drawing;
-  }
-  drawing = (async () => {
-    do {
-      drawAgain = false;
-      const wait = lastDrawStart + PARTIAL_DRAW_GAP_MS - performance.now();
-      if (map && !map.done && wait > 0) {
-        await new Promise((r) => { wake = () => r(null); setTimeout(r, wait); });
-      }
-      lastDrawStart = performance.now();
-      await drawNow();
-    } while (drawAgain);
-    drawing = null;
-  })();
-  return drawing;
-}
+const redraw = throttledRedraw(drawNow, () => !!map && !map.done, PARTIAL_DRAW_GAP_MS);
 
 async function drawNow() {
   const m = map;
@@ -310,26 +288,7 @@ function showReadout(r) {
   box.dataset.index = String(r.index);
 }
 
-let hoverBusy = false;
-/** @type {[number, number] | null} */
-let hoverNext = null;
-async function hover(/** @type {[number, number]} */ at) {
-  hoverNext = at;
-  if (hoverBusy) return;
-  hoverBusy = true;
-  try {
-    while (hoverNext) {
-      const [x, y] = hoverNext;
-      hoverNext = null;
-      const r = await pick(x, y);
-      if (r) showReadout(r);
-    }
-  } catch (e) {
-    console.warn('mount pick:', e);
-  } finally {
-    hoverBusy = false;
-  }
-}
+const hovers = latestPicks(pick, (/** @type {MountReadout | null} */ r) => { if (r) showReadout(r); }, 'mount');
 
 /** Points the chosen head at the direction under the cursor (an edit of the document). @param {MouseEvent} ev */
 async function clickPlace(ev) {
@@ -420,7 +379,7 @@ export function initMount() {
   for (const [id] of OPTION_FIELDS) $(`mount-${id}`).addEventListener('input', () => showOptionErrors(readOptions().errors));
   const box = chart.box;
   box.addEventListener('mousemove', (ev) => {
-    if (map && chart.canvas && ev.target === chart.canvas) hover(chartPixels(ev));
+    if (map && chart.canvas && ev.target === chart.canvas) hovers.hover(chartPixels(ev));
   });
   box.addEventListener('click', (ev) => {
     if (map && chart.canvas && ev.target === chart.canvas) clickPlace(ev).catch((e) => { $('mount-error').textContent = errorText(e); });

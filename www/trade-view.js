@@ -19,6 +19,7 @@ import { linkPart, registerLinkPart, save } from './storage.js';
 import { $ } from './tables.js';
 import { clearReadout, gridCsv, gridJson, METRICS, placeReadout, showReadout } from './trade-readout.js';
 import { registerView } from './views.js';
+import { latestPicks, throttledRedraw } from './progressive.js';
 
 /** @typedef {import('./pkg/pads_web.js').Scenario} Scenario */
 /** @typedef {import('./pkg/pads_web.js').TradeFieldInfo} TradeFieldInfo */
@@ -373,31 +374,7 @@ function cancelStudy() {
  *  pool); the last draw follows at once. */
 const PARTIAL_DRAW_GAP_MS = 250;
 /** One draw at a time; a draw asked for while one runs happens after it (the latest points). */
-let drawing = /** @type {Promise<void> | null} */ (null);
-let drawAgain = false;
-let lastDrawStart = -Infinity;
-/** Ends the wait before a partial draw (the study has ended: draw now). */
-let wake = () => {};
-function redraw() {
-  if (drawing) {
-    drawAgain = true;
-    if (!study || study.done) wake();
-    return drawing;
-  }
-  drawing = (async () => {
-    do {
-      drawAgain = false;
-      const wait = lastDrawStart + PARTIAL_DRAW_GAP_MS - performance.now();
-      if (study && !study.done && wait > 0) {
-        await new Promise((r) => { wake = () => r(null); setTimeout(r, wait); });
-      }
-      lastDrawStart = performance.now();
-      await drawNow();
-    } while (drawAgain);
-    drawing = null;
-  })();
-  return drawing;
-}
+const redraw = throttledRedraw(drawNow, () => !!study && !study.done, PARTIAL_DRAW_GAP_MS);
 
 async function drawNow() {
   const s = study;
@@ -433,29 +410,12 @@ async function pick(x, y) {
   return engine.call('tradeChartPick', [s.defText, s.pointsText, s.options, s.layout.width, s.layout.height, x, y]);
 }
 
-let hoverBusy = false;
-/** @type {[number, number] | null} */
-let hoverNext = null;
-async function hover(/** @type {[number, number]} */ at) {
-  hoverNext = at;
-  if (hoverBusy) return;
-  hoverBusy = true;
-  try {
-    while (hoverNext) {
-      const [x, y] = hoverNext;
-      hoverNext = null;
-      const r = await pick(x, y);
-      if (r) {
-        showReadout(r);
-        placeReadout(cursor);
-      } else $('trade-readout').hidden = true;
-    }
-  } catch (e) {
-    console.warn('trade pick:', e);
-  } finally {
-    hoverBusy = false;
-  }
-}
+const hovers = latestPicks(pick, (/** @type {TradeReadout | null} */ r) => {
+  if (r) {
+    showReadout(r);
+    placeReadout(cursor);
+  } else $('trade-readout').hidden = true;
+}, 'trade');
 
 /** The cursor over the plot, CSS px from its box's top left (where the readout goes). */
 const cursor = { x: 0, y: 0 };
@@ -506,9 +466,9 @@ export function initTrade(load) {
     const r = $('trade-plot').getBoundingClientRect();
     cursor.x = ev.clientX - r.left;
     cursor.y = ev.clientY - r.top;
-    hover(chartPixels(ev));
+    hovers.hover(chartPixels(ev));
   });
-  box.addEventListener('mouseleave', () => { hoverNext = null; $('trade-readout').hidden = true; });
+  box.addEventListener('mouseleave', () => { hovers.clear(); $('trade-readout').hidden = true; });
   box.addEventListener('click', (ev) => {
     if (study && chart.canvas && ev.target === chart.canvas) clickLoad(ev).catch((e) => { $('trade-error').textContent = errorText(e); });
   });
