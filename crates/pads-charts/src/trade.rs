@@ -437,7 +437,7 @@ impl<'a> TradeChart<'a> {
         size: ChartSize,
     ) -> Result<Self, ChartError> {
         if !plan.metrics.contains(&options.metric) {
-            let names: Vec<&str> = plan.metrics.iter().map(|m| m.name()).collect();
+            let names = plan.metric_names();
             return Err(data_error(
                 "options.metric",
                 options.metric.name().into(),

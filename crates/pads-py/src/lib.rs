@@ -184,20 +184,10 @@ fn simulate(
     })?)
 }
 
-/// One varied input of a study's result, as `pads trade` prints it.
-#[derive(Serialize)]
-struct Axis<'a> {
-    path: &'a str,
-    label: &'a str,
-    unit: &'a str,
-    values: &'a [pads_core::scenario::trade::TradeValue],
-    current: &'a Option<pads_core::scenario::trade::TradeValue>,
-}
-
 /// A study's result: `pads trade`'s JSON without its timing.
 #[derive(Serialize)]
 struct TradeOutput<'a> {
-    axes: Vec<Axis<'a>>,
+    axes: Vec<pads_core::analysis::trade::ResultAxis<'a>>,
     metrics: Vec<&'static str>,
     shape: &'a [usize],
     points: &'a [pads_core::analysis::trade::TradePoint],
@@ -237,18 +227,8 @@ fn trade(
         };
         let chunk = engine.trade(&definition, &range, &mut |_, _| true)?;
         to_json(&TradeOutput {
-            axes: plan
-                .axes
-                .iter()
-                .map(|a| Axis {
-                    path: &a.path,
-                    label: &a.label,
-                    unit: &a.unit,
-                    values: &a.values,
-                    current: &a.current,
-                })
-                .collect(),
-            metrics: plan.metrics.iter().map(|m| m.name()).collect(),
+            axes: plan.result_axes(),
+            metrics: plan.metric_names(),
             shape: &plan.shape,
             points: &chunk.points,
         })

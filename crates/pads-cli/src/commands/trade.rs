@@ -261,17 +261,8 @@ fn range(text: Option<&str>, points: usize) -> Result<Vec<usize>, CliError> {
 }
 
 #[derive(Serialize)]
-struct Axis<'a> {
-    path: &'a str,
-    label: &'a str,
-    unit: &'a str,
-    values: &'a [pads_core::scenario::trade::TradeValue],
-    current: &'a Option<pads_core::scenario::trade::TradeValue>,
-}
-
-#[derive(Serialize)]
 struct Output<'a> {
-    axes: Vec<Axis<'a>>,
+    axes: Vec<pads_core::analysis::trade::ResultAxis<'a>>,
     metrics: Vec<&'static str>,
     points: &'a [TradePoint],
     timing: Timing,
@@ -304,18 +295,8 @@ pub fn run(args: Args) -> Result<(), CliError> {
     let (points, timing) = run_study(&study, &indices, user, args.study.jobs);
     match args.format {
         OutputFormat::Json => print_json(&Output {
-            axes: plan
-                .axes
-                .iter()
-                .map(|a| Axis {
-                    path: &a.path,
-                    label: &a.label,
-                    unit: &a.unit,
-                    values: &a.values,
-                    current: &a.current,
-                })
-                .collect(),
-            metrics: plan.metrics.iter().map(|m| m.name()).collect(),
+            axes: plan.result_axes(),
+            metrics: plan.metric_names(),
             points: &points,
             timing,
         }),

@@ -354,6 +354,43 @@ pub struct TradePlan {
     pub max_points: usize,
 }
 
+/// One varied input as a study's result shows it (`pads trade`'s JSON, the Python package):
+/// the plan's axis without its kind and schedule.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ResultAxis<'a> {
+    /// Document path.
+    pub path: &'a str,
+    /// Label.
+    pub label: &'a str,
+    /// Unit ("" for choices and dimensionless fields).
+    pub unit: &'a str,
+    /// The values, in order.
+    pub values: &'a [TradeValue],
+    /// The fixed scenario's own value of the input, when it has one.
+    pub current: &'a Option<TradeValue>,
+}
+
+impl TradePlan {
+    /// The varied inputs as a result shows them.
+    pub fn result_axes(&self) -> Vec<ResultAxis<'_>> {
+        self.axes
+            .iter()
+            .map(|a| ResultAxis {
+                path: &a.path,
+                label: &a.label,
+                unit: &a.unit,
+                values: &a.values,
+                current: &a.current,
+            })
+            .collect()
+    }
+
+    /// The names of the metrics computed, in order.
+    pub fn metric_names(&self) -> Vec<&'static str> {
+        self.metrics.iter().map(|m| m.name()).collect()
+    }
+}
+
 /// An input a study may vary, as a control shows it (`tradeFields()`).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[cfg_attr(feature = "ts", derive(ts_rs::TS))]
