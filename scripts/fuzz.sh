@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Bounded fuzzing of the input parsers and analyses (cargo-fuzz / libFuzzer, nightly toolchain).
-#   scripts/fuzz.sh [SECONDS_PER_TARGET]   (default 45; `make test` runs 30)
+#   scripts/fuzz.sh [SECONDS_PER_TARGET]   (default 30, as `make test`)
 # Without a sanitizer (`-s none`): the code under test is safe Rust, so AddressSanitizer finds
 # nothing libFuzzer's panic and timeout detection does not; the build is shorter and each
 # second runs about twice the inputs.
@@ -9,7 +9,7 @@
 # input in fuzz/regressions/<target>/ (replayed by every run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds="${1:-45}"
+seconds="${1:-30}"
 CARGO_FUZZ_VERSION=0.13.2
 if ! rustup toolchain list 2>/dev/null | grep -q '^nightly'; then
   echo "fuzz: the rustup nightly toolchain is required (rustup toolchain install nightly)" >&2

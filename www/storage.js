@@ -78,6 +78,13 @@ export async function parseDocument(text) {
   return doc;
 }
 
+/** The document of a link's `#s=` part (null if it has none), read within the limits of an
+ *  imported file. @param {string} hash @returns {Promise<Scenario | null>} */
+async function linkDocument(hash) {
+  const m = hash.match(/^#s=([^&]*)/);
+  return m ? parseDocument(decodeURIComponent(m[1])) : null;
+}
+
 /** The document of the link, else the stored one: `{scenario, lastValid}` (nulls if none).
  * @returns {Promise<{scenario: Scenario | null, lastValid: Scenario | null}>} */
 export async function restore() {
@@ -91,11 +98,9 @@ export async function restore() {
     }
   } catch (_) { stored = null; }
   shownHash = location.hash;
-  const m = location.hash.match(/^#s=([^&]*)/);
-  if (m) {
+  if (location.hash.startsWith('#s=')) {
     try {
-      // The same size and nesting limits as an imported file, before parsing.
-      const doc = await parseDocument(decodeURIComponent(m[1]));
+      const doc = /** @type {Scenario} */ (await linkDocument(location.hash));
       // The stored last-valid result belongs to this link only if it was saved with it.
       const sameDoc = stored && JSON.stringify(stored.scenario) === JSON.stringify(doc);
       return { scenario: doc, lastValid: sameDoc && stored ? stored.lastValid : null };
@@ -117,9 +122,8 @@ async function followLink(load) {
     location.reload();
     return;
   }
-  const m = hash.match(/^#s=([^&]*)/);
   try {
-    const doc = m ? await parseDocument(decodeURIComponent(m[1])) : null;
+    const doc = await linkDocument(hash);
     if (location.hash !== hash) return; // a newer link is being followed
     shownHash = hash;
     $('import-error').textContent = '';
